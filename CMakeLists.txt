@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.16)
+project(specvla LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Every dependency is a Debian package; scripts/setup.sh installs them.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT})
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(benchmark QUIET)
+
+include(cmake/specvla_params.cmake)
+include(cmake/specvla_verilate.cmake)
+
+enable_testing()
+# Default suite: `ctest -LE long`. Long regressions carry the label "long".
+
+add_subdirectory(model)
+add_subdirectory(tb)
+foreach(_d sw bench synth)
+  if(EXISTS "${PROJECT_SOURCE_DIR}/${_d}/CMakeLists.txt")
+    add_subdirectory(${_d})
+  endif()
+endforeach()
+add_subdirectory(tests)

@@ -1,0 +1,43 @@
+// SpecVLA robotic-specific hardware module: parameters shared by RTL and model.
+//
+// This file is the single source of truth. The C++ golden model reads it at
+// configure time (cmake/specvla_params.cmake turns every `define SPECVLA_<NAME> <int>
+// below into `constexpr int NAME` in specvla/params_gen.hpp), so a change here
+// changes both layers. Only plain decimal integers may follow a SPECVLA_ define.
+// The arithmetic these widths implement is in docs/numerics.md.
+`ifndef SPECVLA_PARAMS_VH
+`define SPECVLA_PARAMS_VH
+
+// ---- Features and residuals (numerics.md §1-2) -------------------------------
+`define SPECVLA_X_W         16   // feature X: signed two's complement
+`define SPECVLA_X_FRAC      8    // fraction bits of X (Q7.8)
+`define SPECVLA_D_W         17   // residual dX = X_t - X_{t-1}: exact, signed
+`define SPECVLA_BLOCK       32   // elements per residual block (along K)
+`define SPECVLA_LOG2_BLOCK  5    // adder-tree levels of the label generator
+`define SPECVLA_SUM_W       21   // sum |dX| over a block: unsigned, 16 + 5 bits
+`define SPECVLA_THR_W       22   // T_z, T_h: unsigned, one bit above SUM_W
+
+// ---- Quantizer (numerics.md §4) ----------------------------------------------
+`define SPECVLA_QM_W        16   // per-layer multiplier M, unsigned
+`define SPECVLA_QSH_W       5    // per-layer right shift SH, 0..31
+`define SPECVLA_LP_W        4    // low precision code: signed [-8, 7]
+`define SPECVLA_HP_W        8    // high precision code: signed [-128, 127]
+
+// ---- Condensed block stream (numerics.md §6) --------------------------------
+`define SPECVLA_LABEL_W     2    // 0 low, 1 high's low-bit part, 2 high's high-bit part, 3 row marker
+`define SPECVLA_BIDX_W      16   // block index within a row (K up to 2^16 blocks)
+
+// ---- Preprocessing module (paper: 8 x 32 subtractors, 8 x 32 multipliers) ----
+`define SPECVLA_LANES       8
+
+// ---- PE array (paper: 8 lines x 32 PEs x 32 multipliers, 4-bit x 16-bit) -----
+`define SPECVLA_W_W         16   // weight: signed
+`define SPECVLA_PE_G        32   // multipliers per PE (= BLOCK)
+`define SPECVLA_PE_PER_LINE 32
+`define SPECVLA_PE_LINES    8
+`define SPECVLA_ACC_W       40   // PE accumulator, signed (overflow argument: numerics.md §7)
+
+// ---- State predictor (paper: 7 subtractors, 3-stage adder tree) --------------
+`define SPECVLA_SP_DIMS     7    // action dimensions; also coordinate lanes (3 used)
+
+`endif  // SPECVLA_PARAMS_VH

@@ -1,0 +1,10 @@
+# Verilator harnesses. Each block owns one fragment tb/<block>.cmake, so blocks
+# can be added without touching this file.
+add_library(specvla_tb_common INTERFACE)
+target_include_directories(specvla_tb_common INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(specvla_tb_common INTERFACE specvla_model fmt::fmt)
+file(GLOB SPECVLA_TB_FRAGMENTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cmake")
+list(SORT SPECVLA_TB_FRAGMENTS)
+foreach(_f IN LISTS SPECVLA_TB_FRAGMENTS)
+  include(${_f})
+endforeach()
