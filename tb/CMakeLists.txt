@@ -3,6 +3,7 @@
 add_library(specvla_tb_common INTERFACE)
 target_include_directories(specvla_tb_common INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(specvla_tb_common INTERFACE specvla_model fmt::fmt)
+target_compile_definitions(specvla_tb_common INTERFACE SPECVLA_BUILD_DIR="${PROJECT_BINARY_DIR}")
 file(GLOB SPECVLA_TB_FRAGMENTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cmake")
 list(SORT SPECVLA_TB_FRAGMENTS)
 foreach(_f IN LISTS SPECVLA_TB_FRAGMENTS)

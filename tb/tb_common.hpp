@@ -1,0 +1,126 @@
+// Shared pieces of every Verilator harness: replayable seeds, FST waveforms that
+// are kept only when a test fails, and a clock/reset driver.
+//
+//   SPECVLA_SEED=<n>   run exactly this seed (printed by every randomized test)
+//   SPECVLA_SEEDS=<k>  number of seeds for multi-seed tests (default per test)
+//   SPECVLA_WAVES=1    keep the FST waveform even when the test passes
+//   SPECVLA_WAVE_DIR   where waveforms go (default: <build>/waves)
+#pragma once
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <verilated.h>
+#include <verilated_fst_c.h>
+
+namespace specvla::tb {
+
+inline std::string env_or(const char* name, const std::string& dflt) {
+  const char* v = std::getenv(name);
+  return (v && *v) ? std::string(v) : dflt;
+}
+
+inline uint64_t parse_u64(const std::string& s, const char* what) {
+  try {
+    size_t pos = 0;
+    const uint64_t v = std::stoull(s, &pos, 0);
+    if (pos != s.size()) throw std::invalid_argument("trailing characters");
+    return v;
+  } catch (const std::exception&) {
+    throw std::invalid_argument(fmt::format("{}='{}' is not an unsigned integer", what, s));
+  }
+}
+
+// The seeds a multi-seed test runs: SPECVLA_SEED alone if set, else
+// `count` seeds (or SPECVLA_SEEDS) starting at `base`.
+inline std::vector<uint64_t> seeds(uint64_t base, uint64_t count) {
+  if (const char* s = std::getenv("SPECVLA_SEED"); s && *s) return {parse_u64(s, "SPECVLA_SEED")};
+  if (const char* c = std::getenv("SPECVLA_SEEDS"); c && *c) count = parse_u64(c, "SPECVLA_SEEDS");
+  std::vector<uint64_t> out;
+  for (uint64_t i = 0; i < count; ++i) out.push_back(base + i);
+  return out;
+}
+
+inline std::filesystem::path wave_dir() {
+#ifdef SPECVLA_BUILD_DIR
+  const std::string dflt = std::string(SPECVLA_BUILD_DIR) + "/waves";
+#else
+  const std::string dflt = "waves";
+#endif
+  return env_or("SPECVLA_WAVE_DIR", dflt);
+}
+
+// Owns a Verilated model, its context and an FST trace. The trace is written to
+// <wave_dir>/<name>.fst while the test runs; call keep() on a mismatch (the path
+// is printed), otherwise the file is deleted at destruction unless SPECVLA_WAVES=1.
+template <class Model>
+class Dut {
+ public:
+  explicit Dut(const std::string& name, bool trace = true) : name_(name) {
+    ctx_ = std::make_unique<VerilatedContext>();
+    ctx_->traceEverOn(trace);
+    m_ = std::make_unique<Model>(ctx_.get(), "dut");
+    if (trace) {
+      std::filesystem::create_directories(wave_dir());
+      path_ = wave_dir() / (name + ".fst");
+      fst_ = std::make_unique<VerilatedFstC>();
+      m_->trace(fst_.get(), 99);
+      fst_->open(path_.c_str());
+    }
+    keep_ = env_or("SPECVLA_WAVES", "0") == "1";
+  }
+  ~Dut() {
+    if (fst_) fst_->close();
+    m_->final();
+    if (fst_ && !keep_) std::filesystem::remove(path_);
+  }
+  Model* operator->() { return m_.get(); }
+  Model& m() { return *m_; }
+  uint64_t cycle() const { return cycle_; }
+
+  // Settle combinational logic with the current inputs (clock low).
+  void eval() { m_->eval(); }
+  // One full clock cycle: rising edge, then falling edge. Inputs must be set
+  // before calling; outputs sampled after it reflect the new state.
+  void tick() {
+    m_->clk_i = 1;
+    m_->eval();
+    dump(2 * cycle_ + 1);
+    m_->clk_i = 0;
+    m_->eval();
+    dump(2 * cycle_ + 2);
+    ++cycle_;
+  }
+  // Asynchronous active-low reset held for `cycles` clock cycles.
+  void reset(int cycles = 2) {
+    m_->rst_ni = 0;
+    m_->eval();
+    for (int i = 0; i < cycles; ++i) tick();
+    m_->rst_ni = 1;
+    m_->eval();
+  }
+  // Keep the waveform of this run and return its path (for the failure message).
+  std::string keep() {
+    keep_ = true;
+    if (fst_) fst_->flush();
+    return path_.string();
+  }
+
+ private:
+  void dump(uint64_t t) {
+    if (fst_) fst_->dump(t);
+  }
+  std::string name_;
+  std::unique_ptr<VerilatedContext> ctx_;
+  std::unique_ptr<Model> m_;
+  std::unique_ptr<VerilatedFstC> fst_;
+  std::filesystem::path path_;
+  bool keep_ = false;
+  uint64_t cycle_ = 0;
+};
+
+}  // namespace specvla::tb
