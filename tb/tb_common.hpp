@@ -57,6 +57,9 @@ inline std::filesystem::path wave_dir() {
 // Owns a Verilated model, its context and an FST trace. The trace is written to
 // <wave_dir>/<name>.fst while the test runs; call keep() on a mismatch (the path
 // is printed), otherwise the file is deleted at destruction unless SPECVLA_WAVES=1.
+// Tracing costs simulation speed and disk: long random runs construct with
+// trace=false and, on a mismatch, replay the same seed with trace=true (runs are
+// deterministic), so the waveform still exists for every failure.
 template <class Model>
 class Dut {
  public:
