@@ -23,7 +23,10 @@ include(cmake/specvla_params.cmake)
 include(cmake/specvla_verilate.cmake)
 
 enable_testing()
-# Default suite: `ctest -LE long`. Long regressions carry the label "long".
+# Default suite: `ctest -LE long`. Long regressions carry the label "long"; their
+# (slow to verilate) targets exist only with -DSPECVLA_LONG=ON (`make test-long`),
+# so `make test` never pays for building them.
+option(SPECVLA_LONG "Build the long regressions (full-size configurations)" OFF)
 
 add_subdirectory(model)
 add_subdirectory(tb)

@@ -2,6 +2,7 @@
 # installs missing Debian packages (as root) or says exactly which are missing.
 BUILD ?= build
 JOBS  ?= $(shell nproc)
+LONG  ?= OFF
 CTEST  = ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 .PHONY: all setup configure build test test-long lint demo bench synth clean
@@ -12,7 +13,7 @@ setup:
 	@bash scripts/setup.sh
 
 configure: setup
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DSPECVLA_LONG=$(LONG) >/dev/null
 
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
@@ -22,7 +23,9 @@ test: build
 	@$(CTEST) -LE long
 
 # Long regressions: full-size configurations, 10^6+ block sweeps.
-test-long: build
+test-long: setup
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DSPECVLA_LONG=ON >/dev/null
+	@cmake --build $(BUILD) -j$(JOBS)
 	@$(CTEST) -L long
 
 lint: setup
