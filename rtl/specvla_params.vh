@@ -39,5 +39,16 @@
 
 // ---- State predictor (paper: 7 subtractors, 3-stage adder tree) --------------
 `define SPECVLA_SP_DIMS     7    // action dimensions; also coordinate lanes (3 used)
+`define SPECVLA_SP_COORDS   3    // coordinate lanes used in state mode (x, y, z)
+`define SPECVLA_SP_IN_W     16   // action component / coordinate: signed (numerics.md §9.1)
+`define SPECVLA_SP_A_FRAC   14   // action fraction bits (Q1.14: -2 to 2 m, rad or gripper units)
+`define SPECVLA_SP_C_FRAC   13   // coordinate fraction bits (Q2.13: -4 to 4 m)
+`define SPECVLA_SP_COEF_W   24   // per-dimension coefficient c[k]: unsigned
+`define SPECVLA_SP_COEF_FRAC 12  // coefficient fraction bits (UQ12.12)
+`define SPECVLA_SP_TREE_LVLS 3   // adder-tree levels (paper: 3 stages over 7 -> 8 inputs)
+`define SPECVLA_SP_PROD_W   40   // |diff| * coef or |diff|^2: unsigned, IN_W + COEF_W
+`define SPECVLA_SP_DIST_W   43   // adder-tree sum: unsigned, PROD_W + TREE_LVLS
+`define SPECVLA_SP_THR_W    44   // T_s, T_d registers: unsigned, one bit above DIST_W
+`define SPECVLA_SP_CNT_W    16   // near-object count: unsigned, saturating
 
 `endif  // SPECVLA_PARAMS_VH

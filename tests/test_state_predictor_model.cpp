@@ -1,0 +1,265 @@
+// State predictor model: configuration checks, encodings, float references and
+// the epsilon bound of docs/numerics.md §9.6 on random inputs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "specvla/state_predictor.hpp"
+#include "tb_common.hpp"
+
+namespace sp = specvla::sp;
+
+namespace {
+
+sp::RealConfig paper_like() {
+  // Per-step delta bounds of +-5 cm / +-0.25 rad and a gripper in [-1, 1]; sigma of
+  // the normalized dimensions 0.1 .. 0.3 (assumed; the paper gives no values);
+  // the paper's T_s = 5 and T_d = 0.2 m.
+  sp::RealConfig rc;
+  for (int k = 0; k < sp::DIMS; ++k) {
+    const double r = k < 3 ? 0.05 : (k < 6 ? 0.25 : 1.0);
+    rc.a_low[k] = -r;
+    rc.a_high[k] = r;
+    rc.sigma[k] = 0.1 + 0.03 * k;
+  }
+  rc.t_s = 5.0;
+  rc.t_d = 0.2;
+  return rc;
+}
+
+sp::RealConfig random_config(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  sp::RealConfig rc;
+  for (int k = 0; k < sp::DIMS; ++k) {
+    const double lo = -1.9 + 1.8 * u(rng);
+    const double hi = lo + 0.01 + (1.99 - lo - 0.01) * u(rng);
+    rc.a_low[k] = lo;
+    rc.a_high[k] = hi;
+    // sigma from 0.02 to 1, but keep c = 1/(sigma * range) representable.
+    rc.sigma[k] = std::max(0.02 + 0.98 * u(rng), 1.0 / (4000.0 * (hi - lo)));
+  }
+  rc.t_s = 10.0 * u(rng);
+  rc.t_d = 0.5 * u(rng);
+  return rc;
+}
+
+template <class F>
+void expect_invalid(F&& f, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "no exception, expected one mentioning '" << needle << "'";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(StatePredictorModel, ConfigValidation) {
+  auto bad = [](auto mutate, const std::string& needle) {
+    sp::RealConfig rc = paper_like();
+    mutate(rc);
+    expect_invalid([&] { sp::Config::from_real(rc); }, needle);
+  };
+  bad([](sp::RealConfig& r) { r.sigma[2] = 0.0; }, "sigma[2]");
+  bad([](sp::RealConfig& r) { r.sigma[0] = -1.0; }, "sigma[0]");
+  bad([](sp::RealConfig& r) { r.sigma[1] = NAN; }, "non-finite");
+  bad([](sp::RealConfig& r) { r.a_high[3] = r.a_low[3]; }, "a_high[3]");
+  bad([](sp::RealConfig& r) { r.a_low[4] = INFINITY; }, "non-finite");
+  bad([](sp::RealConfig& r) { r.a_high[6] = 2.5; }, "Q1.14");
+  bad([](sp::RealConfig& r) { r.a_low[6] = -2.5; }, "Q1.14");
+  bad([](sp::RealConfig& r) { r.sigma[0] = 1e-3; r.a_low[0] = -0.01; r.a_high[0] = 0.01; }, "UQ12.12");
+  bad([](sp::RealConfig& r) { r.t_s = -1.0; }, "t_s");
+  bad([](sp::RealConfig& r) { r.t_s = NAN; }, "t_s");
+  bad([](sp::RealConfig& r) { r.t_d = -0.1; }, "t_d");
+  bad([](sp::RealConfig& r) { r.t_d = INFINITY; }, "t_d");
+  EXPECT_NO_THROW(sp::Config::from_real(paper_like()));
+}
+
+TEST(StatePredictorModel, BadRuntimeInputs) {
+  const sp::Config cfg = sp::Config::from_real(paper_like());
+  std::array<double, 7> a{}, b{};
+  a[3] = NAN;
+  expect_invalid([&] { sp::verify(cfg, a, b); }, "not finite");
+  expect_invalid([&] { sp::predict_state(cfg, 0, {0, 0, 0}, {}); }, "gripper_state");
+  expect_invalid([&] { sp::predict_state(cfg, 1, {0, NAN, 0}, {}); }, "not finite");
+  expect_invalid([&] { sp::predict_state(cfg, -1, {0, 0, 0}, {{0, 0, INFINITY}}); }, "not finite");
+}
+
+TEST(StatePredictorModel, Encodings) {
+  // Hand-computed values (2^26 = 67108864, 2^13 = 8192).
+  EXPECT_EQ(sp::encode_ts(5.0), 5ull * 67108864ull);         // exact: accept iff dist < 5
+  EXPECT_EQ(sp::encode_ts(0.0), 0u);                          // never accept
+  EXPECT_EQ(sp::encode_ts(1.0 + std::ldexp(1.0, -30)), 67108865ull);  // ceil
+  EXPECT_EQ(sp::encode_ts(1e9), sp::THR_MAX);
+  EXPECT_EQ(sp::encode_td(0.25), 2048ull * 2048ull + 1);      // near iff D <= (0.25 m)^2
+  EXPECT_EQ(sp::encode_td(0.0), 1u);                          // near iff D == 0
+  // 0.2 * 8192 = 1638.4000000000000909...: x^2 = 2684354.56..., floor + 1.
+  EXPECT_EQ(sp::encode_td(0.2), 2684355u);
+  EXPECT_EQ(sp::encode_td(1e6), sp::THR_MAX);
+  EXPECT_EQ(sp::encode_coef(1.0), 4096u);
+  EXPECT_EQ(sp::encode_coef(0.5 / 4096), 1u);                 // half away from zero
+  EXPECT_THROW(sp::encode_coef(4096.0), std::invalid_argument);
+  // encode_td on random thresholds: td-1 <= x^2 < td, checked in long double
+  // with the exact product (x has <= 53 significant bits, long double 64).
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 3.0);
+  for (int i = 0; i < 10000; ++i) {
+    const double t = u(rng);
+    const uint64_t td = sp::encode_td(t);
+    const long double x = std::ldexp(static_cast<long double>(t), 13);
+    const long double lo = static_cast<long double>(td - 1), hi = static_cast<long double>(td);
+    ASSERT_LE(lo, x * x + 1.0L) << t;  // loose: long double x*x is itself rounded
+    ASSERT_GT(hi, x * x - 1.0L) << t;
+    ASSERT_EQ(td - 1, static_cast<uint64_t>(std::floor(x * x))) << fmt::format("t_d = {:.17g}", t);
+  }
+}
+
+TEST(StatePredictorModel, FloatReferencesByHand) {
+  const sp::RealConfig rc = paper_like();
+  std::array<double, 7> a{}, b{};
+  EXPECT_EQ(sp::verify_distance_float(rc, a, a), 0.0);
+  // Dimension 0 from A_low to A_high: normalized difference 1, weight 1/sigma.
+  a[0] = rc.a_low[0];
+  b[0] = rc.a_high[0];
+  EXPECT_NEAR(sp::verify_distance_float(rc, a, b), 1.0 / rc.sigma[0], 1e-12);
+  // Beyond the bounds the action is clipped: same distance.
+  a[0] = rc.a_low[0] - 3.0;
+  b[0] = rc.a_high[0] + 7.0;
+  EXPECT_NEAR(sp::verify_distance_float(rc, a, b), 1.0 / rc.sigma[0], 1e-12);
+  // Algorithm 1: open gripper, nothing near -> inactive; closed -> active.
+  EXPECT_FALSE(sp::predict_state_float(rc, -1, {0, 0, 0}, {}));
+  EXPECT_TRUE(sp::predict_state_float(rc, 1, {0, 0, 0}, {}));
+  EXPECT_FALSE(sp::predict_state_float(rc, -1, {0, 0, 0}, {{0.3, 0, 0}}));
+  EXPECT_TRUE(sp::predict_state_float(rc, -1, {0, 0, 0}, {{0.3, 0, 0}, {0, 0.1, 0.1}}));
+}
+
+TEST(StatePredictorModel, FixedMatchesHandComputedRaw) {
+  sp::Config cfg;
+  cfg.coef = {4096, 8192, 1, 0, 100, 4096, 16777215};
+  cfg.ts = 1000;
+  cfg.td = 50;
+  sp::ActionRaw p{100, -100, 32767, 5, 0, -32768, 1}, e{-100, -100, -32768, 9, 0, 32767, 0};
+  const uint64_t want = 200ull * 4096 + 0 + 65535ull * 1 + 0 + 0 + 65535ull * 4096 + 16777215ull;
+  EXPECT_EQ(sp::verify_dist_raw(cfg, p, e), want);
+  EXPECT_FALSE(sp::verify_raw(cfg, p, e).accept);
+  EXPECT_EQ(sp::sq_dist_raw({1, 2, 3}, {4, 6, 3}), 25u);
+  auto r = sp::predict_state_raw(cfg, false, {0, 0, 0}, {{7, 0, 0}, {5, 5, 0}, {-32768, 32767, 100}});
+  EXPECT_EQ(r.near_count, 1);  // 7^2 = 49 < 50 is near; 5^2 + 5^2 = 50 is not
+  EXPECT_TRUE(r.active);
+  EXPECT_EQ(r.min_dist_raw, 49u);
+  auto z = sp::predict_state_raw(cfg, false, {0, 0, 0}, {});
+  EXPECT_FALSE(z.active);
+  EXPECT_EQ(z.min_dist_raw, sp::DIST_MAX);
+}
+
+// §9.6: decisions of the fixed-point datapath and of the float formulas differ
+// only when the float distance is within epsilon of the threshold; the distance
+// itself is within epsilon too.
+TEST(StatePredictorModel, EpsilonBoundVerify) {
+  uint64_t total = 0, mismatches = 0, borderline = 0;
+  double worst_ratio = 0.0;
+  for (uint64_t seed : specvla::tb::seeds(1000, 20)) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int c = 0; c < 50; ++c) {
+      sp::RealConfig rc = random_config(rng);
+      const double eps = sp::verify_epsilon(rc);
+      for (int i = 0; i < 200; ++i) {
+        std::array<double, 7> p{}, e{};
+        for (int k = 0; k < 7; ++k) {
+          const double lo = rc.a_low[k], hi = rc.a_high[k], w = hi - lo;
+          p[k] = lo - 0.1 * w + 1.2 * w * u(rng);  // some beyond the bounds
+          e[k] = (u(rng) < 0.5) ? p[k] + 0.05 * w * (u(rng) - 0.5) : lo + w * u(rng);
+        }
+        const double df = sp::verify_distance_float(rc, p, e);
+        if (i % 2 == 0) {  // put the threshold right at the float distance +- 2 eps
+          rc.t_s = std::max(0.0, df + 2.0 * eps * (2.0 * u(rng) - 1.0));
+        }
+        const sp::Config cfg = sp::Config::from_real(rc);
+        const auto fx = sp::verify(cfg, p, e);
+        const double err = std::fabs(fx.dist - df);
+        worst_ratio = std::max(worst_ratio, err / eps);
+        ASSERT_LE(err, eps + 1e-9) << fmt::format("seed {} cfg {} vec {}: |{} - {}| > eps {}", seed, c, i, fx.dist,
+                                                   df, eps);
+        const bool ff = df < rc.t_s;
+        ++total;
+        if (std::fabs(df - rc.t_s) <= eps) ++borderline;
+        if (ff != fx.accept) {
+          ++mismatches;
+          ASSERT_LE(std::fabs(df - rc.t_s), eps + 1e-9)
+              << fmt::format("seed {} cfg {} vec {}: decision differs with dist {} t_s {} eps {}", seed, c, i, df,
+                             rc.t_s, eps);
+        }
+      }
+    }
+  }
+  fmt::print("verify eps: {} vectors, {} within eps of T_s, {} decision differences (all within eps), "
+             "max |err|/eps = {:.3f}\n",
+             total, borderline, mismatches, worst_ratio);
+  EXPECT_GT(borderline, 0u);  // the test did probe the boundary
+}
+
+TEST(StatePredictorModel, EpsilonBoundState) {
+  const double eps = sp::state_epsilon();
+  uint64_t total = 0, mismatches = 0, borderline = 0;
+  double worst_ratio = 0.0;
+  for (uint64_t seed : specvla::tb::seeds(2000, 20)) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-2.0, 2.0), v(0.0, 1.0);
+    sp::RealConfig rc = paper_like();
+    for (int i = 0; i < 20000; ++i) {
+      const std::array<double, 3> g{u(rng), u(rng), u(rng)};
+      std::array<double, 3> o{};
+      for (int k = 0; k < 3; ++k) o[k] = g[k] + 0.6 * (v(rng) - 0.5);
+      const double df = sp::state_distance_float(g, o);
+      rc.t_d = (i % 2 == 0) ? std::max(0.0, df + 2.0 * eps * (2.0 * v(rng) - 1.0)) : 0.4 * v(rng);
+      const sp::Config cfg = sp::Config::from_real(rc);
+      const auto fx = sp::predict_state(cfg, -1, g, {o});
+      const double dx = std::sqrt(std::ldexp(static_cast<double>(fx.min_dist_raw), -sp::STATE_DIST_FRAC));
+      worst_ratio = std::max(worst_ratio, std::fabs(dx - df) / eps);
+      ASSERT_LE(std::fabs(dx - df), eps + 1e-12) << fmt::format("seed {} vec {}", seed, i);
+      const bool ff = sp::predict_state_float(rc, -1, g, {o});
+      ++total;
+      if (std::fabs(df - rc.t_d) <= eps) ++borderline;
+      if (ff != fx.active) {
+        ++mismatches;
+        ASSERT_LE(std::fabs(df - rc.t_d), eps + 1e-12)
+            << fmt::format("seed {} vec {}: state differs with distance {} t_d {}", seed, i, df, rc.t_d);
+      }
+    }
+  }
+  fmt::print("state eps = {:.3e} m: {} objects, {} within eps of T_d, {} decision differences (all within eps), "
+             "max |err|/eps = {:.3f}\n",
+             eps, total, borderline, mismatches, worst_ratio);
+  EXPECT_GT(borderline, 0u);
+}
+
+TEST(StatePredictorModel, HostEntryPointsMatchRaw) {
+  const sp::Config cfg = sp::Config::from_real(paper_like());
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-2.5, 2.5);
+  for (int i = 0; i < 1000; ++i) {
+    const std::array<double, 3> g{u(rng), u(rng), u(rng)};
+    std::vector<std::array<double, 3>> objs(i % 5);
+    std::vector<sp::CoordRaw> raw;
+    for (auto& o : objs) {
+      o = {g[0] + 0.1 * u(rng), g[1] + 0.1 * u(rng), u(rng)};
+      raw.push_back(sp::coords_to_fixed(o));
+    }
+    const auto a = sp::predict_state(cfg, i % 2 ? 1 : -1, g, objs);
+    const auto b = sp::predict_state_raw(cfg, i % 2, sp::coords_to_fixed(g), raw);
+    ASSERT_EQ(a.active, b.active);
+    ASSERT_EQ(a.near_count, b.near_count);
+    ASSERT_EQ(a.min_dist_raw, b.min_dist_raw);
+  }
+  // Saturation: coordinates beyond +-4 m clamp to the s16 range.
+  EXPECT_EQ(sp::coord_to_fixed(10.0), sp::IN_MAX);
+  EXPECT_EQ(sp::coord_to_fixed(-10.0), sp::IN_MIN);
+  EXPECT_EQ(sp::action_to_fixed(1.0, -100, 100), 100);
+  EXPECT_EQ(sp::action_to_fixed(-1.0, -100, 100), -100);
+}
