@@ -1,0 +1,55 @@
+// Settings of an evaluation run (CLI options and the --config JSON file).
+// docs/sw.md "CLI" lists every key with its default and source.
+#pragma once
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace specvla::sw {
+
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct EvalConfig {
+  std::vector<std::string> suites{"libero_spatial", "maniskill_pickcube"};
+  std::string device = "a100_pcie_80gb";
+  std::string workload = "auto";   // auto: openvla_7b for libero_*, rdt_1b for maniskill_*
+  std::vector<std::string> modes{"v1", "v2", "v3", "v4", "v5", "corki"};
+  int episodes = 4;
+  uint64_t seed = 1;
+  int L = 8;                       // paper: prediction length 8
+  double ts = 5.0;                 // paper: T_s = 5
+  double td = 0.2;                 // paper: T_d = 0.2
+  double tz = 0.2;                 // paper: T_z = 0.2
+  double th = 2.0;                 // paper: T_h = 2
+  double period_s = 0.05;          // 20 Hz control (LIBERO, ManiSkill)
+  std::string decoding = "autoregressive";  // OpenVLA chunk decoding: autoregressive | parallel
+  int rdt_steps = 5;               // RDT-1B denoising steps (RDT paper: DPM-Solver++, 5 steps)
+  int svla_hidden = 256;           // assumption (sVLA layer shapes, docs/sw.md)
+  double hw_dram_gbps = 25.6;      // assumption (analytic HW timing)
+  double sigma_floor = 0.05;       // assumption (verification weights)
+  int sigma_episodes = 4;          // expert episodes used to measure sigma
+  double corki_angle_deg = 30.0;   // assumption (waypoint detection)
+  std::string noise = "low_light"; // sensor noise: none | low_light | fog (paper evaluates under noise)
+  int perturb = 2;                 // assumption: object nudges per episode (makes open-loop chunks stale)
+  int step_cap = 0;                // 0: the suite's default
+  std::string out_dir;             // empty: no files
+  std::string trace_file;          // empty: no trace
+  std::string sweep;               // "", ts, td, tz, th, L
+  bool full = false;
+};
+
+// Merges the keys of a JSON object file into cfg. Unknown key, wrong type,
+// unreadable or malformed file -> ConfigError naming the file and the key.
+void load_config_file(const std::string& path, EvalConfig& cfg);
+// Checks every field (thresholds finite and >= 0, T_z <= T_h, L >= 1, known
+// names, ...). Throws ConfigError with the offending option.
+void validate(const EvalConfig& cfg);
+// The workload a suite runs under cfg ("auto" resolved).
+std::string workload_for(const EvalConfig& cfg, const std::string& suite);
+// Known suite names (the environment's list).
+std::vector<std::string> known_suites();
+
+}  // namespace specvla::sw

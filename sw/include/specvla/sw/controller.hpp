@@ -1,0 +1,58 @@
+// SpecVLA's decisions (environmental state, action verification) and the small
+// pieces of robot control the dataflow needs: the compensating reverse motion of
+// a rollback and the Dadu-Corki-like waypoint cut. Every state / verification
+// decision goes through StatePredictorAdapter, the one place that calls the
+// bit-accurate model specvla::sp (model/include/specvla/state_predictor.hpp),
+// so the host, the model and the RTL agree on every decision.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "specvla/state_predictor.hpp"
+#include "specvla/sw/interfaces.hpp"
+
+namespace specvla::sw {
+
+struct SpSettings {
+  ActionBounds bounds;                   // A_low, A_high of the suite
+  std::array<double, ACTION_DIMS> sigma; // std of each min-max normalized dimension
+  double t_s = 5.0;                      // paper's choice (Design Exploration)
+  double t_d = 0.2;                      // paper's choice, metres
+};
+
+class StatePredictorAdapter {
+ public:
+  explicit StatePredictorAdapter(const SpSettings& s);  // throws std::invalid_argument
+  // Algorithm 1 on an observation: active iff gripper closed or an object within T_d.
+  bool active(const Observation& obs) const;
+  struct Verdict {
+    bool accept = false;
+    bool terminate = false;  // termination signal to the speculative VLA
+    double dist = 0;
+  };
+  Verdict verify(const Action& predicted, const Action& expected) const;
+  const sp::Config& config() const { return cfg_; }
+
+ private:
+  sp::Config cfg_;
+};
+
+// sigma[k] of the min-max normalized actions (population std). A dimension whose
+// std is below `floor` (an expert that never moves it) gets `floor` (assumption:
+// 0.05), raised further if needed so that the folded coefficient
+// 1 / (sigma (A_high - A_low)) fits the state predictor's UQ12.12 register.
+std::array<double, ACTION_DIMS> action_sigma(const std::vector<Action>& actions, const ActionBounds& b,
+                                             double floor = 0.05);
+
+// Compensating reverse motion of an executed action: the negated translation and
+// rotation deltas, and the gripper command that was in force before it.
+Action compensating_action(const Action& executed, int gripper_before);
+
+// Dadu-Corki-like adaptive trajectory length: the number of leading actions of
+// `chunk` to execute, cut at the first waypoint, i.e. the first action whose
+// gripper command differs from the previous one or whose translation turns by
+// more than `angle_deg` from the previous one's (both longer than `eps` m).
+// Always in [1, chunk.size()].
+int waypoint_cut(const std::vector<Action>& chunk, double angle_deg = 30.0, double eps = 1e-4);
+
+}  // namespace specvla::sw

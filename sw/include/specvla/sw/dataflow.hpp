@@ -1,0 +1,92 @@
+// Discrete-event simulation of GPU(s), hardware module and robot arm running one
+// episode under a dataflow configuration (docs/sw.md "Dataflow"):
+//   v1     traditional VLA on one GPU, one action per inference, sequential
+//   v2     sequential SpecVLA: L-action chunks executed open loop, no verification
+//   v3     v2 + state prediction and sVLA verification on the same GPU, sequential
+//   v4     speculative dataflow on two GPUs (VLA on GPU1, sVLA on GPU2, robot in parallel)
+//   v5     speculative dataflow on GPU + robotic-specific hardware module
+//   corki  Dadu-Corki-like: trajectory cut at the first waypoint, the next inference
+//          starts on the frame streamed while the robot executes the last action
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "specvla/preproc.hpp"
+#include "specvla/sw/controller.hpp"
+#include "specvla/sw/gpu_model.hpp"
+#include "specvla/sw/hw_timing.hpp"
+#include "specvla/sw/interfaces.hpp"
+
+namespace specvla::sw {
+
+enum class Mode { V1, V2, V3, V4, V5, Corki };
+std::string mode_name(Mode m);
+Mode parse_mode(const std::string& s);  // throws std::invalid_argument
+const std::vector<Mode>& all_modes();
+
+enum Resource { GPU1 = 0, GPU2 = 1, HWM = 2, ROBOT = 3, NUM_RESOURCES = 4 };
+std::string resource_name(int r);
+
+struct Interval {
+  double t0 = 0, t1 = 0;
+  bool wasted = false;  // aborted speculative work
+  std::string what;
+};
+
+// Busy / wasted time per resource; the intervals themselves only while `keep`.
+struct Timeline {
+  bool keep = false;
+  size_t max_intervals = 4000;
+  std::array<std::vector<Interval>, NUM_RESOURCES> iv;
+  std::array<double, NUM_RESOURCES> busy{};    // includes wasted
+  std::array<double, NUM_RESOURCES> wasted{};
+  void add(int r, double t0, double t1, const std::string& what, bool wasted_work = false);
+};
+
+// What a configuration runs on and how long each piece takes.
+struct Platform {
+  const GpuModel* gpu = nullptr;
+  const HwTiming* hw = nullptr;
+  GpuWorkload vla_chunk;             // one VLA inference predicting L actions
+  GpuWorkload vla_single;            // one VLA inference predicting 1 action (v1)
+  int hidden = 256;                  // sVLA hidden width (see svla_layers)
+  double t_z = 0.2, t_h = 2.0;       // block thresholds (feature units) for the block statistics
+};
+
+// sVLA layer shapes for a frame of rows x cols features (docs/sw.md): rows x cols
+// -> hidden, rows x hidden -> hidden, pooled 1 x hidden -> 7.
+std::vector<LinearShape> svla_layers(int rows, int cols, int hidden);
+
+struct DataflowParams {
+  int L = 8;
+  double period_s = 0.05;        // robot control period (LIBERO / ManiSkill run at 20 Hz)
+  double corki_angle_deg = 30;   // waypoint turn angle (assumption)
+};
+
+struct EpisodeStats {
+  bool success = false;
+  int committed = 0;        // forward actions executed and kept
+  int verified = 0, accepted = 0, rejected = 0, rollbacks = 0;
+  int active = 0, inactive = 0;  // environmental state at each committed action
+  int vla_calls = 0;        // completed VLA inferences whose chunk was used
+  int spec_launched = 0, spec_terminated = 0;
+  int env_steps = 0;        // robot steps including reverse motions
+  double wall_s = 0;
+  double path_m = 0;
+  std::array<double, NUM_RESOURCES> busy{}, wasted{};
+  std::array<bool, NUM_RESOURCES> present{};
+  double energy_j = 0;
+  double block_zero = 0, block_low = 0, block_high = 0;  // mean fractions over sVLA frames
+  int svla_frames = 0;
+};
+
+// Runs one episode from env's current (reset) state until env.done().
+EpisodeStats run_episode(Mode mode, TaskEnv& env, Vla& vla, SVla& svla, const StatePredictorAdapter& sp,
+                         const Platform& pf, const DataflowParams& dp, Timeline* tl = nullptr);
+
+// Block statistics of a frame against the previous one, through the bit-exact
+// preprocessing model (quantize_residual) with the encoded thresholds.
+BlockStats frame_block_stats(const FeatureFrame& cur, const FeatureFrame* prev, double t_z, double t_h);
+
+}  // namespace specvla::sw

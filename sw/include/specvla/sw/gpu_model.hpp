@@ -1,0 +1,110 @@
+// Modeled GPU: latency and energy of VLA / sVLA inference from a per-layer
+// roofline (docs/sw.md, "GPU model"). Every device number cites its datasheet;
+// every efficiency or overhead figure is a stated assumption. The model is never
+// fitted to the published measurements it is printed beside (calibration()).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace specvla::sw {
+
+struct DeviceProfile {
+  std::string name;          // CLI key, e.g. "a100_pcie_80gb"
+  std::string label;         // human-readable
+  double peak_tflops = 0;    // dense FP16/BF16 tensor throughput, TFLOP/s
+  double dram_gbps = 0;      // DRAM (HBM/GDDR) bandwidth, GB/s
+  double tdp_w = 0;          // board power, W
+  double idle_w = 0;         // idle power, W (assumption)
+  std::string source;        // where the numbers come from
+};
+
+// Stated assumptions shared by every device (docs/sw.md lists them).
+struct GpuAssumptions {
+  double compute_eff = 0.6;     // fraction of peak tensor throughput reached by batch-1 GEMMs
+  double bw_eff = 0.8;          // fraction of DRAM bandwidth reached by weight streaming
+  double launch_us = 10.0;      // per-kernel launch + eager-framework dispatch, microseconds
+  double sync_us = 20.0;        // host<->device sync and result copy per inference call
+  double busy_power_frac = 1.0; // busy power as a fraction of TDP (upper bound)
+};
+
+// One layer (or layer-like step) of an inference: the preemption granularity.
+struct GpuLayer {
+  std::string name;
+  double flops = 0;   // floating-point operations (multiply-add = 2)
+  double bytes = 0;   // DRAM traffic: weights + activations + KV cache
+  int kernels = 0;    // kernel launches
+};
+
+// A workload's inference as a sequence of layers.
+struct GpuWorkload {
+  std::string name;
+  std::vector<GpuLayer> layers;
+  double params = 0;  // parameters touched (for the report)
+};
+
+// A planned inference: per-layer end times (seconds from its start).
+struct GpuPlan {
+  std::vector<double> layer_end;  // cumulative, last = total (without sync)
+  double total_s = 0;             // including sync_us
+  double energy_j = 0;            // busy energy of the whole run
+  // First layer boundary at or after `elapsed` seconds into the run: where a
+  // termination signal that arrives at `elapsed` stops it (the run's total if
+  // it has already finished).
+  double stop_time(double elapsed) const;
+};
+
+// Published architecture workloads.
+enum class ChunkDecoding { Autoregressive, Parallel };
+struct VlaArch {
+  std::string name;  // "openvla_7b" or "rdt_1b"
+};
+// OpenVLA-7B predicting `actions` actions (7 tokens each). Autoregressive: one
+// decode step per token; Parallel: one forward pass over all 7*actions tokens
+// (the OpenVLA-OFT style). See docs/sw.md for every shape and its source.
+GpuWorkload openvla_7b(int actions, ChunkDecoding decoding);
+// RDT-1B: one inference = SigLIP encoding + `steps` denoising passes of the
+// 28-layer DiT over a 64-action chunk (any L <= 64 costs the same).
+GpuWorkload rdt_1b(int steps = 5);
+// A linear layer of the sVLA as the GPU would run it (block-quantized residual
+// kernels, see docs/sw.md).
+struct LinearShape {
+  int n = 0, k = 0, m = 0;  // rows (tokens) x K inputs -> M outputs
+};
+struct BlockStats {
+  double zero = 0, low = 1, high = 0;  // fractions of blocks
+};
+GpuWorkload svla_on_gpu(const std::vector<LinearShape>& layers, const BlockStats& stats);
+// State prediction / verification as small GPU kernels (distance, reduce, compare).
+GpuWorkload state_predict_on_gpu(int n_objects);
+GpuWorkload verify_on_gpu();
+
+class GpuModel {
+ public:
+  GpuModel(DeviceProfile dev, GpuAssumptions a = {});
+  const DeviceProfile& device() const { return dev_; }
+  const GpuAssumptions& assumptions() const { return a_; }
+  double layer_seconds(const GpuLayer& l) const;  // roofline + launches
+  GpuPlan plan(const GpuWorkload& w) const;
+  double busy_power_w() const { return dev_.tdp_w * a_.busy_power_frac; }
+  double idle_power_w() const { return dev_.idle_w; }
+
+ private:
+  DeviceProfile dev_;
+  GpuAssumptions a_;
+};
+
+// Profiles: a100_pcie_80gb, h100_sxm, rtx_4090. Unknown name -> std::invalid_argument.
+DeviceProfile device_profile(const std::string& name);
+std::vector<std::string> device_names();
+std::vector<std::string> workload_names();  // openvla_7b, rdt_1b
+
+// A published measurement beside the model's prediction for the same setting.
+struct CalibrationPoint {
+  std::string device, workload, setting;
+  double predicted_s = 0;
+  double published_s = 0;  // <= 0: nothing published
+  std::string source;
+};
+std::vector<CalibrationPoint> calibration(const GpuAssumptions& a = {});
+
+}  // namespace specvla::sw

@@ -1,0 +1,143 @@
+// Evaluation settings: JSON config file and validation.
+#include "specvla/sw/config.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "specvla/sw/dataflow.hpp"
+#include "specvla/sw/env.hpp"
+#include "specvla/sw/gpu_model.hpp"
+
+namespace specvla::sw {
+
+namespace {
+using json = nlohmann::json;
+
+template <class T>
+T get(const json& j, const std::string& key, const std::string& path) {
+  try {
+    return j.get<T>();
+  } catch (const json::exception&) {
+    throw ConfigError(fmt::format("{}: key '{}' has the wrong type ({})", path, key, j.type_name()));
+  }
+}
+
+std::vector<std::string> str_list(const json& j, const std::string& key, const std::string& path) {
+  if (j.is_string()) return {j.get<std::string>()};
+  return get<std::vector<std::string>>(j, key, path);
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+void check_threshold(const char* name, double v) {
+  if (!std::isfinite(v) || v < 0)
+    throw ConfigError(fmt::format("--{} must be a finite number >= 0 (got {})", name, v));
+}
+}  // namespace
+
+std::vector<std::string> known_suites() { return suite_names(); }
+
+void load_config_file(const std::string& path, EvalConfig& cfg) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(fmt::format("cannot read config file '{}'", path));
+  json j;
+  try {
+    j = json::parse(in, nullptr, true, /*ignore_comments=*/true);
+  } catch (const json::parse_error& e) {
+    throw ConfigError(fmt::format("{}: malformed JSON: {}", path, e.what()));
+  }
+  if (!j.is_object()) throw ConfigError(fmt::format("{}: the top level must be a JSON object", path));
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    const json& v = it.value();
+    if (k == "suites" || k == "suite") cfg.suites = str_list(v, k, path);
+    else if (k == "modes") cfg.modes = str_list(v, k, path);
+    else if (k == "device") cfg.device = get<std::string>(v, k, path);
+    else if (k == "workload") cfg.workload = get<std::string>(v, k, path);
+    else if (k == "episodes") cfg.episodes = get<int>(v, k, path);
+    else if (k == "seed") cfg.seed = get<uint64_t>(v, k, path);
+    else if (k == "L") cfg.L = get<int>(v, k, path);
+    else if (k == "ts") cfg.ts = get<double>(v, k, path);
+    else if (k == "td") cfg.td = get<double>(v, k, path);
+    else if (k == "tz") cfg.tz = get<double>(v, k, path);
+    else if (k == "th") cfg.th = get<double>(v, k, path);
+    else if (k == "period_s") cfg.period_s = get<double>(v, k, path);
+    else if (k == "decoding") cfg.decoding = get<std::string>(v, k, path);
+    else if (k == "rdt_steps") cfg.rdt_steps = get<int>(v, k, path);
+    else if (k == "svla_hidden") cfg.svla_hidden = get<int>(v, k, path);
+    else if (k == "hw_dram_gbps") cfg.hw_dram_gbps = get<double>(v, k, path);
+    else if (k == "sigma_floor") cfg.sigma_floor = get<double>(v, k, path);
+    else if (k == "sigma_episodes") cfg.sigma_episodes = get<int>(v, k, path);
+    else if (k == "corki_angle_deg") cfg.corki_angle_deg = get<double>(v, k, path);
+    else if (k == "noise") cfg.noise = get<std::string>(v, k, path);
+    else if (k == "perturb") cfg.perturb = get<int>(v, k, path);
+    else if (k == "step_cap") cfg.step_cap = get<int>(v, k, path);
+    else
+      throw ConfigError(fmt::format("{}: unknown key '{}'", path, k));
+  }
+}
+
+std::string workload_for(const EvalConfig& cfg, const std::string& suite) {
+  if (cfg.workload != "auto") return cfg.workload;
+  return suite.rfind("maniskill", 0) == 0 ? "rdt_1b" : "openvla_7b";
+}
+
+void validate(const EvalConfig& cfg) {
+  check_threshold("ts", cfg.ts);
+  check_threshold("td", cfg.td);
+  check_threshold("tz", cfg.tz);
+  check_threshold("th", cfg.th);
+  if (cfg.tz > cfg.th) throw ConfigError(fmt::format("--tz ({}) must not exceed --th ({})", cfg.tz, cfg.th));
+  if (cfg.L < 1) throw ConfigError(fmt::format("--L must be >= 1 (got {})", cfg.L));
+  if (cfg.L > 64) throw ConfigError(fmt::format("--L must be <= 64 (RDT-1B predicts 64-action chunks; got {})", cfg.L));
+  if (cfg.episodes < 1) throw ConfigError(fmt::format("--episodes must be >= 1 (got {})", cfg.episodes));
+  if (!std::isfinite(cfg.period_s) || cfg.period_s <= 0) throw ConfigError("period_s must be a positive number");
+  if (cfg.rdt_steps < 1) throw ConfigError("rdt_steps must be >= 1");
+  if (cfg.svla_hidden < 1) throw ConfigError("svla_hidden must be >= 1");
+  if (!std::isfinite(cfg.hw_dram_gbps) || cfg.hw_dram_gbps <= 0) throw ConfigError("hw_dram_gbps must be positive");
+  if (!std::isfinite(cfg.sigma_floor) || cfg.sigma_floor <= 0 || cfg.sigma_floor > 1)
+    throw ConfigError("sigma_floor must be in (0, 1]");
+  if (cfg.sigma_episodes < 1) throw ConfigError("sigma_episodes must be >= 1");
+  if (!std::isfinite(cfg.corki_angle_deg) || cfg.corki_angle_deg <= 0 || cfg.corki_angle_deg >= 180)
+    throw ConfigError("corki_angle_deg must be in (0, 180)");
+  if (cfg.perturb < 0) throw ConfigError("--perturb must be >= 0");
+  if (cfg.step_cap < 0) throw ConfigError("step_cap must be >= 0");
+  if (cfg.suites.empty()) throw ConfigError("no suite given");
+  const auto suites = known_suites();
+  for (const auto& s : cfg.suites)
+    if (std::find(suites.begin(), suites.end(), s) == suites.end())
+      throw ConfigError(fmt::format("unknown suite '{}' (known: {})", s, join(suites)));
+  const auto devs = device_names();
+  if (std::find(devs.begin(), devs.end(), cfg.device) == devs.end())
+    throw ConfigError(fmt::format("unknown device '{}' (known: {})", cfg.device, join(devs)));
+  auto wls = workload_names();
+  if (cfg.workload != "auto" && std::find(wls.begin(), wls.end(), cfg.workload) == wls.end())
+    throw ConfigError(fmt::format("unknown workload '{}' (known: auto, {})", cfg.workload, join(wls)));
+  if (cfg.decoding != "autoregressive" && cfg.decoding != "parallel")
+    throw ConfigError(fmt::format("unknown decoding '{}' (known: autoregressive, parallel)", cfg.decoding));
+  if (cfg.modes.empty()) throw ConfigError("no mode given");
+  for (const auto& m : cfg.modes) {
+    try {
+      parse_mode(m);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(e.what());
+    }
+  }
+  try {
+    parse_noise(cfg.noise);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("--noise: ") + e.what());
+  }
+  static const std::set<std::string> sweeps{"", "ts", "td", "tz", "th", "L"};
+  if (!sweeps.count(cfg.sweep)) throw ConfigError(fmt::format("unknown sweep '{}' (known: ts, td, tz, th, L)", cfg.sweep));
+}
+
+}  // namespace specvla::sw

@@ -1,0 +1,83 @@
+// SpecVLA decisions through the bit-accurate state predictor model.
+#include "specvla/sw/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace specvla::sw {
+
+namespace {
+sp::RealConfig real_config(const SpSettings& s) {
+  sp::RealConfig rc;
+  for (int k = 0; k < ACTION_DIMS; ++k) {
+    rc.a_low[k] = s.bounds.low[k];
+    rc.a_high[k] = s.bounds.high[k];
+    rc.sigma[k] = s.sigma[k];
+  }
+  rc.t_s = s.t_s;
+  rc.t_d = s.t_d;
+  return rc;
+}
+}  // namespace
+
+StatePredictorAdapter::StatePredictorAdapter(const SpSettings& s) : cfg_(sp::Config::from_real(real_config(s))) {}
+
+bool StatePredictorAdapter::active(const Observation& obs) const {
+  std::vector<std::array<double, 3>> objs;
+  objs.reserve(obs.objects.size());
+  for (const auto& o : obs.objects) objs.push_back(o.pos);
+  return sp::predict_state(cfg_, obs.gripper_state, obs.gripper_pos, objs).active;
+}
+
+StatePredictorAdapter::Verdict StatePredictorAdapter::verify(const Action& predicted, const Action& expected) const {
+  const auto r = sp::verify(cfg_, predicted.v, expected.v);
+  return {r.accept, r.terminate, r.dist};
+}
+
+std::array<double, ACTION_DIMS> action_sigma(const std::vector<Action>& actions, const ActionBounds& b, double floor) {
+  std::array<double, ACTION_DIMS> sig{};
+  for (int k = 0; k < ACTION_DIMS; ++k) {
+    const double range = b.high[k] - b.low[k];
+    if (!(range > 0)) throw std::invalid_argument("action_sigma: A_high must exceed A_low in every dimension");
+    double s = 0, s2 = 0;
+    for (const auto& a : actions) {
+      const double x = (std::clamp(a.v[k], b.low[k], b.high[k]) - b.low[k]) / range;
+      s += x;
+      s2 += x * x;
+    }
+    const double n = static_cast<double>(actions.size());
+    double sd = n > 0 ? std::sqrt(std::max(0.0, s2 / n - (s / n) * (s / n))) : 0.0;
+    // coefficient 1 / (sigma * range) must stay below the UQ12.12 maximum (with margin)
+    const double coef_floor = 1.0 / (0.95 * (sp::COEF_MAX / 4096.0) * range);
+    sig[k] = std::max({sd, floor, coef_floor});
+  }
+  return sig;
+}
+
+Action compensating_action(const Action& executed, int gripper_before) {
+  Action r;
+  for (int k = 0; k < 6; ++k) r.v[k] = -executed.v[k];
+  r.v[6] = gripper_before >= 0 ? 1.0 : -1.0;
+  return r;
+}
+
+int waypoint_cut(const std::vector<Action>& chunk, double angle_deg, double eps) {
+  const int n = static_cast<int>(chunk.size());
+  if (n <= 1) return std::max(n, 1);
+  const double cos_lim = std::cos(angle_deg * 3.14159265358979323846 / 180.0);
+  for (int i = 1; i < n; ++i) {
+    const auto& p = chunk[i - 1].v;
+    const auto& c = chunk[i].v;
+    if ((p[6] >= 0) != (c[6] >= 0)) return i;
+    const double np = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    const double nc = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    if (np > eps && nc > eps) {
+      const double cosang = (p[0] * c[0] + p[1] * c[1] + p[2] * c[2]) / (np * nc);
+      if (cosang < cos_lim) return i;
+    }
+  }
+  return n;
+}
+
+}  // namespace specvla::sw
