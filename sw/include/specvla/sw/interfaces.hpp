@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,20 @@ class TaskEnv {
   virtual FeatureFrame features() const = 0;  // sVLA layer input of the current frame
   virtual double path_length() const = 0;    // gripper path so far, metres
   virtual ActionBounds bounds() const = 0;
+
+  // ---- Added by the environment's owner (non-pure: existing implementations
+  // and test doubles keep compiling). ----
+  // The scripted expert's open-loop plan of L actions from the state described
+  // by `from` (what the VLA perceived at the start of its inference), rolled out
+  // on the environment's own model of the world without future perturbations
+  // or noise. The VLA model (policy.hpp) is built on it.
+  virtual std::vector<Action> expert_plan(const Observation& from, int L) const {
+    (void)from, (void)L;
+    throw std::logic_error(suite() + ": expert_plan not supported by this environment");
+  }
+  virtual double control_period() const { return 0.05; }  // seconds per action (20 Hz)
+  virtual int stage() const { return 0; }                  // sub-tasks completed so far
+  virtual int stages() const { return 1; }                 // sub-tasks of the episode
 };
 
 // The big model: predicts an action chunk of length L from one observation;

@@ -1,0 +1,474 @@
+// Task suites, scripted expert and kinematics of the built-in world (tasks.hpp).
+#include "specvla/sw/tasks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "specvla/sw/rng.hpp"
+
+namespace specvla::sw {
+namespace {
+
+double wrap(double a) {
+  while (a > PI) a -= 2 * PI;
+  while (a < -PI) a += 2 * PI;
+  return a;
+}
+double hypot2(double x, double y) { return std::sqrt(x * x + y * y); }
+double dist3(const Vec3& a, const Vec3& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+double dist_xy(const Vec3& a, const Vec3& b) { return hypot2(a[0] - b[0], a[1] - b[1]); }
+
+// Control interface bounds (A_low, A_high). LIBERO: robosuite's OSC_POSE
+// controller maps [-1, 1] to output_max = 0.05 m / 0.5 rad per step. ManiSkill 3:
+// Panda pd_ee_delta_pose, +-0.1 m and +-0.1 rad per step. Gripper -1 .. +1 in both.
+ActionBounds bounds_of(double pos, double rot) {
+  ActionBounds b;
+  for (int k = 0; k < 3; ++k) {
+    b.low[k] = -pos, b.high[k] = pos;
+    b.low[k + 3] = -rot, b.high[k + 3] = rot;
+  }
+  b.low[6] = -1, b.high[6] = 1;
+  return b;
+}
+
+// Step caps: LIBERO values are the max_steps of OpenVLA's LIBERO evaluation
+// script (spatial 220, object 280, goal 300, libero_10 520); ManiSkill values
+// are the environments' max_episode_steps (PickCube-v1 50, PushCube-v1 50,
+// PlugCharger-v1 200). Expert speeds/gains are assumptions (see docs/sw.md).
+SuiteParams params_of(const std::string& suite) {
+  SuiteParams p;
+  p.name = suite;
+  const bool libero = suite.rfind("libero", 0) == 0;
+  p.bounds = libero ? bounds_of(0.05, 0.5) : bounds_of(0.1, 0.1);
+  p.v_max = libero ? 0.012 : 0.03;
+  p.w_max = 0.1;
+  p.hover = libero ? 0.10 : 0.06;
+  p.gain = 0.5;
+  if (suite == "libero_spatial") p.step_cap = 220;
+  else if (suite == "libero_object") p.step_cap = 280;
+  else if (suite == "libero_goal") p.step_cap = 300;
+  else if (suite == "libero_10") p.step_cap = 520;
+  else if (suite == "maniskill_pickcube") p.step_cap = 50;
+  else if (suite == "maniskill_pushcube") p.step_cap = 50;
+  else if (suite == "maniskill_plugcharger") p.step_cap = 200;
+  return p;
+}
+
+Body box(const std::string& n, double hx, double hy, double hz, double albedo, bool movable = true) {
+  Body b;
+  b.name = n, b.half = {hx, hy, hz}, b.shape = Shape::Box, b.albedo = albedo, b.movable = movable;
+  b.pos[2] = hz;
+  return b;
+}
+Body cyl(const std::string& n, double r, double hz, double albedo, bool movable = true) {
+  Body b = box(n, r, r, hz, albedo, movable);
+  b.shape = Shape::Cylinder;
+  return b;
+}
+
+// Places bodies[i..] at random xy in [-ext, ext]^2 with a minimum separation.
+void scatter(std::vector<Body>& bodies, size_t from, Rng& r, double ext, double min_sep) {
+  for (size_t i = from; i < bodies.size(); ++i) {
+    for (int tries = 0;; ++tries) {
+      const double x = r.uniform(-ext, ext), y = r.uniform(-ext, ext);
+      bool ok = true;
+      for (size_t j = 0; j < i && ok; ++j) ok = hypot2(x - bodies[j].pos[0], y - bodies[j].pos[1]) >= min_sep;
+      if (ok || tries > 1000) {
+        bodies[i].pos[0] = x, bodies[i].pos[1] = y;
+        break;
+      }
+    }
+    bodies[i].yaw = bodies[i].shape == Shape::Box ? r.uniform(-0.4, 0.4) : 0.0;
+  }
+}
+
+SubTask place_on(const World& w, int obj, int support, double tol, double dx = 0, double dy = 0) {
+  SubTask t;
+  t.kind = SubKind::PickPlace, t.obj = obj, t.support = support, t.tol = tol;
+  t.target = {dx, dy, w.bodies[support].half[2] + w.bodies[obj].half[2]};
+  return t;
+}
+
+int find(const World& w, const std::string& n) {
+  for (size_t i = 0; i < w.bodies.size(); ++i)
+    if (w.bodies[i].name == n) return static_cast<int>(i);
+  throw std::logic_error("no body " + n);
+}
+
+// Top surface height under (x, y), ignoring body `self`.
+double support_top(const World& w, double x, double y, int self) {
+  double top = 0;
+  for (size_t j = 0; j < w.bodies.size(); ++j) {
+    if (static_cast<int>(j) == self || static_cast<int>(j) == w.held) continue;
+    const Body& b = w.bodies[j];
+    const double dx = x - b.pos[0], dy = y - b.pos[1];
+    const double c = std::cos(b.yaw), s = std::sin(b.yaw);
+    const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
+    const bool inside = b.shape == Shape::Cylinder ? hypot2(dx, dy) <= b.half[0]
+                                                   : std::abs(lx) <= b.half[0] && std::abs(ly) <= b.half[1];
+    if (inside) top = std::max(top, b.pos[2] + b.half[2]);
+  }
+  return top;
+}
+
+// Gripper yaw that grasps body b, closest to the current yaw (boxes: 90-degree symmetry).
+double grasp_yaw(const Body& b, double cur) {
+  if (b.shape == Shape::Cylinder) return cur;
+  double best = b.yaw, bd = 1e9;
+  for (int k = -4; k <= 4; ++k) {
+    const double c = b.yaw + k * PI / 2;
+    if (std::abs(wrap(c - cur)) < bd) bd = std::abs(wrap(c - cur)), best = wrap(c);
+  }
+  return best;
+}
+
+// Insertion geometry of sub-task t: axis (unit xy), axial and lateral offset of p from the target.
+struct Axial {
+  double ax, ay, s, lat;
+};
+Axial axial(const SubTask& t, const Vec3& tgt, const Vec3& p) {
+  Axial a{std::cos(t.target_yaw), std::sin(t.target_yaw), 0, 0};
+  const double dx = p[0] - tgt[0], dy = p[1] - tgt[1];
+  a.s = a.ax * dx + a.ay * dy;
+  a.lat = -a.ay * dx + a.ax * dy;
+  return a;
+}
+
+constexpr double INSERT_FACE = -0.015;  // plug tip reaches the receptacle face 1.5 cm before the goal
+constexpr double INSERT_LAT_TOL = 0.004, INSERT_YAW_JAM = 0.2;
+constexpr double V_INSERT = 0.005;      // expert's insertion speed, m/step (assumption)
+constexpr double FINGER_R = 0.01;       // closed fingers as a disc for pushing (assumption)
+
+}  // namespace
+
+const std::vector<std::string>& suite_names() {
+  static const std::vector<std::string> names = {"libero_spatial",     "libero_object",      "libero_goal",
+                                                 "libero_10",          "maniskill_pickcube", "maniskill_pushcube",
+                                                 "maniskill_plugcharger"};
+  return names;
+}
+
+Vec3 task_target(const World& w, const SubTask& t) {
+  if (t.support < 0) return t.target;
+  const Vec3& s = w.bodies[t.support].pos;
+  return {s[0] + t.target[0], s[1] + t.target[1], s[2] + t.target[2]};
+}
+
+World make_world(const std::string& suite, uint64_t seed) {
+  const auto& names = suite_names();
+  const auto it = std::find(names.begin(), names.end(), suite);
+  if (it == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw std::invalid_argument(fmt::format("unknown suite '{}'; valid suites: {}", suite, list));
+  }
+  World w;
+  w.params = params_of(suite);
+  w.seed = seed;
+  Rng r(hash_seed(seed, static_cast<uint64_t>(it - names.begin()) + 1, 0x7A5C));
+  const bool libero = suite.rfind("libero", 0) == 0;
+  w.grip = {r.uniform(-0.02, 0.02), r.uniform(-0.02, 0.02), libero ? 0.25 : 0.2};
+  w.rpy = {PI, 0, 0};
+  auto& B = w.bodies;
+
+  if (suite == "libero_spatial") {
+    // Two identical bowls in a varying spatial layout; put the named one on the plate.
+    B = {cyl("bowl_1", 0.035, 0.025, 0.30), cyl("bowl_2", 0.035, 0.025, 0.30), cyl("plate", 0.06, 0.008, 0.85, false),
+         box("cookie_box", 0.03, 0.05, 0.03, 0.60)};
+    scatter(B, 0, r, 0.2, 0.13);
+    w.tasks = {place_on(w, static_cast<int>(seed % 2), 2, 0.04)};
+  } else if (suite == "libero_object") {
+    // Five groceries and a basket; put the named one in the basket.
+    B = {cyl("alphabet_soup", 0.03, 0.04, 0.45),   box("cream_cheese", 0.035, 0.025, 0.02, 0.90),
+         box("ketchup", 0.025, 0.02, 0.05, 0.25),  cyl("tomato_sauce", 0.03, 0.045, 0.35),
+         box("butter", 0.03, 0.02, 0.015, 0.75),   box("basket", 0.08, 0.06, 0.01, 0.55, false)};
+    scatter(B, 0, r, 0.22, 0.11);
+    w.tasks = {place_on(w, static_cast<int>(seed % 5), 5, 0.05)};
+  } else if (suite == "libero_goal" || suite == "libero_10") {
+    // One kitchen layout (LIBERO-Goal shares it across goals) with a small jitter.
+    B = {cyl("bowl", 0.04, 0.025, 0.30),          cyl("plate", 0.06, 0.008, 0.85),
+         box("stove", 0.08, 0.08, 0.01, 0.15, false), cyl("wine_bottle", 0.03, 0.08, 0.20),
+         box("cream_cheese", 0.035, 0.025, 0.02, 0.90), cyl("alphabet_soup", 0.03, 0.04, 0.45),
+         box("basket", 0.08, 0.06, 0.01, 0.55, false)};
+    const std::array<std::array<double, 2>, 7> nominal = {
+        {{-0.05, -0.15}, {0.10, -0.12}, {0.15, 0.12}, {-0.15, 0.18}, {-0.12, 0.02}, {0.02, 0.05}, {-0.05, 0.2}}};
+    for (size_t i = 0; i < B.size(); ++i) {
+      B[i].pos[0] = nominal[i][0] + r.uniform(-0.02, 0.02);
+      B[i].pos[1] = nominal[i][1] + r.uniform(-0.02, 0.02);
+      B[i].yaw = B[i].shape == Shape::Box ? r.uniform(-0.2, 0.2) : 0.0;
+    }
+    const int bowl = find(w, "bowl"), plate = find(w, "plate"), stove = find(w, "stove"),
+              cheese = find(w, "cream_cheese"), soup = find(w, "alphabet_soup"), basket = find(w, "basket");
+    if (suite == "libero_goal") {
+      switch (seed % 4) {
+        case 0: w.tasks = {place_on(w, bowl, plate, 0.04)}; break;      // put the bowl on the plate
+        case 1: w.tasks = {place_on(w, bowl, stove, 0.05)}; break;      // put the bowl on the stove
+        case 2: {                                                       // push the plate to the front of the stove
+          SubTask t;
+          t.kind = SubKind::Push, t.obj = plate, t.support = stove, t.tol = 0.03;
+          t.target = {-0.16, 0, B[plate].half[2] - B[stove].pos[2]};
+          w.tasks = {t};
+          break;
+        }
+        default: w.tasks = {place_on(w, cheese, bowl, 0.03)}; break;  // put the cream cheese in the bowl
+      }
+    } else if (seed % 2 == 0) {
+      // both in the basket, side by side
+      w.tasks = {place_on(w, soup, basket, 0.05, -0.04, 0), place_on(w, cheese, basket, 0.05, 0.04, 0)};
+    } else {
+      w.tasks = {place_on(w, bowl, stove, 0.05), place_on(w, cheese, bowl, 0.03)};  // bowl on stove, cheese in it
+    }
+  } else if (suite == "maniskill_pickcube") {
+    // PickCube-v1: 2 cm cube at xy in [-0.1, 0.1]^2, goal within 2.5 cm, goal z up to 0.3 m.
+    B = {box("cube", 0.02, 0.02, 0.02, 0.8)};
+    B[0].pos[0] = r.uniform(-0.1, 0.1), B[0].pos[1] = r.uniform(-0.1, 0.1), B[0].yaw = r.uniform(-PI / 4, PI / 4);
+    SubTask t;
+    t.kind = SubKind::PickLift, t.obj = 0, t.tol = 0.025;
+    t.target = {r.uniform(-0.1, 0.1), r.uniform(-0.1, 0.1), 0.02 + r.uniform(0.0, 0.3)};
+    w.tasks = {t};
+  } else if (suite == "maniskill_pushcube") {
+    // PushCube-v1: goal region of radius 0.1 m placed 0.1 + radius in front (+x) of the cube.
+    B = {box("cube", 0.02, 0.02, 0.02, 0.8)};
+    B[0].pos[0] = r.uniform(-0.1, 0.1), B[0].pos[1] = r.uniform(-0.1, 0.1);
+    SubTask t;
+    t.kind = SubKind::Push, t.obj = 0, t.tol = 0.1;
+    t.target = {B[0].pos[0] + 0.2, B[0].pos[1], 0.02};
+    w.tasks = {t};
+  } else {  // maniskill_plugcharger
+    // PlugCharger-v1: success within 5 mm and 0.2 rad of the receptacle's goal pose.
+    B = {box("charger", 0.02, 0.015, 0.012, 0.7), box("receptacle", 0.01, 0.05, 0.05, 0.35, false)};
+    B[0].pos[0] = r.uniform(-0.15, -0.05), B[0].pos[1] = r.uniform(-0.1, 0.1), B[0].yaw = r.uniform(-PI / 8, PI / 8);
+    B[1].pos = {r.uniform(0.12, 0.17), r.uniform(-0.1, 0.1), 0.05};
+    B[1].yaw = r.uniform(-PI / 8, PI / 8);
+    SubTask t;
+    t.kind = SubKind::Insert, t.obj = 0, t.tol = 0.005, t.yaw_tol = 0.2, t.target_yaw = B[1].yaw;
+    const double back = B[1].half[0] + B[0].half[0] + INSERT_FACE;  // centre of the plug when its prongs are in
+    t.target = {B[1].pos[0] - std::cos(B[1].yaw) * back, B[1].pos[1] - std::sin(B[1].yaw) * back, B[1].pos[2]};
+    w.tasks = {t};
+  }
+  for (auto& b : B)
+    if (b.movable) b.pos[2] = support_top(w, b.pos[0], b.pos[1], static_cast<int>(&b - &B[0])) + b.half[2];
+  return w;
+}
+
+void settle(World& w, int i) {
+  Body& b = w.bodies.at(static_cast<size_t>(i));
+  b.pos[2] = support_top(w, b.pos[0], b.pos[1], i) + b.half[2];
+}
+
+bool subtask_done(const World& w, const SubTask& t) {
+  const Body& o = w.bodies[t.obj];
+  const Vec3 tgt = task_target(w, t);
+  switch (t.kind) {
+    case SubKind::PickPlace:
+      return w.held != t.obj && dist_xy(o.pos, tgt) < t.tol && std::abs(o.pos[2] - tgt[2]) < 0.01;
+    case SubKind::PickLift: return w.held == t.obj && dist3(o.pos, tgt) < t.tol;
+    case SubKind::Push: return dist_xy(o.pos, tgt) < t.tol;
+    case SubKind::Insert: return dist3(o.pos, tgt) < t.tol && std::abs(wrap(o.yaw - t.target_yaw)) < t.yaw_tol;
+  }
+  return false;
+}
+
+bool world_success(const World& w) { return w.stage >= static_cast<int>(w.tasks.size()); }
+
+Action expert(const World& w) {
+  const SuiteParams& p = w.params;
+  Vec3 goal = w.grip;
+  double yaw_goal = w.rpy[2];
+  int g = w.grip_cmd;
+  double v_cap = p.v_max;
+  if (!world_success(w)) {
+    const SubTask& t = w.tasks[w.stage];
+    const Body& o = w.bodies[t.obj];
+    const Vec3 tgt = task_target(w, t);
+    const Vec3& G = w.grip;
+    // Travel: rise first when low and far, then fly at `z_travel`, then descend onto `to`.
+    auto travel = [&](const Vec3& to, double z_travel, double xy_tol) {
+      const double dxy = dist_xy(G, to);
+      if (dxy > xy_tol) {
+        if (G[2] < z_travel - 0.03 && dxy > 0.03) goal = {G[0], G[1], z_travel};
+        else goal = {to[0], to[1], z_travel};
+        return false;
+      }
+      goal = to;
+      return true;
+    };
+    if (t.kind == SubKind::Push) {
+      if (w.held >= 0) {
+        g = -1;  // let go of whatever is held
+      } else if (w.grip_cmd != 1) {
+        g = 1;  // close the fingers first, in place
+      } else {
+        double dx = tgt[0] - o.pos[0], dy = tgt[1] - o.pos[1];
+        const double n = std::max(hypot2(dx, dy), 1e-9);
+        dx /= n, dy /= n;
+        const double rc = std::max(o.half[0], o.half[1]) + FINGER_R;
+        const double s = (G[0] - o.pos[0]) * dx + (G[1] - o.pos[1]) * dy;
+        const double lat = -(G[0] - o.pos[0]) * dy + (G[1] - o.pos[1]) * dx;
+        const double z_push = std::max(o.pos[2] - 0.3 * o.half[2], 0.005);
+        const bool low = G[2] < o.pos[2] + o.half[2];
+        if (low && s < -0.5 * rc && std::abs(lat) < 0.01 && dist_xy(G, o.pos) < rc + 0.03) {
+          // Pushing: drive the finger along the line to where the object ends at the goal.
+          goal = {tgt[0] - dx * rc, tgt[1] - dy * rc, z_push};
+        } else {
+          const Vec3 behind = {o.pos[0] - dx * (rc + 0.015), o.pos[1] - dy * (rc + 0.015), z_push};
+          if (low && dist_xy(G, behind) > 0.008 && dist_xy(G, o.pos) < rc + 0.05)
+            goal = {G[0] - dx * 0.01, G[1] - dy * 0.01, o.pos[2] + o.half[2] + 0.04};  // back off and up
+          else
+            travel(behind, o.pos[2] + o.half[2] + 0.04, 0.006);
+        }
+      }
+    } else if (w.held != t.obj) {
+      // Reach and grasp the sub-task's object.
+      yaw_goal = grasp_yaw(o, w.rpy[2]);
+      const bool at_grasp = dist3(G, o.pos) < 0.006;
+      if (w.held >= 0) {
+        g = -1;
+      } else if (w.grip_cmd == 1 && !at_grasp) {
+        g = -1;  // closed on nothing: open in place
+      } else if (travel(o.pos, o.pos[2] + p.hover, 0.006)) {
+        if (std::abs(wrap(yaw_goal - w.rpy[2])) > 0.05 && G[2] < o.pos[2] + 0.03)
+          goal = {o.pos[0], o.pos[1], G[2]};  // finish aligning before going lower
+        if (at_grasp && std::abs(wrap(yaw_goal - w.rpy[2])) < 0.05) g = 1;
+      }
+    } else if (t.kind == SubKind::PickPlace) {
+      g = 1;
+      const double z_travel = tgt[2] + p.hover;
+      if (travel(tgt, z_travel, 0.006) && dist3(G, tgt) < 0.004) g = -1;
+    } else if (t.kind == SubKind::PickLift) {
+      g = 1;
+      if (G[2] < o.half[2] + 0.03 && dist_xy(G, tgt) > 0.03) goal = {G[0], G[1], o.half[2] + 0.04};
+      else goal = tgt;
+    } else {  // Insert
+      g = 1;
+      yaw_goal = wrap(t.target_yaw - w.held_dyaw);
+      const Axial a = axial(t, tgt, o.pos);
+      const bool yaw_ok = std::abs(wrap(o.yaw - t.target_yaw)) < 0.03;
+      const Vec3 pre = {tgt[0] - a.ax * 0.05, tgt[1] - a.ay * 0.05, tgt[2]};
+      const bool on_axis = std::abs(a.lat) < 0.002 && std::abs(o.pos[2] - tgt[2]) < 0.002 && a.s > -0.06;
+      if (on_axis && yaw_ok && !w.jammed) {
+        goal = tgt;
+        v_cap = V_INSERT;
+      } else if (w.jammed || (a.s > -0.045 && !on_axis)) {
+        goal = {o.pos[0] - a.ax * 0.01, o.pos[1] - a.ay * 0.01, o.pos[2]};  // back out along the axis
+      } else {
+        goal = pre;
+        if (G[2] < tgt[2] - 0.02 && dist_xy(G, pre) > 0.03) goal = {G[0], G[1], tgt[2]};
+      }
+    }
+  }
+  Action a;
+  double ex = goal[0] - w.grip[0], ey = goal[1] - w.grip[1], ez = goal[2] - w.grip[2];
+  const double e = std::sqrt(ex * ex + ey * ey + ez * ez);
+  if (e > 1e-12) {
+    const double v = std::min({e, v_cap, std::max(p.gain * e, 0.25 * v_cap)});
+    a.v[0] = ex / e * v, a.v[1] = ey / e * v, a.v[2] = ez / e * v;
+  }
+  const std::array<double, 3> rgoal = {PI, 0, yaw_goal};
+  for (int k = 0; k < 3; ++k) a.v[3 + k] = std::clamp(wrap(rgoal[k] - w.rpy[k]), -p.w_max, p.w_max);
+  a.v[6] = g;
+  for (int k = 0; k < ACTION_DIMS; ++k) a.v[k] = std::clamp(a.v[k], p.bounds.low[k], p.bounds.high[k]);
+  return a;
+}
+
+void world_step(World& w, const Action& a_in) {
+  const SuiteParams& p = w.params;
+  Action a = a_in;
+  for (int k = 0; k < ACTION_DIMS; ++k) {
+    if (!std::isfinite(a.v[k])) throw std::invalid_argument(fmt::format("action dimension {} is not finite", k));
+    a.v[k] = std::clamp(a.v[k], p.bounds.low[k], p.bounds.high[k]);
+  }
+  const Vec3 before = w.grip;
+  for (int k = 0; k < 3; ++k) w.grip[k] += a.v[k];
+  for (int k = 0; k < 3; ++k) w.rpy[k] = wrap(w.rpy[k] + a.v[3 + k]);
+  // Workspace: x, y within +-0.4 m, z between the table (or the held body's bottom) and 0.5 m.
+  w.grip[0] = std::clamp(w.grip[0], -0.4, 0.4);
+  w.grip[1] = std::clamp(w.grip[1], -0.4, 0.4);
+  const double zmin = w.held >= 0 ? w.bodies[w.held].half[2] : 0.005;
+  w.grip[2] = std::clamp(w.grip[2], zmin, 0.5);
+
+  // Gripper: the command is the sign of a[6]; the fingers move at APERTURE_RATE.
+  w.grip_cmd = a.v[6] > 0 ? 1 : -1;
+  const double was = w.aperture;
+  w.aperture = std::clamp(w.aperture + (w.grip_cmd > 0 ? APERTURE_RATE : -APERTURE_RATE), 0.0, 1.0);
+
+  // Held body follows the TCP; the insertion jam keeps a misaligned plug outside the receptacle.
+  if (w.held >= 0) {
+    Body& h = w.bodies[w.held];
+    h.pos = w.grip;
+    h.yaw = wrap(w.rpy[2] + w.held_dyaw);
+    w.jammed = false;
+    for (const SubTask& t : w.tasks) {
+      if (t.kind != SubKind::Insert || t.obj != w.held) continue;
+      const Vec3 tgt = task_target(w, t);
+      const Axial ax = axial(t, tgt, h.pos);
+      const bool aligned = std::abs(ax.lat) < INSERT_LAT_TOL && std::abs(h.pos[2] - tgt[2]) < INSERT_LAT_TOL &&
+                           std::abs(wrap(h.yaw - t.target_yaw)) < INSERT_YAW_JAM;
+      const bool near = std::abs(ax.lat) < 0.06 && std::abs(h.pos[2] - tgt[2]) < 0.06;
+      double s_max = aligned ? 0.0 : (near ? INSERT_FACE : 1e9);
+      if (ax.s > s_max) {
+        const double back = ax.s - s_max;
+        for (int k = 0; k < 2; ++k) w.grip[k] -= (k == 0 ? ax.ax : ax.ay) * back;
+        h.pos = w.grip;
+        w.jammed = !aligned;
+      }
+    }
+  }
+  // Grasp when the fingers finish closing around a movable body's centre.
+  if (w.held < 0 && was < 1.0 && w.aperture >= 1.0) {
+    for (size_t j = 0; j < w.bodies.size(); ++j) {
+      Body& b = w.bodies[j];
+      if (!b.movable) continue;
+      const double yaw_err = b.shape == Shape::Box ? std::abs(wrap(grasp_yaw(b, w.rpy[2]) - w.rpy[2])) : 0.0;
+      if (dist_xy(w.grip, b.pos) < 0.012 && std::abs(w.grip[2] - b.pos[2]) < 0.012 && yaw_err < 0.15) {
+        w.held = static_cast<int>(j);
+        b.grasped = true;
+        w.held_dyaw = wrap(b.yaw - w.rpy[2]);
+        b.pos = w.grip;
+        break;
+      }
+    }
+  }
+  // Release when the fingers open past half way: the body drops onto whatever is below it.
+  if (w.held >= 0 && w.aperture < 0.5) {
+    Body& b = w.bodies[w.held];
+    const int j = w.held;
+    w.held = -1;
+    b.grasped = false;
+    b.pos[2] = support_top(w, b.pos[0], b.pos[1], j) + b.half[2];
+    w.jammed = false;
+  }
+  // Pushing: fully closed, empty fingers (a disc of FINGER_R) shove movable bodies out of their way
+  // (while the fingers are still closing, a body between them is being grasped, not pushed).
+  if (w.held < 0 && w.aperture >= 1.0) {
+    for (size_t j = 0; j < w.bodies.size(); ++j) {
+      Body& b = w.bodies[j];
+      if (!b.movable) continue;
+      if (w.grip[2] > b.pos[2] + b.half[2] || w.grip[2] < b.pos[2] - b.half[2] - 0.01) continue;
+      const double rc = std::max(b.half[0], b.half[1]) + FINGER_R;
+      double dx = b.pos[0] - w.grip[0], dy = b.pos[1] - w.grip[1];
+      const double d = hypot2(dx, dy);
+      if (d >= rc) continue;
+      if (d < 1e-9) dx = 1, dy = 0;
+      else dx /= d, dy /= d;
+      b.pos[0] = w.grip[0] + dx * rc;
+      b.pos[1] = w.grip[1] + dy * rc;
+      // Anything resting on the pushed body rides along (a bowl on a plate).
+      for (auto& c : w.bodies)
+        if (&c != &b && c.movable && !c.grasped && std::abs(c.pos[2] - c.half[2] - (b.pos[2] + b.half[2])) < 1e-3 &&
+            dist_xy(c.pos, b.pos) < rc + 0.05) {
+          c.pos[0] += b.pos[0] - (w.grip[0] + dx * d), c.pos[1] += b.pos[1] - (w.grip[1] + dy * d);
+        }
+    }
+  }
+  w.path += dist3(before, w.grip);
+  ++w.step;
+  while (!world_success(w) && subtask_done(w, w.tasks[w.stage])) ++w.stage;
+}
+
+}  // namespace specvla::sw
