@@ -1,0 +1,19 @@
+# Preprocessing module: golden model vs plain reference, RTL vs golden model.
+add_executable(test_preproc ${CMAKE_CURRENT_SOURCE_DIR}/test_preproc.cpp)
+# specvla_vpreproc_l2 only for the Verilator include path of tb_common.hpp (seeds())
+target_link_libraries(test_preproc PRIVATE specvla_tb_preproc specvla_vpreproc_l2 GTest::gtest_main)
+gtest_discover_tests(test_preproc PROPERTIES LABELS "quick;model;preproc")
+
+add_executable(test_preproc_rtl ${CMAKE_CURRENT_SOURCE_DIR}/test_preproc_rtl.cpp)
+target_link_libraries(test_preproc_rtl PRIVATE specvla_tb_preproc specvla_vpreproc_l2 specvla_vpreproc_l8
+  GTest::gtest_main)
+gtest_discover_tests(test_preproc_rtl PROPERTIES LABELS "quick;rtl;preproc" TIMEOUT 600)
+
+if(SPECVLA_LONG)
+  # LANES = 8, 20 seeds x 10^5 random blocks and 20 reset seeds.
+  add_executable(test_preproc_rtl_long ${CMAKE_CURRENT_SOURCE_DIR}/test_preproc_rtl.cpp)
+  target_compile_definitions(test_preproc_rtl_long PRIVATE SPECVLA_PREPROC_LONG)
+  target_link_libraries(test_preproc_rtl_long PRIVATE specvla_tb_preproc specvla_vpreproc_l2 specvla_vpreproc_l8
+    GTest::gtest_main)
+  gtest_discover_tests(test_preproc_rtl_long PROPERTIES LABELS "long;rtl;preproc" TIMEOUT 3600)
+endif()
