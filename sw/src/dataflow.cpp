@@ -239,23 +239,28 @@ struct Sim {
   // chunk's inference starts with the last of them, on the frame streamed then.
   double corki_segment(double now, const std::vector<Action>& chunk, const GpuPlan& pv) {
     const int n = waypoint_cut(chunk, dp.corki_angle_deg);
-    double gpu_end = now;
+    double t_start = -1;
     std::vector<Action> next;
     for (int i = 0; i < n && !env.done(); ++i) {
       const bool act = sp.active(env.observe());
-      if (i == n - 1) {
+      if (i == n - 1) {  // stream this frame: the next inference overlaps the last action
         next = vla.predict_chunk(env, dp.L);
-        tl.add(GPU1, now, now + pv.total_s, "VLA (streamed)");
-        gpu_end = now + pv.total_s;
+        t_start = now;
       }
       now = robot_step(now, chunk[i], "act");
       count_state(act);
       ++st.committed;
     }
-    if (!next.empty() && !env.done()) {
-      ++st.vla_calls;
-      pending = std::move(next);
-      now = std::max(now, gpu_end);
+    if (t_start >= 0) {
+      if (!env.done()) {
+        if (next.empty()) throw std::runtime_error("dataflow: VLA returned an empty chunk");
+        tl.add(GPU1, t_start, t_start + pv.total_s, "VLA (streamed)");
+        ++st.vla_calls;
+        pending = std::move(next);
+        now = std::max(now, t_start + pv.total_s);
+      } else {  // the episode ended meanwhile: the streamed inference is discarded
+        tl.add(GPU1, t_start, std::min(now, t_start + pv.total_s), "VLA (streamed, unused)", true);
+      }
     }
     return now;
   }

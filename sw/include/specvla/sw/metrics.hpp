@@ -1,6 +1,8 @@
 // Aggregates of a configuration's episodes (docs/sw.md "Metrics").
 #pragma once
 #include <array>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,5 +36,55 @@ Summary summarize(const std::string& suite, Mode mode, const std::vector<Episode
 void add_speedups(std::vector<Summary>& s);
 // Latency change of configuration b against a (negative = faster), %.
 double latency_change_pct(const Summary& a, const Summary& b);
+
+}  // namespace specvla::sw
+
+// ---- Evaluation of a suite: the same seeded episodes under every configuration ----
+namespace specvla::sw {
+
+struct PolicyParams {
+  uint64_t seed = 0;
+  double t_z = 0.2, t_h = 2.0;
+  int L = 8;
+};
+struct PolicySet {
+  std::unique_ptr<Vla> vla;
+  std::unique_ptr<SVla> svla;
+};
+using EnvFactory = std::function<std::unique_ptr<TaskEnv>(const std::string& suite)>;
+using PolicyFactory = std::function<PolicySet(TaskEnv& env, const PolicyParams& p)>;
+
+struct EvalSettings {
+  std::vector<Mode> modes = all_modes();
+  int episodes = 4;
+  uint64_t seed = 1;
+  DataflowParams dp;
+  const GpuModel* gpu = nullptr;
+  const HwTiming* hw = nullptr;
+  std::string workload = "openvla_7b";  // openvla_7b | rdt_1b
+  ChunkDecoding decoding = ChunkDecoding::Parallel;
+  int rdt_steps = 5;
+  int svla_hidden = 256;
+  double t_s = 5.0, t_d = 0.2, t_z = 0.2, t_h = 2.0;
+  double sigma_floor = 0.05;
+  int sigma_episodes = 4;
+  Mode timeline_mode = Mode::V5;   // the first episode of this mode keeps its intervals
+  std::function<void(const std::string&)> progress;  // called once per episode (may be empty)
+};
+
+struct SuiteResult {
+  std::string suite, workload;
+  std::array<double, ACTION_DIMS> sigma{};
+  std::vector<Summary> summaries;  // one per mode, in settings order
+  Timeline timeline;               // first episode of timeline_mode
+  double vla_chunk_s = 0, vla_single_s = 0;
+};
+
+// The VLA workloads of a setting: the chunk of L actions and the single action of v1.
+GpuWorkload vla_workload(const EvalSettings& s, int actions);
+// sigma of the suite's expert actions over sigma_episodes seeded expert episodes.
+std::array<double, ACTION_DIMS> expert_sigma(TaskEnv& env, const EvalSettings& s);
+SuiteResult evaluate_suite(const std::string& suite, const EvalSettings& s, const EnvFactory& envs,
+                           const PolicyFactory& policies);
 
 }  // namespace specvla::sw

@@ -1,0 +1,75 @@
+// Runs a suite's seeded episodes under each configuration (metrics.hpp).
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "specvla/sw/metrics.hpp"
+
+namespace specvla::sw {
+
+GpuWorkload vla_workload(const EvalSettings& s, int actions) {
+  if (s.workload == "openvla_7b") return openvla_7b(actions, actions == 1 ? ChunkDecoding::Autoregressive : s.decoding);
+  if (s.workload == "rdt_1b") {
+    if (actions > 64) throw std::invalid_argument("rdt_1b predicts at most 64 actions per inference");
+    return rdt_1b(s.rdt_steps);
+  }
+  throw std::invalid_argument("unknown workload '" + s.workload + "'");
+}
+
+std::array<double, ACTION_DIMS> expert_sigma(TaskEnv& env, const EvalSettings& s) {
+  std::vector<Action> acts;
+  for (int e = 0; e < s.sigma_episodes; ++e) {
+    env.reset(s.seed + 1000003ULL * (e + 1));  // demonstrations: seeds disjoint from the evaluation's
+    while (!env.done()) {
+      const Action a = env.expert_action();
+      acts.push_back(a);
+      env.step(a);
+    }
+  }
+  return action_sigma(acts, env.bounds(), s.sigma_floor);
+}
+
+SuiteResult evaluate_suite(const std::string& suite, const EvalSettings& s, const EnvFactory& envs,
+                           const PolicyFactory& policies) {
+  if (!s.gpu || !s.hw) throw std::invalid_argument("evaluate_suite: settings need a GPU model and a HW timing");
+  SuiteResult res;
+  res.suite = suite;
+  res.workload = s.workload;
+  auto env = envs(suite);
+  if (!env) throw std::runtime_error("evaluate_suite: environment factory returned nothing for " + suite);
+  res.sigma = expert_sigma(*env, s);
+  SpSettings sps{env->bounds(), res.sigma, s.t_s, s.t_d};
+  const StatePredictorAdapter sp(sps);
+  Platform pf;
+  pf.gpu = s.gpu;
+  pf.hw = s.hw;
+  pf.vla_chunk = vla_workload(s, s.dp.L);
+  pf.vla_single = vla_workload(s, 1);
+  pf.hidden = s.svla_hidden;
+  pf.t_z = s.t_z;
+  pf.t_h = s.t_h;
+  res.vla_chunk_s = s.gpu->plan(pf.vla_chunk).total_s;
+  res.vla_single_s = s.gpu->plan(pf.vla_single).total_s;
+  for (Mode m : s.modes) {
+    std::vector<EpisodeStats> eps;
+    for (int e = 0; e < s.episodes; ++e) {
+      const uint64_t seed = s.seed + static_cast<uint64_t>(e);
+      env->reset(seed);
+      PolicySet ps = policies(*env, PolicyParams{seed, s.t_z, s.t_h, s.dp.L});
+      if (!ps.vla || !ps.svla) throw std::runtime_error("evaluate_suite: policy factory returned no VLA/sVLA");
+      const bool keep = (m == s.timeline_mode && e == 0);
+      Timeline tl;
+      tl.keep = keep;
+      eps.push_back(run_episode(m, *env, *ps.vla, *ps.svla, sp, pf, s.dp, &tl));
+      if (keep) res.timeline = std::move(tl);
+      if (s.progress)
+        s.progress(fmt::format("{} {} episode {}/{}: {} in {} actions", suite, mode_name(m), e + 1, s.episodes,
+                               eps.back().success ? "success" : "failure", eps.back().committed));
+    }
+    res.summaries.push_back(summarize(suite, m, eps));
+  }
+  add_speedups(res.summaries);
+  return res;
+}
+
+}  // namespace specvla::sw

@@ -1,0 +1,149 @@
+// SpecVLA decisions through the adapter against the paper's formulas computed
+// here in plain double (away from the thresholds, where fixed point and float
+// must agree; numerics.md §9.6), sigma, reverse motion and waypoint cuts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <fmt/format.h>
+
+#include "specvla/sw/controller.hpp"
+#include "test_dataflow_fakes.hpp"
+
+namespace specvla::sw {
+namespace {
+
+ActionBounds bounds() {
+  ActionBounds b;
+  for (int k = 0; k < 3; ++k) b.low[k] = -0.02, b.high[k] = 0.02;
+  for (int k = 3; k < 6; ++k) b.low[k] = -0.2, b.high[k] = 0.2;
+  b.low[6] = -1, b.high[6] = 1;
+  return b;
+}
+
+// The paper's weighted L1 of min-max normalized actions (clipped to the bounds).
+double paper_l1(const ActionBounds& b, const std::array<double, 7>& sig, const Action& x, const Action& y) {
+  double d = 0;
+  for (int k = 0; k < 7; ++k) {
+    auto n = [&](double v) { return (std::min(std::max(v, b.low[k]), b.high[k]) - b.low[k]) / (b.high[k] - b.low[k]); };
+    d += std::fabs(n(x.v[k]) - n(y.v[k])) / sig[k];
+  }
+  return d;
+}
+
+TEST(Controller, DecisionsMatchThePaperFormulas) {
+  const auto b = bounds();
+  for (uint64_t seed : testing::test_seeds(1, 20)) {
+    SCOPED_TRACE(fmt::format("seed {} (replay: SPECVLA_SEED={})", seed, seed));
+    std::mt19937_64 r(seed);
+    std::uniform_real_distribution<double> u(-1, 1), pos(-0.5, 0.5), sg(0.1, 0.6);
+    std::array<double, 7> sig;
+    for (auto& s : sig) s = sg(r);
+    const double t_s = 1 + 4 * (u(r) + 1), t_d = 0.05 + 0.1 * (u(r) + 1);
+    StatePredictorAdapter sp(SpSettings{b, sig, t_s, t_d});
+    // The fixed-point decisions may differ from the float formulas only within
+    // these bands around the thresholds (numerics.md §9.6).
+    sp::RealConfig rc;
+    for (int k = 0; k < 7; ++k) rc.a_low[k] = b.low[k], rc.a_high[k] = b.high[k], rc.sigma[k] = sig[k];
+    rc.t_s = t_s;
+    rc.t_d = t_d;
+    const double eps_v = sp::verify_epsilon(rc), eps_s = sp::state_epsilon();
+    int checked = 0;
+    for (int i = 0; i < 400; ++i) {
+      Action x, y;
+      for (int k = 0; k < 7; ++k) {
+        x.v[k] = u(r) * b.high[k];
+        y.v[k] = x.v[k] + 0.3 * u(r) * b.high[k];
+      }
+      const double d = paper_l1(b, sig, x, y);
+      if (std::fabs(d - t_s) <= eps_v) continue;  // too close to call for the fixed-point datapath
+      const auto v = sp.verify(x, y);
+      ASSERT_EQ(v.accept, d < t_s) << "distance " << d << " vs T_s " << t_s;
+      EXPECT_EQ(v.terminate, v.accept);
+      EXPECT_NEAR(sp::verify_distance_float(rc, x.v, y.v), d, 1e-9);
+      EXPECT_NEAR(v.dist, d, eps_v);
+      ++checked;
+      // Environmental state: Algorithm 1 with the Euclidean distance.
+      Observation o;
+      o.gripper_state = (i % 5 == 0) ? 1 : -1;
+      o.gripper_pos = {pos(r), pos(r), pos(r)};
+      bool near = false, close_call = false;
+      for (int j = 0; j < 1 + i % 4; ++j) {
+        ObjectState s;
+        s.pos = {o.gripper_pos[0] + 0.3 * u(r), o.gripper_pos[1] + 0.3 * u(r), o.gripper_pos[2] + 0.1 * u(r)};
+        const double dist = std::sqrt(std::pow(s.pos[0] - o.gripper_pos[0], 2) + std::pow(s.pos[1] - o.gripper_pos[1], 2) +
+                                      std::pow(s.pos[2] - o.gripper_pos[2], 2));
+        near |= dist <= t_d;
+        close_call |= std::fabs(dist - t_d) <= eps_s;
+        o.objects.push_back(s);
+      }
+      if (!close_call) ASSERT_EQ(sp.active(o), o.gripper_state == 1 || near);
+    }
+    EXPECT_GT(checked, 300);
+  }
+}
+
+TEST(Controller, BadSettingsAreRejected) {
+  std::array<double, 7> sig;
+  sig.fill(0.3);
+  EXPECT_THROW(StatePredictorAdapter(SpSettings{bounds(), sig, -1.0, 0.2}), std::invalid_argument);
+  EXPECT_THROW(StatePredictorAdapter(SpSettings{bounds(), sig, 5.0, std::nan("")}), std::invalid_argument);
+  sig[2] = 0;
+  EXPECT_THROW(StatePredictorAdapter(SpSettings{bounds(), sig, 5.0, 0.2}), std::invalid_argument);
+}
+
+TEST(Controller, SigmaOfNormalizedActions) {
+  const auto b = bounds();
+  std::vector<Action> acts(4);
+  // dim 0 normalized values 0, 0.5, 0.5, 1 -> mean 0.5, population std sqrt(0.125)
+  acts[0].v[0] = -0.02, acts[1].v[0] = 0, acts[2].v[0] = 0, acts[3].v[0] = 0.02;
+  // dim 6 (gripper) -1, -1, 1, 1 -> normalized 0, 0, 1, 1 -> std 0.5
+  acts[0].v[6] = -1, acts[1].v[6] = -1, acts[2].v[6] = 1, acts[3].v[6] = 1;
+  const auto s = action_sigma(acts, b, 0.05);
+  EXPECT_NEAR(s[0], std::sqrt(0.125), 1e-12);
+  EXPECT_NEAR(s[6], 0.5, 1e-12);
+  EXPECT_NEAR(s[1], 0.05, 1e-12);  // constant dimension: the floor
+  // A usable configuration results (coefficients fit the register).
+  EXPECT_NO_THROW(StatePredictorAdapter(SpSettings{b, s, 5, 0.2}));
+  ActionBounds tiny = b;
+  tiny.low[0] = -1e-5, tiny.high[0] = 1e-5;  // 1 / (0.05 * 2e-5) would overflow UQ12.12
+  const auto s2 = action_sigma(acts, tiny, 0.05);
+  EXPECT_NO_THROW(StatePredictorAdapter(SpSettings{tiny, s2, 5, 0.2}));
+  ActionBounds broken = b;
+  broken.high[3] = broken.low[3];
+  EXPECT_THROW(action_sigma(acts, broken), std::invalid_argument);
+}
+
+TEST(Controller, CompensatingAction) {
+  Action a;
+  a.v = {0.01, -0.02, 0.003, 0.1, -0.05, 0.2, 1};
+  const Action r = compensating_action(a, -1);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(r.v[k], -a.v[k]);
+  EXPECT_EQ(r.v[6], -1.0);
+  EXPECT_EQ(compensating_action(a, 1).v[6], 1.0);
+}
+
+TEST(Controller, WaypointCut) {
+  auto mk = [](double x, double y, double g) {
+    Action a;
+    a.v = {x, y, 0, 0, 0, 0, g};
+    return a;
+  };
+  std::vector<Action> straight(8, mk(0.01, 0, -1));
+  EXPECT_EQ(waypoint_cut(straight), 8);
+  auto grip = straight;
+  for (int i = 5; i < 8; ++i) grip[i].v[6] = 1;
+  EXPECT_EQ(waypoint_cut(grip), 5);
+  auto turn = straight;
+  for (int i = 3; i < 8; ++i) turn[i] = mk(0.0, 0.01, -1);  // 90 degree turn
+  EXPECT_EQ(waypoint_cut(turn), 3);
+  auto gentle = straight;
+  for (int i = 3; i < 8; ++i) gentle[i] = mk(0.01, 0.001, -1);  // ~5.7 degrees
+  EXPECT_EQ(waypoint_cut(gentle), 8);
+  EXPECT_EQ(waypoint_cut({}), 1);
+  EXPECT_EQ(waypoint_cut({mk(0, 0, 1)}), 1);
+}
+
+}  // namespace
+}  // namespace specvla::sw

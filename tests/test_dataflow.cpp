@@ -1,0 +1,267 @@
+// Discrete-event simulation of the dataflows against hand-derived timings on a
+// reversible fake world, plus invariants (no resource does two things at once,
+// busy <= wall, robot busy = steps x period) over many seeds and every mode.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "specvla/sw/dataflow.hpp"
+#include "specvla/sw/metrics.hpp"
+#include "test_dataflow_fakes.hpp"
+
+namespace specvla::sw {
+namespace {
+using testing::FakeEnv;
+using testing::FakeSVla;
+using testing::FakeVla;
+
+struct Rig {
+  GpuModel gpu{device_profile("a100_pcie_80gb")};
+  AnalyticHwTiming hw;
+  Platform pf;
+  DataflowParams dp;
+  FakeEnv env;
+  FakeVla vla;
+  FakeSVla svla;
+  Rig() {
+    pf.gpu = &gpu;
+    pf.hw = &hw;
+    pf.vla_chunk = openvla_7b(8, ChunkDecoding::Parallel);
+    pf.vla_single = openvla_7b(1, ChunkDecoding::Autoregressive);
+    pf.hidden = 32;
+  }
+  StatePredictorAdapter sp(double t_s, double t_d) {
+    std::array<double, ACTION_DIMS> sig;
+    sig.fill(0.3);
+    return StatePredictorAdapter(SpSettings{env.bounds(), sig, t_s, t_d});
+  }
+  EpisodeStats run(Mode m, uint64_t seed, double t_s = 5, double t_d = 0.2, Timeline* tl = nullptr) {
+    env.reset(seed);
+    return run_episode(m, env, vla, svla, sp(t_s, t_d), pf, dp, tl);
+  }
+  double tv1() const { return gpu.plan(pf.vla_single).total_s; }
+  double tv() const { return gpu.plan(pf.vla_chunk).total_s; }
+};
+
+// Expert steps to finish from the reset state (ceil(dist / vmax) moves + 1 close).
+int expert_steps(FakeEnv& e, uint64_t seed) {
+  e.reset(seed);
+  int n = 0;
+  while (!e.done()) {
+    e.step(e.expert_action());
+    ++n;
+  }
+  return n;
+}
+
+TEST(Dataflow, V1IsOneInferencePerActionSequential) {
+  for (uint64_t seed : testing::test_seeds(1, 8)) {
+    SCOPED_TRACE(fmt::format("seed {} (replay: SPECVLA_SEED={})", seed, seed));
+    Rig r;
+    const int n = expert_steps(r.env, seed);
+    const auto st = r.run(Mode::V1, seed);
+    EXPECT_TRUE(st.success);
+    EXPECT_EQ(st.committed, n);
+    EXPECT_EQ(st.vla_calls, n);
+    EXPECT_NEAR(st.wall_s, n * (r.tv1() + r.dp.period_s), 1e-9);
+    EXPECT_NEAR(st.busy[ROBOT], n * r.dp.period_s, 1e-9);
+    EXPECT_NEAR(st.busy[GPU1], n * r.tv1(), 1e-9);
+    EXPECT_EQ(st.wasted[GPU1], 0.0);
+    EXPECT_EQ(st.rollbacks, 0);
+  }
+}
+
+TEST(Dataflow, V2ChunksOpenLoop) {
+  for (uint64_t seed : testing::test_seeds(1, 8)) {
+    SCOPED_TRACE(fmt::format("seed {} (replay: SPECVLA_SEED={})", seed, seed));
+    Rig r;
+    const int n = expert_steps(r.env, seed);
+    const auto st = r.run(Mode::V2, seed);
+    const int calls = (n + r.dp.L - 1) / r.dp.L;
+    EXPECT_TRUE(st.success);
+    EXPECT_EQ(st.vla_calls, calls);
+    EXPECT_NEAR(st.wall_s, calls * r.tv() + n * r.dp.period_s, 1e-9);
+    EXPECT_EQ(st.committed, n);
+  }
+}
+
+// A perturbation makes the open-loop chunk stale: v2 runs into it blindly and
+// needs more steps than v3, whose verification catches the stale actions.
+TEST(Dataflow, VerificationCatchesStaleChunks) {
+  Rig r;
+  r.env.perturb_at = 3;
+  r.env.perturb_by = {0.0, 0.04, 0.0};
+  const auto v2 = r.run(Mode::V2, 5, 0.5);
+  const auto v3 = r.run(Mode::V3, 5, 0.5);
+  EXPECT_GT(v3.rejected, 0);
+  EXPECT_EQ(v3.rollbacks, 0);  // sequential: rejected before execution
+  EXPECT_TRUE(v3.success);
+  EXPECT_LT(v3.path_m, v2.path_m + 1e-12);
+}
+
+TEST(Dataflow, AgreeingSVlaAcceptsEverythingAndTerminatesSpeculation) {
+  for (Mode m : {Mode::V4, Mode::V5}) {
+    Rig r;
+    const auto st = r.run(m, 3);
+    EXPECT_TRUE(st.success) << mode_name(m);
+    EXPECT_GT(st.verified, 0);
+    EXPECT_EQ(st.accepted, st.verified);
+    EXPECT_EQ(st.rollbacks, 0);
+    EXPECT_EQ(st.spec_terminated, st.verified);
+    // Each terminated run stops at the layer boundary after the decision: wasted
+    // time is positive and below one full inference per verification.
+    EXPECT_GT(st.wasted[GPU1], 0.0);
+    EXPECT_LT(st.wasted[GPU1], st.verified * r.tv() + 1e-12);
+    // Robot and verification overlap: every verified action costs one period.
+    EXPECT_NEAR(st.busy[ROBOT], st.env_steps * r.dp.period_s, 1e-9);
+  }
+}
+
+TEST(Dataflow, RejectInSpeculativeModeRollsBackExactly) {
+  Rig r;
+  r.svla.disagree = true;  // every verified action is rejected
+  r.env.cap = 60;
+  const auto st = r.run(Mode::V5, 2, 1.0);
+  EXPECT_GT(st.rollbacks, 0);
+  EXPECT_EQ(st.rollbacks, st.rejected);
+  EXPECT_EQ(st.accepted + st.rejected, st.verified);
+  // Each rollback is one forward step plus one reverse step of the same length.
+  EXPECT_EQ(st.env_steps, st.committed + 2 * st.rollbacks);
+  // Fresh chunk heads are committed unverified, so the episode still progresses.
+  EXPECT_GT(st.committed, 0);
+}
+
+TEST(Dataflow, CompensatingMotionRestoresThePose) {
+  FakeEnv e;
+  e.reset(9);
+  const auto before = e.gripper();
+  Action a;
+  a.v = {0.004, -0.003, 0.002, 0, 0, 0, 1.0};
+  e.step(a);
+  e.step(compensating_action(a, -1));
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(e.gripper()[k], before[k], 1e-15);
+  EXPECT_EQ(e.observe().gripper_state, -1);
+}
+
+TEST(Dataflow, CorkiCutsAtTheWaypoint) {
+  Rig r;
+  r.vla.toggle_at = 3;              // gripper command flips at index 3 of every chunk
+  r.env.target = {1.0, 0.0, 0.1};  // far away: straight motion for the whole episode
+  r.env.cap = 40;
+  const auto st = r.run(Mode::Corki, 4);
+  // Segments of exactly 3 actions: 13 full ones and 1 cut by the step cap. The
+  // first chunk is computed before moving; each full segment streams the frame
+  // of its last action into the next inference (13 of them).
+  EXPECT_EQ(st.committed, 40);
+  EXPECT_EQ(st.vla_calls, 14);
+  // The inference (parallel decoding, < 1 period) hides behind the last action.
+  ASSERT_LT(r.tv(), r.dp.period_s);
+  EXPECT_NEAR(st.wall_s, r.tv() + 40 * r.dp.period_s, 1e-9);
+}
+
+// Invariants over seeds and modes: intervals of a resource never overlap, and
+// accounting adds up.
+TEST(Dataflow, TimelineInvariants) {
+  for (uint64_t seed : testing::test_seeds(100, 12)) {
+    for (Mode m : all_modes()) {
+      SCOPED_TRACE(fmt::format("seed {} mode {} (replay: SPECVLA_SEED={})", seed, mode_name(m), seed));
+      Rig r;
+      r.env.perturb_at = 2 + static_cast<int>(seed % 7);
+      r.env.perturb_by = {0.01 * (seed % 3), -0.02, 0};
+      r.svla.disagree = (seed % 4 == 0);
+      Timeline tl;
+      tl.keep = true;
+      const auto st = r.run(m, seed, 2.0 + seed % 5, 0.02 + 0.02 * (seed % 5), &tl);
+      for (int res = 0; res < NUM_RESOURCES; ++res) {
+        auto iv = tl.iv[res];
+        std::sort(iv.begin(), iv.end(), [](const Interval& a, const Interval& b) { return a.t0 < b.t0; });
+        double sum = 0, wasted = 0;
+        for (size_t i = 0; i < iv.size(); ++i) {
+          sum += iv[i].t1 - iv[i].t0;
+          if (iv[i].wasted) wasted += iv[i].t1 - iv[i].t0;
+          if (i) ASSERT_LE(iv[i - 1].t1, iv[i].t0 + 1e-12) << resource_name(res) << " overlaps at " << iv[i].t0;
+          ASSERT_LE(iv[i].t1, st.wall_s + 1e-12);
+        }
+        EXPECT_NEAR(sum, st.busy[res], 1e-9);
+        EXPECT_NEAR(wasted, st.wasted[res], 1e-9);
+      }
+      EXPECT_NEAR(st.busy[ROBOT], st.env_steps * r.dp.period_s, 1e-9);
+      if (m != Mode::V4 && m != Mode::V5) EXPECT_EQ(st.rollbacks, 0);
+      // Only speculation wastes work (and corki's last streamed inference when the episode ends).
+      if (m != Mode::V4 && m != Mode::V5 && m != Mode::Corki) EXPECT_EQ(st.wasted[GPU1], 0.0);
+      if (m == Mode::Corki) EXPECT_LE(st.wasted[GPU1], r.tv() + 1e-12);
+      if (m != Mode::V4) EXPECT_EQ(st.busy[GPU2], 0.0);
+      if (m != Mode::V5) EXPECT_EQ(st.busy[HWM], 0.0);
+      EXPECT_EQ(st.active + st.inactive, st.committed);
+    }
+  }
+}
+
+TEST(Dataflow, DeterministicForASeed) {
+  Rig a, b;
+  const auto x = a.run(Mode::V5, 77), y = b.run(Mode::V5, 77);
+  EXPECT_EQ(x.committed, y.committed);
+  EXPECT_EQ(x.wall_s, y.wall_s);
+  EXPECT_EQ(x.energy_j, y.energy_j);
+}
+
+TEST(Dataflow, EnergyFromBusyAndIdleTime) {
+  Rig r;
+  const auto st = r.run(Mode::V1, 1);
+  const double e = st.busy[GPU1] * r.gpu.busy_power_w() + (st.wall_s - st.busy[GPU1]) * r.gpu.idle_power_w();
+  EXPECT_NEAR(st.energy_j, e, 1e-9);
+}
+
+TEST(Dataflow, BlockStatsOfStaticAndMovingFrames) {
+  FeatureFrame f;
+  f.rows = 2;
+  f.cols = 64;
+  f.data.assign(128, 0.25);
+  // Identical frames: every residual is 0 -> all zero blocks.
+  auto s = frame_block_stats(f, &f, 0.2, 2.0);
+  EXPECT_EQ(s.zero, 1.0);
+  // One block changes by 0.5 per element: sum 16 > T_h = 2 -> high; others zero.
+  FeatureFrame g = f;
+  for (int c = 0; c < 32; ++c) g.data[c] += 0.5;
+  s = frame_block_stats(g, &f, 0.2, 2.0);
+  EXPECT_DOUBLE_EQ(s.high, 0.25);
+  EXPECT_DOUBLE_EQ(s.zero, 0.75);
+  // A change of 0.03 per element in one block: sum 0.96, between T_z and T_h -> low.
+  g = f;
+  for (int c = 32; c < 64; ++c) g.data[c] += 0.03;
+  s = frame_block_stats(g, &f, 0.2, 2.0);
+  EXPECT_DOUBLE_EQ(s.low, 0.25);
+  FeatureFrame bad = f;
+  bad.data.pop_back();
+  EXPECT_THROW(frame_block_stats(bad, nullptr, 0.2, 2.0), std::invalid_argument);
+}
+
+TEST(Dataflow, SummaryAggregates) {
+  EpisodeStats a, b;
+  a.success = true;
+  a.committed = 10;
+  a.vla_calls = 2;
+  a.wall_s = 1.0;
+  a.rollbacks = 1;
+  a.active = 4;
+  a.inactive = 6;
+  b.committed = 30;
+  b.vla_calls = 3;
+  b.wall_s = 2.0;
+  b.rollbacks = 3;
+  b.active = 10;
+  b.inactive = 20;
+  const auto s = summarize("x", Mode::V5, {a, b});
+  EXPECT_DOUBLE_EQ(s.success_rate, 50.0);
+  EXPECT_DOUBLE_EQ(s.per_action_ms, 1e3 * 3.0 / 40);
+  EXPECT_DOUBLE_EQ(s.eff_action_len, 40.0 / 5);
+  EXPECT_DOUBLE_EQ(s.rollback_pct, 100.0 * 4 / 40);
+  EXPECT_DOUBLE_EQ(s.rollback_complex_pct, 100.0 * 3 / 30);  // the longer half: b
+  EXPECT_DOUBLE_EQ(s.active_pct, 100.0 * 14 / 40);
+}
+
+}  // namespace
+}  // namespace specvla::sw

@@ -1,0 +1,133 @@
+// Modeled GPU and the analytic hardware-module stand-in against hand-computed
+// roofline values and the published architecture sizes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "specvla/sw/gpu_model.hpp"
+#include "specvla/sw/hw_timing.hpp"
+
+namespace specvla::sw {
+namespace {
+
+GpuAssumptions plain() {
+  GpuAssumptions a;
+  a.compute_eff = 0.5;
+  a.bw_eff = 0.5;
+  a.launch_us = 10;
+  a.sync_us = 0;
+  return a;
+}
+
+TEST(GpuModel, RooflineTakesTheSlowerBoundPlusLaunches) {
+  DeviceProfile d{"t", "test", 100.0, 1000.0, 300.0, 30.0, ""};
+  GpuModel g(d, plain());
+  // Compute bound: 1e12 FLOP at 50 TFLOP/s = 20 ms; 1e6 bytes at 500 GB/s = 2 us.
+  EXPECT_NEAR(g.layer_seconds({"c", 1e12, 1e6, 2}), 0.020 + 20e-6, 1e-12);
+  // Memory bound: 1e10 bytes at 500 GB/s = 20 ms; 1e9 FLOP at 50 TFLOP/s = 20 us.
+  EXPECT_NEAR(g.layer_seconds({"m", 1e9, 1e10, 0}), 0.020, 1e-12);
+}
+
+TEST(GpuModel, PlanIsCumulativeAndStopsAtTheNextLayerBoundary) {
+  DeviceProfile d{"t", "test", 100.0, 1000.0, 300.0, 30.0, ""};
+  GpuAssumptions a = plain();
+  a.sync_us = 5;
+  GpuModel g(d, a);
+  GpuWorkload w;
+  for (int i = 0; i < 4; ++i) w.layers.push_back({"l", 0, 5e9, 0});  // 10 ms each
+  const auto p = g.plan(w);
+  ASSERT_EQ(p.layer_end.size(), 4u);
+  EXPECT_NEAR(p.layer_end[3], 0.040, 1e-12);
+  EXPECT_NEAR(p.total_s, 0.040 + 5e-6, 1e-12);
+  EXPECT_NEAR(p.stop_time(0.0), 0.010, 1e-12);
+  EXPECT_NEAR(p.stop_time(0.0101), 0.020, 1e-12);
+  EXPECT_NEAR(p.stop_time(0.020), 0.020, 1e-12);
+  EXPECT_NEAR(p.stop_time(1.0), p.total_s, 1e-12);  // finished before the signal
+  EXPECT_NEAR(p.energy_j, p.total_s * 300.0, 1e-9);
+}
+
+TEST(GpuModel, PublishedArchitectureSizes) {
+  // Llama-2-7B has 6.74e9 parameters; with DINOv2-L (0.30e9), SigLIP-SO400M
+  // (0.41e9) and the projector, OpenVLA is ~7.5e9 ("7B").
+  const auto ov = openvla_7b(1, ChunkDecoding::Autoregressive);
+  EXPECT_GT(ov.params, 7.3e9);
+  EXPECT_LT(ov.params, 7.7e9);
+  // 24 + 27 vision layers, 3 projector layers, 32 prefill layers + head, and
+  // 6 more decode steps of 33 for the remaining action tokens.
+  EXPECT_EQ(ov.layers.size(), size_t(24 + 27 + 3 + 33 + 6 * 33));
+  // RDT-1B: ~1.2e9 in the DiT, plus the SigLIP encoder (0.41e9).
+  const auto rdt = rdt_1b(5);
+  EXPECT_GT(rdt.params, 1.5e9);
+  EXPECT_LT(rdt.params, 1.7e9);
+  EXPECT_EQ(rdt.layers.size(), size_t(2 * 27 + 2 + 5 * 29));
+  // Batch-1 decoding streams every weight once per token: the decode layers are
+  // memory bound, each moving at least its 2-byte weights.
+  const auto& dec = ov.layers.back();
+  EXPECT_GT(dec.bytes, 2.0 * 32000 * 4096);
+}
+
+TEST(GpuModel, DeviceOrderingAndDecoding) {
+  const auto w = openvla_7b(1, ChunkDecoding::Autoregressive);
+  const double a100 = GpuModel(device_profile("a100_pcie_80gb")).plan(w).total_s;
+  const double h100 = GpuModel(device_profile("h100_sxm")).plan(w).total_s;
+  const double r4090 = GpuModel(device_profile("rtx_4090")).plan(w).total_s;
+  EXPECT_LT(h100, a100);
+  EXPECT_LT(a100, r4090);
+  GpuModel g(device_profile("a100_pcie_80gb"));
+  const double ar8 = g.plan(openvla_7b(8, ChunkDecoding::Autoregressive)).total_s;
+  const double par8 = g.plan(openvla_7b(8, ChunkDecoding::Parallel)).total_s;
+  EXPECT_LT(par8, ar8);
+  // 49 more decode steps, each streaming at least the 6.48e9 2-byte decoder weights
+  // at the effective bandwidth (1935 GB/s x 0.8).
+  EXPECT_GT(ar8, a100 + 49 * (6.48e9 * 2 / (1935e9 * 0.8)));
+  EXPECT_THROW(device_profile("v100"), std::invalid_argument);
+  EXPECT_THROW(openvla_7b(0, ChunkDecoding::Parallel), std::invalid_argument);
+}
+
+TEST(GpuModel, CalibrationShowsPublishedPoints) {
+  const auto c = calibration();
+  int published = 0;
+  for (const auto& p : c) {
+    EXPECT_GT(p.predicted_s, 0.0);
+    if (p.published_s > 0) ++published;
+  }
+  EXPECT_EQ(published, 2);  // OpenVLA on A100 (OFT paper) and on RTX 4090 (OpenVLA paper)
+}
+
+TEST(HwTiming, AnalyticStandInByHand) {
+  AnalyticHwParams p;
+  p.layer_overhead_cycles = 0;
+  p.host_link_us = 0;
+  AnalyticHwTiming hw(p);
+  // 64 rows x 256 inputs = 64 x 8 = 512 blocks; with 50 % low and 25 % high
+  // blocks: 512 x (0.5 + 0.5) = 512 beats over 8 lines = 64 cycles per group of
+  // 32 output columns; 128 outputs = 4 groups -> 256 cycles. Preprocessing:
+  // 512 blocks / 8 lanes = 64 cycles. Weights 256 x 128 x 2 B = 64 KiB fit the buffer.
+  const BlockStats st{0.25, 0.5, 0.25};
+  EXPECT_DOUBLE_EQ(hw.layer_cycles({64, 256, 128}, st), 256.0);
+  // All-zero frame: the PE array idles, the preprocessing still reads every block.
+  EXPECT_DOUBLE_EQ(hw.layer_cycles({64, 256, 128}, {1, 0, 0}), 64.0);
+  // Weights above the buffer stream from DRAM: 4096 x 4096 x 2 B at 25.6 GB/s / 500 MHz.
+  const double mem = 4096.0 * 4096 * 2 / (25.6e9 / 500e6);
+  EXPECT_DOUBLE_EQ(hw.layer_cycles({1, 4096, 4096}, {1, 0, 0}), mem);
+  EXPECT_DOUBLE_EQ(hw.svla_seconds({{64, 256, 128}}, st), 256.0 / 500e6);
+  EXPECT_DOUBLE_EQ(hw.verify_seconds(), 6 / 500e6);
+  EXPECT_DOUBLE_EQ(hw.state_predict_seconds(4), 10 / 500e6);
+  AnalyticHwParams bad;
+  bad.dram_gbps = 0;
+  EXPECT_THROW(AnalyticHwTiming{bad}, std::invalid_argument);
+}
+
+TEST(GpuModel, SvlaOnGpuPaysLaunchesAndSkipsZeroBlocks) {
+  GpuModel g(device_profile("a100_pcie_80gb"));
+  const std::vector<LinearShape> ls{{64, 256, 256}, {1, 256, 7}};
+  const auto dense = svla_on_gpu(ls, {0, 1, 0});
+  const auto sparse = svla_on_gpu(ls, {0.75, 0.25, 0});
+  EXPECT_DOUBLE_EQ(sparse.layers[0].flops, 0.25 * dense.layers[0].flops);
+  EXPECT_EQ(dense.layers[0].kernels, 7);
+  // Tiny layers: launch overhead dominates (7 kernels x 10 us per layer).
+  EXPECT_GT(g.plan(dense).total_s, 2 * 7 * 10e-6);
+}
+
+}  // namespace
+}  // namespace specvla::sw
