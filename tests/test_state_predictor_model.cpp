@@ -9,27 +9,12 @@
 #include <fmt/format.h>
 
 #include "specvla/state_predictor.hpp"
+#include "state_predictor_configs.hpp"
 #include "tb_common.hpp"
 
 namespace sp = specvla::sp;
 
 namespace {
-
-sp::RealConfig paper_like() {
-  // Per-step delta bounds of +-5 cm / +-0.25 rad and a gripper in [-1, 1]; sigma of
-  // the normalized dimensions 0.1 .. 0.3 (assumed; the paper gives no values);
-  // the paper's T_s = 5 and T_d = 0.2 m.
-  sp::RealConfig rc;
-  for (int k = 0; k < sp::DIMS; ++k) {
-    const double r = k < 3 ? 0.05 : (k < 6 ? 0.25 : 1.0);
-    rc.a_low[k] = -r;
-    rc.a_high[k] = r;
-    rc.sigma[k] = 0.1 + 0.03 * k;
-  }
-  rc.t_s = 5.0;
-  rc.t_d = 0.2;
-  return rc;
-}
 
 sp::RealConfig random_config(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -61,7 +46,7 @@ void expect_invalid(F&& f, const std::string& needle) {
 
 TEST(StatePredictorModel, ConfigValidation) {
   auto bad = [](auto mutate, const std::string& needle) {
-    sp::RealConfig rc = paper_like();
+    sp::RealConfig rc = specvla::tb::sp::example_config();
     mutate(rc);
     expect_invalid([&] { sp::Config::from_real(rc); }, needle);
   };
@@ -77,11 +62,11 @@ TEST(StatePredictorModel, ConfigValidation) {
   bad([](sp::RealConfig& r) { r.t_s = NAN; }, "t_s");
   bad([](sp::RealConfig& r) { r.t_d = -0.1; }, "t_d");
   bad([](sp::RealConfig& r) { r.t_d = INFINITY; }, "t_d");
-  EXPECT_NO_THROW(sp::Config::from_real(paper_like()));
+  EXPECT_NO_THROW(sp::Config::from_real(specvla::tb::sp::example_config()));
 }
 
 TEST(StatePredictorModel, BadRuntimeInputs) {
-  const sp::Config cfg = sp::Config::from_real(paper_like());
+  const sp::Config cfg = sp::Config::from_real(specvla::tb::sp::example_config());
   std::array<double, 7> a{}, b{};
   a[3] = NAN;
   expect_invalid([&] { sp::verify(cfg, a, b); }, "not finite");
@@ -120,7 +105,7 @@ TEST(StatePredictorModel, Encodings) {
 }
 
 TEST(StatePredictorModel, FloatReferencesByHand) {
-  const sp::RealConfig rc = paper_like();
+  const sp::RealConfig rc = specvla::tb::sp::example_config();
   std::array<double, 7> a{}, b{};
   EXPECT_EQ(sp::verify_distance_float(rc, a, a), 0.0);
   // Dimension 0 from A_low to A_high: normalized difference 1, weight 1/sigma.
@@ -211,7 +196,7 @@ TEST(StatePredictorModel, EpsilonBoundState) {
   for (uint64_t seed : specvla::tb::seeds(2000, 20)) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(-2.0, 2.0), v(0.0, 1.0);
-    sp::RealConfig rc = paper_like();
+    sp::RealConfig rc = specvla::tb::sp::example_config();
     for (int i = 0; i < 20000; ++i) {
       const std::array<double, 3> g{u(rng), u(rng), u(rng)};
       std::array<double, 3> o{};
@@ -240,7 +225,7 @@ TEST(StatePredictorModel, EpsilonBoundState) {
 }
 
 TEST(StatePredictorModel, HostEntryPointsMatchRaw) {
-  const sp::Config cfg = sp::Config::from_real(paper_like());
+  const sp::Config cfg = sp::Config::from_real(specvla::tb::sp::example_config());
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-2.5, 2.5);
   for (int i = 0; i < 1000; ++i) {

@@ -5,3 +5,13 @@ add_executable(test_state_predictor_model ${CMAKE_CURRENT_SOURCE_DIR}/test_state
 target_link_libraries(test_state_predictor_model PRIVATE specvla_tb_common specvla_vstate_predictor GTest::gtest_main)
 target_compile_options(test_state_predictor_model PRIVATE -Wall -Wextra)
 gtest_discover_tests(test_state_predictor_model PROPERTIES LABELS "quick;model;state_predictor")
+
+add_executable(test_state_predictor_rtl ${CMAKE_CURRENT_SOURCE_DIR}/test_state_predictor_rtl.cpp)
+target_link_libraries(test_state_predictor_rtl PRIVATE specvla_tb_state_predictor GTest::gtest_main)
+target_compile_options(test_state_predictor_rtl PRIVATE -Wall -Wextra)
+gtest_discover_tests(test_state_predictor_rtl PROPERTIES LABELS "quick;rtl;state_predictor")
+# Long regression: the same random cross-checks over 500 seeds (no extra Verilation).
+add_test(NAME state_predictor_rtl_long_random
+  COMMAND test_state_predictor_rtl --gtest_filter=StatePredictorRandom.*)
+set_tests_properties(state_predictor_rtl_long_random PROPERTIES LABELS "long;rtl;state_predictor"
+  ENVIRONMENT "SPECVLA_SEEDS=500")
