@@ -1,0 +1,93 @@
+// Golden model of the SIMD PE array (rtl/pe_unit.v, rtl/pe_line.v,
+// rtl/pe_array.v): the bit-exact output of a layer (docs/numerics.md §7) and
+// the cycle count of the RTL for a given condensed stream and layer shape
+// (docs/arch.md "PE array").
+//
+// Streams are the per-lane condensed streams of numerics §6 (specvla::Beat,
+// e.g. from specvla::condense()); lane l feeds PE line l. The array computes
+// P = pe_per_line output columns at a time (one tile); the feeder replays every
+// lane's stream once per tile, tile 0 first, with the tile index attached.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "specvla/params.hpp"
+#include "specvla/preproc.hpp"
+
+namespace specvla::pe {
+
+using Streams = std::vector<std::vector<Beat>>;
+// Weights W[k, m]: K = k_blocks * BLOCK rows (reduction dimension) x M columns.
+using WeightMat = Eigen::Matrix<int16_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+// Layer result dY (before scaling): rows x M, values of ACC_W-bit registers.
+using OutMat = Eigen::Matrix<int64_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// One array configuration. Defaults: rtl/specvla_params.vh (paper: 8 x 32 x 32);
+// res_depth is the RTL parameter ResDepth (rows a line may hold finished or in
+// flight before it waits for the other lines), a design choice of this kit.
+struct ArrayConfig {
+  int lines = param::PE_LINES;
+  int pe_per_line = param::PE_PER_LINE;
+  int g = param::PE_G;
+  int res_depth = 8;
+  int acc_w = param::ACC_W;
+  int tile_w = 12;  // RTL TileW: tile index width
+  // Throws std::invalid_argument unless g == BLOCK, sizes >= 1, acc_w in [31, 63].
+  void check() const;
+  int64_t multipliers() const { return int64_t{lines} * pe_per_line * g; }
+};
+
+struct LayerShape {
+  int rows = 0;      // N tokens
+  int k_blocks = 0;  // K / BLOCK
+  int cols = 0;      // M output columns
+};
+
+// Number of tiles of pe_per_line output columns (the last may be partial).
+int tiles(const LayerShape& s, const ArrayConfig& c);
+// Lines that receive blocks: min(lines, k_blocks) (stripe b -> lane b % lines).
+int active_lines(const LayerShape& s, const ArrayConfig& c);
+// v as a `bits`-bit two's complement register holds it.
+int64_t wrap(int64_t v, int bits);
+
+// Value one beat adds to the accumulator of column m (numerics §7, before the
+// ACC_W wrap): label 0 sext codes, 1 zext, 2 sext << LP_W, 3 nothing.
+int64_t beat_term(const Beat& b, const WeightMat& w, int m);
+
+// The array's output for the whole layer (all tiles): out(n, m) is the ACC_W-bit
+// sum over lines of each line's ACC_W-bit row accumulator, exactly as the RTL
+// computes it. Throws std::invalid_argument when the streams do not fit the
+// shape: streams.size() != lines, a line below active_lines() that does not
+// close exactly `rows` rows, a line above it that is not empty, a beat after
+// the last row_last, a label > 3, a label-3 beat without row_last, a payload
+// bidx >= k_blocks, or W not (k_blocks*BLOCK) x cols.
+OutMat layer_output(const Streams& streams, const WeightMat& w, const LayerShape& s,
+                    const ArrayConfig& c);
+
+// Cycle count of the RTL (exact, not an estimate) when every line's input is
+// valid whenever it has a beat left and the output is always ready. Cycle 0 is
+// the first cycle after reset release; `cycles` counts up to and including the
+// cycle of the last output handshake. The recurrence (docs/arch.md):
+//   accept a_l(j) = a_l(j-1) + 1, and for the last beat of the line's r-th row
+//                   (over all tiles) additionally >= pop(r - res_depth) + 1;
+//   pop(r) = max(pop(r-1) + 1, max over active lines of a_l(last of r) + P + 2);
+//   cycles = pop(last row) + 2.
+struct CycleReport {
+  int64_t cycles = 0;
+  int64_t rows_out = 0;       // row results (tiles x rows)
+  int64_t beats_max = 0;      // beats of the busiest line over all tiles
+  int64_t beats_total = 0;    // beats of all lines over all tiles
+  int64_t payload_beats = 0;  // of which labels 0, 1, 2 (markers excluded)
+  int64_t useful_macs = 0;    // payload beats x g x columns of their tile that exist
+  int64_t latency = 0;        // fill + drain of one beat: P + 3 cycles
+  // Lower bound of any schedule of this design: busiest line one beat per
+  // cycle, plus fill/drain.
+  int64_t lower_bound() const { return beats_max + latency; }
+  // useful MACs / (multipliers x cycles)
+  double utilization(const ArrayConfig& c) const;
+};
+CycleReport cycles(const Streams& streams, const LayerShape& s, const ArrayConfig& c);
+
+}  // namespace specvla::pe

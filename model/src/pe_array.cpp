@@ -1,0 +1,164 @@
+// Golden model of the PE array: see specvla/pe_array.hpp and docs/arch.md.
+#include "specvla/pe_array.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace specvla::pe {
+namespace {
+
+constexpr int B = param::BLOCK;
+
+// Operand of the multiplier: the 4-bit code, sign-extended for labels 0 and 2,
+// zero-extended for label 1 (numerics §5).
+int act_operand(uint8_t code, uint8_t label) {
+  const int c = code & 0xF;
+  if (label == LABEL_HI_LO) return c;
+  return (c & 0x8) ? c - 16 : c;
+}
+
+// Row boundaries of one line's stream: index of each row_last beat. Checks the
+// structure every consumer of the stream relies on.
+std::vector<size_t> row_ends(const std::vector<Beat>& st, int line, const LayerShape& s) {
+  std::vector<size_t> ends;
+  for (size_t j = 0; j < st.size(); ++j) {
+    const Beat& b = st[j];
+    if (b.label > LABEL_MARKER)
+      throw std::invalid_argument(fmt::format("pe: line {} beat {}: label {} > 3", line, j, b.label));
+    if (b.label == LABEL_MARKER && !b.row_last)
+      throw std::invalid_argument(fmt::format("pe: line {} beat {}: row marker without row_last", line, j));
+    if (b.label != LABEL_MARKER && b.bidx >= static_cast<uint32_t>(s.k_blocks))
+      throw std::invalid_argument(
+          fmt::format("pe: line {} beat {}: bidx {} >= k_blocks {}", line, j, b.bidx, s.k_blocks));
+    if (b.row_last) ends.push_back(j);
+  }
+  if (!st.empty() && !st.back().row_last)
+    throw std::invalid_argument(fmt::format("pe: line {}: beats after the last row_last", line));
+  return ends;
+}
+
+void check_streams(const Streams& st, const LayerShape& s, const ArrayConfig& c,
+                   std::vector<std::vector<size_t>>* ends) {
+  c.check();
+  if (s.rows < 0 || s.k_blocks < 1 || s.cols < 1)
+    throw std::invalid_argument(fmt::format("pe: bad layer shape {} x {} blocks x {} columns", s.rows,
+                                            s.k_blocks, s.cols));
+  if (static_cast<int>(st.size()) != c.lines)
+    throw std::invalid_argument(fmt::format("pe: {} streams for {} lines", st.size(), c.lines));
+  if (tiles(s, c) > (1 << c.tile_w))
+    throw std::invalid_argument(fmt::format("pe: {} tiles exceed the {}-bit tile index", tiles(s, c), c.tile_w));
+  const int act = active_lines(s, c);
+  ends->assign(c.lines, {});
+  for (int l = 0; l < c.lines; ++l) {
+    (*ends)[l] = row_ends(st[l], l, s);
+    if (l >= act && !st[l].empty())
+      throw std::invalid_argument(fmt::format("pe: line {} has beats but only {} lines get blocks", l, act));
+    if (l < act && static_cast<int>((*ends)[l].size()) != s.rows)
+      throw std::invalid_argument(
+          fmt::format("pe: line {} closes {} rows, layer has {}", l, (*ends)[l].size(), s.rows));
+  }
+}
+
+}  // namespace
+
+void ArrayConfig::check() const {
+  if (g != B) throw std::invalid_argument(fmt::format("pe: g = {} must equal BLOCK = {}", g, B));
+  if (lines < 1 || pe_per_line < 1 || res_depth < 1)
+    throw std::invalid_argument(
+        fmt::format("pe: bad configuration {} lines x {} PEs, depth {}", lines, pe_per_line, res_depth));
+  if (acc_w < 31 || acc_w > 63) throw std::invalid_argument(fmt::format("pe: acc_w {} not in [31, 63]", acc_w));
+  if (tile_w < 1 || tile_w > 30) throw std::invalid_argument(fmt::format("pe: tile_w {} not in [1, 30]", tile_w));
+}
+
+int tiles(const LayerShape& s, const ArrayConfig& c) { return (s.cols + c.pe_per_line - 1) / c.pe_per_line; }
+
+int active_lines(const LayerShape& s, const ArrayConfig& c) { return std::min(c.lines, s.k_blocks); }
+
+int64_t wrap(int64_t v, int bits) {
+  const uint64_t mask = (uint64_t{1} << bits) - 1;
+  uint64_t u = static_cast<uint64_t>(v) & mask;
+  if (u >> (bits - 1)) u |= ~mask;
+  return static_cast<int64_t>(u);
+}
+
+int64_t beat_term(const Beat& b, const WeightMat& w, int m) {
+  if (b.label == LABEL_MARKER) return 0;
+  int64_t sum = 0;
+  for (int e = 0; e < B; ++e) sum += int64_t{act_operand(b.code[e], b.label)} * w(b.bidx * B + e, m);
+  return b.label == LABEL_HI_HI ? sum * (1 << param::LP_W) : sum;
+}
+
+OutMat layer_output(const Streams& streams, const WeightMat& w, const LayerShape& s, const ArrayConfig& c) {
+  std::vector<std::vector<size_t>> ends;
+  check_streams(streams, s, c, &ends);
+  if (w.rows() != int64_t{s.k_blocks} * B || w.cols() != s.cols)
+    throw std::invalid_argument(fmt::format("pe: W is {} x {}, layer needs {} x {}", w.rows(), w.cols(),
+                                            int64_t{s.k_blocks} * B, s.cols));
+  OutMat out = OutMat::Zero(s.rows, s.cols);
+  const int act = active_lines(s, c);
+  // Tiles do not change the arithmetic: column m is PE m % P of tile m / P.
+  for (int l = 0; l < act; ++l) {
+    int row = 0;
+    std::vector<int64_t> acc(s.cols, 0);
+    for (const Beat& b : streams[l]) {
+      for (int m = 0; m < s.cols; ++m) acc[m] = wrap(acc[m] + wrap(beat_term(b, w, m), c.acc_w), c.acc_w);
+      if (b.row_last) {
+        for (int m = 0; m < s.cols; ++m) {
+          out(row, m) = wrap(out(row, m) + acc[m], c.acc_w);
+          acc[m] = 0;
+        }
+        ++row;
+      }
+    }
+  }
+  return out;
+}
+
+double CycleReport::utilization(const ArrayConfig& c) const {
+  return cycles ? static_cast<double>(useful_macs) / (static_cast<double>(c.multipliers()) * cycles) : 0.0;
+}
+
+CycleReport cycles(const Streams& streams, const LayerShape& s, const ArrayConfig& c) {
+  std::vector<std::vector<size_t>> ends;
+  check_streams(streams, s, c, &ends);
+  const int act = active_lines(s, c);
+  const int nt = tiles(s, c);
+  const int P = c.pe_per_line;
+  CycleReport r;
+  r.latency = P + 3;
+  r.rows_out = int64_t{nt} * s.rows;
+  for (int l = 0; l < act; ++l) {
+    int64_t payload = 0;
+    for (const Beat& b : streams[l]) payload += b.label != LABEL_MARKER;
+    const int64_t beats = static_cast<int64_t>(streams[l].size()) * nt;
+    r.beats_total += beats;
+    r.beats_max = std::max(r.beats_max, beats);
+    r.payload_beats += payload * nt;
+    r.useful_macs += payload * int64_t{c.g} * s.cols;  // every column of every tile once
+  }
+  if (r.rows_out == 0 || act == 0) return r;
+
+  // Row-by-row recurrence over the rows of all tiles (tile-major).
+  std::vector<int64_t> pop(r.rows_out, 0);
+  std::vector<int64_t> last_accept(act, -1);  // accept cycle of each line's previous beat
+  for (int64_t row = 0; row < r.rows_out; ++row) {
+    const int n = static_cast<int>(row % s.rows);
+    int64_t ready = row > 0 ? pop[row - 1] + 1 : 0;
+    for (int l = 0; l < act; ++l) {
+      const size_t first = n == 0 ? 0 : ends[l][n - 1] + 1;
+      const size_t nbeats = ends[l][n] - first + 1;
+      // Beats before the row's last one enter back to back.
+      int64_t a = last_accept[l] + static_cast<int64_t>(nbeats);
+      if (row >= c.res_depth) a = std::max(a, pop[row - c.res_depth] + 1);
+      last_accept[l] = a;
+      ready = std::max(ready, a + P + 2);
+    }
+    pop[row] = ready;
+  }
+  r.cycles = pop[r.rows_out - 1] + 2;
+  return r;
+}
+
+}  // namespace specvla::pe

@@ -1,0 +1,125 @@
+// PE line (docs/arch.md "PE array"): PePerLine PE units chained by hard-wired
+// shift connections. One lane of the condensed block stream (docs/numerics.md
+// §6) enters at the head, one beat per cycle; the beat reaches PE p p cycles
+// later, and PE p accumulates output column tile*PePerLine + p of the row.
+//
+// Input beat: the §6 lane output beat plus the tile index it is computed for
+// (the feeder replays the lane's stream once per tile of output columns). The
+// weight address of a beat is {tile, bidx}.
+//
+// Flow control: the chain itself never stalls. The head refuses a row's last
+// beat (in_ready_o low) while ResDepth rows are admitted and not yet popped, so
+// no PE's result FIFO can overflow; beats that do not end a row always enter.
+// in_ready_o therefore depends on in_last_i (never on in_valid_i).
+//
+// Row results: res_valid_o rises when the last PE has finished the oldest
+// row; res_data_o holds its PePerLine sums (column p at [p*AccW +: AccW]);
+// res_pop_i (only while res_valid_o) removes it from every PE.
+`include "specvla_params.vh"
+
+module pe_line #(
+  parameter integer G         = `SPECVLA_PE_G,
+  parameter integer PePerLine = `SPECVLA_PE_PER_LINE,
+  parameter integer LpW       = `SPECVLA_LP_W,
+  parameter integer WW        = `SPECVLA_W_W,
+  parameter integer AccW      = `SPECVLA_ACC_W,
+  parameter integer LabelW    = `SPECVLA_LABEL_W,
+  parameter integer BidxW     = `SPECVLA_BIDX_W,
+  parameter integer TileW     = 12,  // up to 4096 tiles of output columns
+  parameter integer ResDepth  = 8
+) (
+  input  wire                            clk_i,
+  input  wire                            rst_ni,
+  input  wire                            in_valid_i,
+  output wire                            in_ready_o,
+  input  wire [LabelW-1:0]               in_label_i,
+  input  wire [G*LpW-1:0]                in_code_i,
+  input  wire [BidxW-1:0]                in_bidx_i,
+  input  wire [TileW-1:0]                in_tile_i,
+  input  wire                            in_last_i,
+  output wire [PePerLine-1:0]            w_req_o,
+  output wire [PePerLine*(TileW+BidxW)-1:0] w_addr_o,
+  input  wire [PePerLine*G*WW-1:0]       w_data_i,
+  output wire                            res_valid_o,
+  output wire [PePerLine*AccW-1:0]       res_data_o,
+  input  wire                            res_pop_i
+);
+  localparam integer AddrW = TileW + BidxW;
+  localparam integer CntW  = $clog2(ResDepth + 1);
+
+  // ---- Head: row admission --------------------------------------------------
+  reg  [CntW-1:0] rows_q;  // rows whose last beat entered and that are not popped
+  wire            room   = rows_q < ResDepth[CntW-1:0];
+  assign in_ready_o = ~in_last_i | room;
+  wire            accept = in_valid_i & in_ready_o;
+  wire            pop    = res_pop_i & res_valid_o;
+  wire            admit  = accept & in_last_i;
+
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) rows_q <= {CntW{1'b0}};
+    else if (admit && !pop) rows_q <= rows_q + 1'b1;
+    else if (pop && !admit) rows_q <= rows_q - 1'b1;
+  end
+
+  // ---- Shift chain -------------------------------------------------------------
+  // Signals entering stage p are at index p; index PePerLine is the chain end.
+  wire [PePerLine:0]              ch_v;
+  wire [(PePerLine+1)*LabelW-1:0] ch_label;
+  wire [(PePerLine+1)*G*LpW-1:0]  ch_code;
+  wire [(PePerLine+1)*AddrW-1:0]  ch_addr;
+  wire [PePerLine:0]              ch_last;
+  wire [PePerLine-1:0]            res_v;
+
+  assign ch_v[0]                = accept;
+  assign ch_label[0 +: LabelW]  = in_label_i;
+  assign ch_code[0 +: G*LpW]    = in_code_i;
+  assign ch_addr[0 +: AddrW]    = {in_tile_i, in_bidx_i};
+  assign ch_last[0]             = in_last_i;
+
+  genvar p;
+  generate
+    for (p = 0; p < PePerLine; p = p + 1) begin : g_pe
+      pe_unit #(
+        .G(G), .LpW(LpW), .WW(WW), .AccW(AccW), .LabelW(LabelW), .AddrW(AddrW),
+        .ResDepth(ResDepth)
+      ) u_pe (
+        .clk_i       (clk_i),
+        .rst_ni      (rst_ni),
+        .in_valid_i  (ch_v[p]),
+        .in_label_i  (ch_label[p*LabelW +: LabelW]),
+        .in_code_i   (ch_code[p*G*LpW +: G*LpW]),
+        .in_addr_i   (ch_addr[p*AddrW +: AddrW]),
+        .in_last_i   (ch_last[p]),
+        .out_valid_o (ch_v[p+1]),
+        .out_label_o (ch_label[(p+1)*LabelW +: LabelW]),
+        .out_code_o  (ch_code[(p+1)*G*LpW +: G*LpW]),
+        .out_addr_o  (ch_addr[(p+1)*AddrW +: AddrW]),
+        .out_last_o  (ch_last[p+1]),
+        .w_req_o     (w_req_o[p]),
+        .w_addr_o    (w_addr_o[p*AddrW +: AddrW]),
+        .w_data_i    (w_data_i[p*G*WW +: G*WW]),
+        .res_valid_o (res_v[p]),
+        .res_data_o  (res_data_o[p*AccW +: AccW]),
+        .res_pop_i   (pop)
+      );
+    end
+  endgenerate
+
+  // The last PE is the last to finish a row: when its FIFO holds the row,
+  // every PE's does.
+  assign res_valid_o = res_v[PePerLine-1];
+
+  // The chain end is unused: the beat has visited every PE.
+  /* verilator lint_off UNUSED */
+  wire unused_end = ch_v[PePerLine] ^ ch_last[PePerLine] ^ (^ch_label[PePerLine*LabelW +: LabelW]) ^
+                    (^ch_code[PePerLine*G*LpW +: G*LpW]) ^ (^ch_addr[PePerLine*AddrW +: AddrW]) ^
+                    (^res_v);
+  /* verilator lint_on UNUSED */
+
+`ifdef SPECVLA_ASSERT
+  always @(posedge clk_i) begin
+    if (res_pop_i && !res_valid_o) $error("pe_line: pop without a finished row");
+    if (res_valid_o && !(&res_v)) $error("pe_line: last PE finished a row before an earlier PE");
+  end
+`endif
+endmodule

@@ -1,0 +1,194 @@
+// SIMD PE unit (docs/arch.md "PE array", arithmetic docs/numerics.md §7).
+//
+// One PE of a PE line. It owns one output column of the current tile and
+//  * holds the beat of the condensed stream that passes it this cycle in its
+//    stage register and forwards it to the next PE of the line the next cycle
+//    (the paper's hard-wired shift connection; the chain never stalls, empty
+//    slots travel as bubbles);
+//  * asks its weight bank for the G weights W[G*b .. G*b+G-1, column] of the
+//    beat entering the stage (synchronous read: address in cycle t, data in
+//    cycle t+1, while the beat sits in the stage register);
+//  * multiplies the G 4-bit codes (5-bit signed operand {label != 1 & code[3],
+//    code}) with the weights, adds the products in a log2(G)-level adder tree
+//    and registers the block partial sum (pipeline stage 2);
+//  * accumulates the partial sum (shifted left by LpW for label 2) into an
+//    AccW-bit accumulator that restarts at 0 after each row's last beat
+//    (stage 3), and pushes the finished row sum into a small result FIFO.
+//
+// The FIFO is popped by the line for all its PEs at once. The line admits a
+// row's last beat only while fewer than ResDepth rows are admitted and not yet
+// popped, so a push never meets a full FIFO (asserted under SPECVLA_ASSERT).
+`include "specvla_params.vh"
+
+module pe_unit #(
+  parameter integer G        = `SPECVLA_PE_G,      // multipliers per PE (= BLOCK)
+  parameter integer LpW      = `SPECVLA_LP_W,      // activation code width
+  parameter integer WW       = `SPECVLA_W_W,       // weight width (signed)
+  parameter integer AccW     = `SPECVLA_ACC_W,     // accumulator width (signed)
+  parameter integer LabelW   = `SPECVLA_LABEL_W,
+  parameter integer AddrW    = `SPECVLA_BIDX_W + 12,  // weight address {tile, bidx}
+  parameter integer ResDepth = 8                   // result FIFO entries (rows)
+) (
+  input  wire                clk_i,
+  input  wire                rst_ni,
+  // Beat entering this PE (from the line head or the previous PE).
+  input  wire                in_valid_i,
+  input  wire [LabelW-1:0]   in_label_i,
+  input  wire [G*LpW-1:0]    in_code_i,
+  input  wire [AddrW-1:0]    in_addr_i,     // {tile, bidx}
+  input  wire                in_last_i,
+  // The beat held in the stage register, towards the next PE.
+  output wire                out_valid_o,
+  output wire [LabelW-1:0]   out_label_o,
+  output wire [G*LpW-1:0]    out_code_o,
+  output wire [AddrW-1:0]    out_addr_o,
+  output wire                out_last_o,
+  // Weight bank port (1-cycle synchronous read).
+  output wire                w_req_o,
+  output wire [AddrW-1:0]    w_addr_o,
+  input  wire [G*WW-1:0]     w_data_i,      // weights of the beat in the stage register
+  // Row results.
+  output wire                res_valid_o,   // FIFO not empty
+  output wire [AccW-1:0]     res_data_o,    // oldest row sum
+  input  wire                res_pop_i
+);
+  localparam integer ProdW = WW + LpW + 1;              // s5 x s16 -> s21
+  localparam integer LogG  = $clog2(G);
+  localparam integer PsW   = ProdW + LogG;              // block partial sum
+  localparam integer PtrW  = (ResDepth > 1) ? $clog2(ResDepth) : 1;
+  localparam integer CntW  = $clog2(ResDepth + 1);
+  localparam [LabelW-1:0] LabelHiLo = 1;
+  localparam [LabelW-1:0] LabelHiHi = 2;
+  localparam [LabelW-1:0] LabelMark = 3;
+
+  // ---- Stage 1: shift register (one beat per cycle, never stalls) ---------
+  reg              v_q;
+  reg [LabelW-1:0] label_q;
+  reg [G*LpW-1:0]  code_q;
+  reg [AddrW-1:0]  addr_q;
+  reg              last_q;
+
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      v_q     <= 1'b0;
+      label_q <= {LabelW{1'b0}};
+      code_q  <= {(G*LpW){1'b0}};
+      addr_q  <= {AddrW{1'b0}};
+      last_q  <= 1'b0;
+    end else begin
+      v_q     <= in_valid_i;
+      label_q <= in_label_i;
+      code_q  <= in_code_i;
+      addr_q  <= in_addr_i;
+      last_q  <= in_valid_i & in_last_i;
+    end
+  end
+
+  assign out_valid_o = v_q;
+  assign out_label_o = label_q;
+  assign out_code_o  = code_q;
+  assign out_addr_o  = addr_q;
+  assign out_last_o  = last_q;
+
+  // A row marker needs no weights.
+  assign w_req_o  = in_valid_i & (in_label_i != LabelMark);
+  assign w_addr_o = in_addr_i;
+
+  // ---- Stage 1 datapath: G multipliers and the adder tree ------------------
+  reg [G*PsW-1:0] t;  // tree nodes, t[i] = t[i*PsW +: PsW]
+  reg [PsW-1:0]   psum;
+  reg [LpW:0]     act;
+  reg [ProdW-1:0] prod;
+  integer         e;
+  integer         w;
+
+  always @* begin
+    for (e = 0; e < G; e = e + 1) begin
+      act  = {(label_q != LabelHiLo) & code_q[e*LpW + LpW-1], code_q[e*LpW +: LpW]};
+      prod = $signed(act) * $signed(w_data_i[e*WW +: WW]);
+      t[e*PsW +: PsW] = {{LogG{prod[ProdW-1]}}, prod};
+    end
+    for (w = G / 2; w >= 1; w = w / 2) begin
+      for (e = 0; e < w; e = e + 1) t[e*PsW +: PsW] = t[2*e*PsW +: PsW] + t[(2*e + 1)*PsW +: PsW];
+    end
+    psum = t[0 +: PsW];
+  end
+
+  // ---- Stage 2: partial-sum register ---------------------------------------
+  reg           ps_add_q;   // contributes (label 0, 1, 2)
+  reg           ps_hi_q;    // label 2: shift left by LpW
+  reg           ps_last_q;  // row ends here
+  reg [PsW-1:0] ps_q;
+
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      ps_add_q  <= 1'b0;
+      ps_hi_q   <= 1'b0;
+      ps_last_q <= 1'b0;
+      ps_q      <= {PsW{1'b0}};
+    end else begin
+      ps_add_q  <= v_q & (label_q != LabelMark);
+      ps_hi_q   <= label_q == LabelHiHi;
+      ps_last_q <= last_q;
+      ps_q      <= psum;
+    end
+  end
+
+  // ---- Stage 3: accumulator and result FIFO --------------------------------
+  reg  [AccW-1:0] acc_q;
+  wire [AccW-1:0] ps_ext  = {{(AccW - PsW){ps_q[PsW-1]}}, ps_q};
+  wire [AccW-1:0] addend  = ps_hi_q ? (ps_ext << LpW) : ps_ext;
+  wire [AccW-1:0] acc_sum = acc_q + (ps_add_q ? addend : {AccW{1'b0}});
+
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) acc_q <= {AccW{1'b0}};
+    else if (ps_last_q) acc_q <= {AccW{1'b0}};
+    else if (ps_add_q) acc_q <= acc_sum;
+  end
+
+  reg [AccW-1:0] mem_q [0:ResDepth-1];
+  reg [PtrW-1:0] wptr_q;
+  reg [PtrW-1:0] rptr_q;
+  reg [CntW-1:0] cnt_q;
+  wire           push = ps_last_q;
+  wire           pop  = res_pop_i & (cnt_q != {CntW{1'b0}});
+
+  function automatic [PtrW-1:0] ptr_inc(input [PtrW-1:0] p);
+    ptr_inc = (p == ResDepth[PtrW-1:0] - 1'b1) ? {PtrW{1'b0}} : p + 1'b1;
+  endfunction
+
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      wptr_q <= {PtrW{1'b0}};
+      rptr_q <= {PtrW{1'b0}};
+      cnt_q  <= {CntW{1'b0}};
+    end else begin
+      if (push) wptr_q <= ptr_inc(wptr_q);
+      if (pop) rptr_q <= ptr_inc(rptr_q);
+      if (push && !pop) cnt_q <= cnt_q + 1'b1;
+      else if (pop && !push) cnt_q <= cnt_q - 1'b1;
+    end
+  end
+
+  // Storage without reset (data only; the pointers qualify it).
+  always @(posedge clk_i) begin
+    if (push) mem_q[wptr_q] <= acc_sum;
+  end
+
+  assign res_valid_o = cnt_q != {CntW{1'b0}};
+  assign res_data_o  = mem_q[rptr_q];
+
+`ifdef SPECVLA_ASSERT
+  initial begin
+    if (G < 2 || (G & (G - 1)) != 0) $error("pe_unit: G must be a power of two >= 2");
+    if (AccW < PsW + LpW) $error("pe_unit: AccW too small for one shifted partial sum");
+    if (ResDepth < 1) $error("pe_unit: ResDepth must be >= 1");
+  end
+  always @(posedge clk_i) begin
+    if (push && !pop && cnt_q == ResDepth[CntW-1:0])
+      $error("pe_unit: result FIFO overflow (line admission broken)");
+    if (res_pop_i && cnt_q == {CntW{1'b0}})
+      $error("pe_unit: pop of an empty result FIFO");
+  end
+`endif
+endmodule

@@ -1,0 +1,182 @@
+// Verilator harness of rtl/pe_array.v, templated on the Verilated class so one
+// harness serves every configuration (tb/pe.cmake). It drives the lines'
+// streams (one replay per tile, tile index attached), serves the weight bank
+// read ports (1-cycle synchronous read straight from W; garbage when a PE does
+// not request), applies random input bubbles and output backpressure, and
+// collects the row results.
+#pragma once
+#include <algorithm>
+#include <cstdint>
+#include <deque>
+#include <random>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "specvla/pe_array.hpp"
+#include "preproc_harness.hpp"
+#include "tb_common.hpp"
+
+namespace specvla::pe::tb {
+
+// Port bit access: specvla::tb::set_bits / get_bits / set16 of
+// preproc_harness.hpp (generic over plain integers and VlWide).
+using specvla::tb::get_bits;
+using specvla::tb::set16;
+using specvla::tb::set_bits;
+
+struct RunOptions {
+  double bubble = 0.0;        // probability a line with a beat left offers nothing this cycle
+  double backpressure = 0.0;  // probability out_ready is low
+  int64_t reset_after = -1;   // >= 0: run this many cycles, reset, then run the layer from the start
+  int64_t max_cycles = 0;     // 0: automatic bound
+  uint64_t seed = 1;
+};
+
+struct RunResult {
+  OutMat out;            // rows x cols (the harness drops columns of a partial tile beyond cols)
+  int64_t outputs = 0;   // row results received
+  int64_t cycles = 0;    // first cycle after reset .. last output handshake, inclusive
+  bool timeout = false;
+};
+
+template <class V>
+class PeArrayTb {
+ public:
+  PeArrayTb(const std::string& name, const ArrayConfig& cfg, bool trace)
+      : cfg_(cfg), dut_(name, trace) {}
+
+  std::string keep_wave() { return dut_.keep(); }
+  uint64_t sim_cycles() const { return dut_.cycle(); }
+
+  RunResult run(const Streams& st, const WeightMat& w, const LayerShape& s, const RunOptions& o) {
+    std::mt19937_64 rng(o.seed);
+    init_ports();
+    dut_.reset(2);
+    if (o.reset_after >= 0) {
+      drive(st, w, s, o, rng, o.reset_after);  // partial run, result discarded
+      init_ports();
+      dut_.reset(3);
+    }
+    return drive(st, w, s, o, rng, -1);
+  }
+
+ private:
+  struct Item {
+    const Beat* beat;
+    int tile;
+  };
+
+  void init_ports() {
+    auto& m = dut_.m();
+    m.clk_i = 0;
+    m.in_valid_i = 0;
+    m.in_last_i = 0;
+    m.out_ready_i = 0;
+    m.line_en_i = 0;
+  }
+
+  RunResult drive(const Streams& st, const WeightMat& w, const LayerShape& s, const RunOptions& o,
+                  std::mt19937_64& rng, int64_t stop_after) {
+    auto& m = dut_.m();
+    constexpr int B = param::BLOCK;
+    const int L = cfg_.lines, P = cfg_.pe_per_line, nt = tiles(s, cfg_);
+    const int addr_w = cfg_.tile_w + param::BIDX_W;
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const int act = active_lines(s, cfg_);
+
+    std::vector<std::deque<Item>> q(L);
+    for (int l = 0; l < act; ++l)
+      for (int t = 0; t < nt; ++t)
+        for (const Beat& b : st[l]) q[l].push_back({&b, t});
+    size_t longest = 0;
+    for (auto& d : q) longest = std::max(longest, d.size());
+
+    m.line_en_i = 0;
+    for (int l = 0; l < act; ++l) set_bits(m.line_en_i, l, 1, 1);
+
+    RunResult r;
+    r.out = OutMat::Zero(s.rows, s.cols);
+    const int64_t expect = int64_t{nt} * s.rows;
+    // Generous bound: a hang (lost row, dead handshake) shows up as a timeout.
+    const int64_t limit =
+        o.max_cycles ? o.max_cycles
+                     : static_cast<int64_t>((4 * (static_cast<double>(longest) + expect) + 4 * P + 1000) *
+                                            (1.0 + 20.0 * (o.bubble + o.backpressure)));
+    std::vector<bool> presenting(L, false);
+    std::vector<uint64_t> req_addr(size_t(L) * P);
+    std::vector<bool> req(size_t(L) * P);
+    for (int64_t cyc = 0;; ++cyc) {
+      if (stop_after >= 0 && cyc >= stop_after) return r;
+      if (r.outputs == expect) {
+        return r;
+      }
+      if (cyc > limit) {
+        r.timeout = true;
+        return r;
+      }
+      // Inputs.
+      for (int l = 0; l < L; ++l) {
+        if (!presenting[l] && !q[l].empty() && !(o.bubble > 0 && u(rng) < o.bubble)) presenting[l] = true;
+        set_bits(m.in_valid_i, l, 1, presenting[l]);
+        if (presenting[l]) {
+          const Item& it = q[l].front();
+          set_bits(m.in_label_i, l * 2, 2, it.beat->label);
+          set_bits(m.in_bidx_i, l * param::BIDX_W, param::BIDX_W, it.beat->bidx);
+          set_bits(m.in_tile_i, l * cfg_.tile_w, cfg_.tile_w, static_cast<uint64_t>(it.tile));
+          set_bits(m.in_last_i, l, 1, it.beat->row_last);
+          for (int e = 0; e < B; ++e) set_bits(m.in_code_i, (l * B + e) * 4, 4, it.beat->code[e]);
+        } else {
+          set_bits(m.in_last_i, l, 1, rng() & 1);  // garbage while not valid
+          set_bits(m.in_label_i, l * 2, 2, rng() & 3);
+        }
+      }
+      const bool ready = !(o.backpressure > 0 && u(rng) < o.backpressure);
+      m.out_ready_i = ready;
+      dut_.eval();
+      // Handshakes and weight requests of this cycle.
+      for (int l = 0; l < L; ++l)
+        if (presenting[l] && get_bits(m.in_ready_o, l, 1)) {
+          q[l].pop_front();
+          presenting[l] = false;
+        }
+      if (m.out_valid_o && ready) {
+        const int64_t k = r.outputs++;
+        if (k < expect) {
+          const int t = static_cast<int>(k / s.rows), n = static_cast<int>(k % s.rows);
+          for (int p = 0; p < P; ++p) {
+            const int col = t * P + p;
+            if (col < s.cols) r.out(n, col) = wrap(static_cast<int64_t>(get_bits(m.out_data_o, p * cfg_.acc_w, cfg_.acc_w)), cfg_.acc_w);
+          }
+        }
+        r.cycles = cyc + 1;
+      }
+      for (int i = 0; i < L * P; ++i) {
+        req[i] = get_bits(m.w_req_o, i, 1);
+        if (req[i]) req_addr[i] = get_bits(m.w_addr_o, i * addr_w, addr_w);
+      }
+      dut_.tick();
+      // Synchronous read data for the beats now in the stage registers.
+      for (int i = 0; i < L * P; ++i) {
+        const int p = i % P;
+        if (!req[i]) {
+          for (int e = 0; e < B; ++e) set16(m.w_data_i, (i * B + e) * 16, static_cast<uint16_t>(rng()));
+          continue;
+        }
+        const uint64_t bidx = req_addr[i] & ((uint64_t{1} << param::BIDX_W) - 1);
+        const int t = static_cast<int>(req_addr[i] >> param::BIDX_W);
+        const int col = t * P + p;
+        for (int e = 0; e < B; ++e) {
+          const int64_t k = static_cast<int64_t>(bidx) * B + e;
+          const uint16_t v = (col < s.cols && k < w.rows()) ? static_cast<uint16_t>(w(k, col)) : 0;
+          set16(m.w_data_i, (i * B + e) * 16, v);
+        }
+      }
+    }
+  }
+
+  ArrayConfig cfg_;
+  specvla::tb::Dut<V> dut_;
+};
+
+}  // namespace specvla::pe::tb

@@ -1,0 +1,102 @@
+// One PE array cross-check: random layer -> streams -> RTL run, compared with
+// the golden model (specvla::pe::layer_output) and with the plain int64
+// product of the codes with the weights. On a mismatch it prints the seed, the
+// first differing (row, column, expected, got) and the path of an FST
+// waveform (the run is replayed with tracing on, runs are deterministic).
+#pragma once
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "pe_array_tb.hpp"
+#include "pe_stream.hpp"
+
+namespace specvla::pe::tb {
+
+// First differing element of two matrices, or "" if equal.
+inline std::string first_mismatch(const OutMat& want, const OutMat& got, const char* what) {
+  if (want.rows() != got.rows() || want.cols() != got.cols())
+    return fmt::format("{}: shape {}x{} vs {}x{}", what, want.rows(), want.cols(), got.rows(), got.cols());
+  for (int64_t n = 0; n < want.rows(); ++n)
+    for (int64_t m = 0; m < want.cols(); ++m)
+      if (want(n, m) != got(n, m))
+        return fmt::format("{}: first mismatch at row {} column {}: expected {} got {}", what, n, m, want(n, m),
+                           got(n, m));
+  return "";
+}
+
+// True if no row sum of the plain product leaves the acc_w-bit range, i.e. the
+// model (which wraps like the RTL) must equal the plain product.
+inline bool within_bound(const OutMat& plain, int acc_w) {
+  const int64_t hi = (int64_t{1} << (acc_w - 1)) - 1, lo = -(int64_t{1} << (acc_w - 1));
+  return plain.maxCoeff() <= hi && plain.minCoeff() >= lo;
+}
+
+struct CheckStats {
+  int64_t rtl_cycles = 0;
+  double seconds = 0;
+};
+
+// Runs one layer on the RTL and checks it. `exact_cycles`: also require the
+// cycle count of specvla::pe::cycles() (only meaningful without bubbles,
+// backpressure and reset).
+template <class V>
+CheckStats check_layer(const std::string& name, const ArrayConfig& cfg, const Layer& ly, const RunOptions& o,
+                       bool exact_cycles) {
+  SCOPED_TRACE(fmt::format("{} seed {} (replay: SPECVLA_SEED={})", name, o.seed, o.seed));
+  const Streams st = streams_of(ly, cfg.lines);
+  const OutMat model = layer_output(st, ly.w, ly.shape, cfg);
+  const OutMat plain = plain_product(ly);
+  CheckStats cs;
+  RunResult r;
+  {
+    PeArrayTb<V> tb(name, cfg, false);
+    const auto t0 = std::chrono::steady_clock::now();
+    r = tb.run(st, ly.w, ly.shape, o);
+    cs.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cs.rtl_cycles = static_cast<int64_t>(tb.sim_cycles());
+  }
+  std::string err;
+  if (r.timeout) err = fmt::format("timeout after {} outputs", r.outputs);
+  if (err.empty()) err = first_mismatch(model, r.out, "RTL vs model");
+  if (err.empty() && within_bound(plain, cfg.acc_w)) err = first_mismatch(plain, r.out, "RTL vs plain int64");
+  int64_t want_cycles = -1;
+  if (err.empty() && exact_cycles) {
+    want_cycles = cycles(st, ly.shape, cfg).cycles;
+    if (want_cycles != r.cycles) err = fmt::format("cycles: model {} RTL {}", want_cycles, r.cycles);
+  }
+  if (!err.empty()) {
+    PeArrayTb<V> tb(name, cfg, true);  // deterministic replay with the waveform
+    tb.run(st, ly.w, ly.shape, o);
+    ADD_FAILURE() << fmt::format("{} seed {}: {} ({}x{} blocks x {} cols); waveform {}", name, o.seed, err,
+                                 ly.shape.rows, ly.shape.k_blocks, ly.shape.cols, tb.keep_wave());
+  }
+  return cs;
+}
+
+// A random layer shape around the configuration: partial tiles in both
+// dimensions (k_blocks not a multiple of lines, cols not a multiple of P), and
+// sometimes fewer blocks than lines.
+inline LayerGen random_gen(std::mt19937_64& rng, const ArrayConfig& cfg, int max_rows) {
+  auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  LayerGen g;
+  g.rows = pick(1, max_rows);
+  g.k_blocks = pick(1, 3 * cfg.lines + 1);
+  g.cols = pick(1, 3 * cfg.pe_per_line + 1);
+  switch (pick(0, 4)) {
+    case 0: break;                                   // paper mix
+    case 1: g.zero = 0; g.low = 1; break;            // all low
+    case 2: g.zero = 0; g.low = 0; break;            // all high
+    case 3: g.zero = 0.9; g.low = 0.1; break;        // mostly zero
+    default: g.zero = std::uniform_real_distribution<double>(0, 1)(rng);
+             g.low = std::uniform_real_distribution<double>(0, 1 - g.zero)(rng);
+  }
+  return g;
+}
+
+}  // namespace specvla::pe::tb

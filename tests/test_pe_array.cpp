@@ -1,0 +1,138 @@
+// PE array RTL cross-checks on small configurations (quick suite):
+//   Vpe_array_l2p4    2 lines x 4 PEs, ResDepth 8
+//   Vpe_array_l3p8    3 lines x 8 PEs, ResDepth 2 (frequent admission stalls)
+//   Vpe_array_l2p3a32 2 lines x 3 PEs, 32-bit accumulator (rows at / past the bound)
+// Each result is compared with the golden model and the plain int64 product.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "Vpe_array_l2p3a32.h"
+#include "Vpe_array_l2p4.h"
+#include "Vpe_array_l3p8.h"
+#include "pe_check.hpp"
+
+using namespace specvla::pe;
+using namespace specvla::pe::tb;
+namespace stb = specvla::tb;
+
+namespace {
+
+ArrayConfig cfg_of(int lines, int pes, int depth, int acc_w = specvla::param::ACC_W) {
+  ArrayConfig c;
+  c.lines = lines;
+  c.pe_per_line = pes;
+  c.res_depth = depth;
+  c.acc_w = acc_w;
+  return c;
+}
+
+template <class V>
+struct Cfg;
+template <>
+struct Cfg<Vpe_array_l2p4> {
+  static ArrayConfig get() { return cfg_of(2, 4, 8); }
+  static constexpr const char* name = "pe_l2p4";
+};
+template <>
+struct Cfg<Vpe_array_l3p8> {
+  static ArrayConfig get() { return cfg_of(3, 8, 2); }
+  static constexpr const char* name = "pe_l3p8";
+};
+template <>
+struct Cfg<Vpe_array_l2p3a32> {
+  static ArrayConfig get() { return cfg_of(2, 3, 8, 32); }
+  static constexpr const char* name = "pe_l2p3a32";
+};
+
+template <class V>
+class PeArray : public ::testing::Test {};
+using Configs = ::testing::Types<Vpe_array_l2p4, Vpe_array_l3p8, Vpe_array_l2p3a32>;
+TYPED_TEST_SUITE(PeArray, Configs);
+
+// Random shapes and mixes. Without noise: output bit-exact and the cycle count
+// equal to the analytic model. With noise: random input bubbles and output
+// backpressure.
+template <class V>
+void random_layers(const char* tag, uint64_t base, bool noisy) {
+  const ArrayConfig cfg = Cfg<V>::get();
+  for (uint64_t seed : stb::seeds(base, 25)) {
+    std::mt19937_64 rng(seed);
+    const Layer ly = random_layer(rng, random_gen(rng, cfg, 10));
+    RunOptions o;
+    o.seed = seed;
+    if (noisy) {
+      o.bubble = std::uniform_real_distribution<double>(0, 0.6)(rng);
+      o.backpressure = std::uniform_real_distribution<double>(0, 0.8)(rng);
+    }
+    check_layer<V>(fmt::format("{}_{}_{}", Cfg<V>::name, tag, seed), cfg, ly, o, !noisy);
+  }
+}
+
+TYPED_TEST(PeArray, RandomLayersExactCycles) { random_layers<TypeParam>("exact", 1000, false); }
+TYPED_TEST(PeArray, RandomLayersBubblesBackpressure) { random_layers<TypeParam>("bp", 2000, true); }
+
+// Reset in the middle of a layer, then the whole layer again.
+TYPED_TEST(PeArray, ResetMidLayer) {
+  const ArrayConfig cfg = Cfg<TypeParam>::get();
+  for (uint64_t seed : stb::seeds(3000, 12)) {
+    std::mt19937_64 rng(seed);
+    const Layer ly = random_layer(rng, random_gen(rng, cfg, 8));
+    const int64_t full = cycles(streams_of(ly, cfg.lines), ly.shape, cfg).cycles;
+    RunOptions o;
+    o.seed = seed;
+    o.reset_after = std::uniform_int_distribution<int64_t>(1, std::max<int64_t>(1, full - 1))(rng);
+    o.bubble = 0.2;
+    o.backpressure = 0.3;
+    check_layer<TypeParam>(fmt::format("{}_reset_{}", Cfg<TypeParam>::name, seed), cfg, ly, o, false);
+  }
+}
+
+// Directed: all-zero rows only (row markers), all-high rows, one row, one block.
+TYPED_TEST(PeArray, DirectedEdgeCases) {
+  const ArrayConfig cfg = Cfg<TypeParam>::get();
+  std::mt19937_64 rng(77);
+  struct Case {
+    const char* what;
+    LayerGen g;
+  };
+  std::vector<Case> cases;
+  LayerGen g;
+  g.rows = 5; g.k_blocks = 2 * cfg.lines + 1; g.cols = cfg.pe_per_line + 1;
+  g.zero_row = 1.0; g.high_row = 0;
+  cases.push_back({"all_zero_rows", g});
+  g.zero_row = 0; g.high_row = 1.0;
+  cases.push_back({"all_high_rows", g});
+  g.high_row = 0; g.rows = 1; g.k_blocks = 1; g.cols = 1;
+  cases.push_back({"one_block", g});
+  g.rows = 6; g.k_blocks = cfg.lines; g.cols = 2 * cfg.pe_per_line; g.zero = 0; g.low = 0;
+  g.w_extreme = 1.0; g.q_extreme = 1.0;
+  cases.push_back({"extremes", g});
+  for (const Case& c : cases) {
+    RunOptions o;
+    o.seed = 77;
+    check_layer<TypeParam>(fmt::format("{}_{}", Cfg<TypeParam>::name, c.what), cfg, random_layer(rng, c.g), o,
+                           true);
+  }
+}
+
+// Largest magnitude per element (q8 = -128, w = -32768: +2^22 each). On the
+// 32-bit accumulator 15 blocks sum to 15 * 2^27 < 2^31 (at the bound, no
+// wrap), 17 blocks wrap: the RTL must wrap exactly as the model does.
+TEST(PeArrayA32, AccumulatorAtAndPastBound) {
+  const ArrayConfig cfg = Cfg<Vpe_array_l2p3a32>::get();
+  std::mt19937_64 rng(5);
+  for (int nb : {15, 16, 17}) {
+    LayerGen g;
+    g.rows = 3; g.k_blocks = nb; g.cols = 4; g.max_magnitude = true;
+    const Layer ly = random_layer(rng, g);
+    const OutMat plain = plain_product(ly);
+    EXPECT_EQ(plain(0, 0), int64_t{nb} << 27);
+    EXPECT_EQ(within_bound(plain, 32), nb <= 15);
+    RunOptions o;
+    o.seed = 5;
+    check_layer<Vpe_array_l2p3a32>(fmt::format("pe_l2p3a32_bound_{}", nb), cfg, ly, o, true);
+  }
+}
+
+}  // namespace
