@@ -248,3 +248,28 @@ TEST(StatePredictorModel, HostEntryPointsMatchRaw) {
   EXPECT_EQ(sp::action_to_fixed(1.0, -100, 100), 100);
   EXPECT_EQ(sp::action_to_fixed(-1.0, -100, 100), -100);
 }
+
+// The fast conversion equals the plain definition clamp(llround(x * 2^frac)).
+TEST(StatePredictorModel, ConversionEqualsLlround) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-5.0, 5.0);
+  std::uniform_int_distribution<int> n(-70000, 70000);
+  auto ref = [](double x, int frac) {
+    const double s = std::ldexp(x, frac);
+    if (s >= sp::IN_MAX) return sp::IN_MAX;
+    if (s <= sp::IN_MIN) return sp::IN_MIN;
+    return static_cast<int>(std::llround(s));
+  };
+  for (int i = 0; i < 200000; ++i) {
+    // Uniform values, exact halves and their neighbours, tiny values.
+    double x = u(rng);
+    if (i % 4 == 1) x = std::ldexp(n(rng) + 0.5, -13);
+    if (i % 4 == 2) x = std::nextafter(std::ldexp(n(rng) + 0.5, -14), (i & 8) ? 10.0 : -10.0);
+    if (i % 4 == 3) x = std::ldexp(u(rng), -20);
+    ASSERT_EQ(sp::coord_to_fixed(x), ref(x, 13)) << fmt::format("{:.17g}", x);
+    ASSERT_EQ(sp::action_to_fixed(x, sp::IN_MIN, sp::IN_MAX), ref(x, 14)) << fmt::format("{:.17g}", x);
+  }
+  EXPECT_EQ(sp::coord_to_fixed(0.49999999999999994 / 8192), 0);
+  EXPECT_EQ(sp::coord_to_fixed(-0.5 / 8192), -1);
+  EXPECT_EQ(sp::coord_to_fixed(0.5 / 8192), 1);
+}

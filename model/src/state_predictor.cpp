@@ -20,12 +20,17 @@ void check_finite(double v, const char* what, int k) {
 }
 
 // Scale by 2^frac, round half away from zero, saturate to s16. NaN/inf throw.
+// Called per control step, so no libm: the scaling is an exact multiplication
+// by a power of two, and |s| < 2^15 makes the truncation and the fraction exact
+// (same result as std::llround, checked by the model tests).
 int32_t scale_round_sat(double v, int frac, const char* what, int k) {
   check_finite(v, what, k);
-  const double s = std::ldexp(v, frac);
+  const double s = v * static_cast<double>(1 << frac);
   if (s >= IN_MAX) return IN_MAX;
   if (s <= IN_MIN) return IN_MIN;
-  return static_cast<int32_t>(std::llround(s));
+  const auto t = static_cast<int32_t>(s);  // toward zero
+  const double f = s - t;                   // exact, in (-1, 1)
+  return t + (f >= 0.5) - (f <= -0.5);
 }
 
 double clip(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
@@ -143,7 +148,7 @@ VerifyResult verify_raw(const Config& cfg, const ActionRaw& p, const ActionRaw& 
   r.dist_raw = verify_dist_raw(cfg, p, e);
   r.accept = r.dist_raw < cfg.ts;
   r.terminate = r.accept;
-  r.dist = std::ldexp(static_cast<double>(r.dist_raw), -VERIFY_DIST_FRAC);
+  r.dist = static_cast<double>(r.dist_raw) / static_cast<double>(uint64_t{1} << VERIFY_DIST_FRAC);  // exact
   return r;
 }
 
