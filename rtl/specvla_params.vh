@@ -51,4 +51,11 @@
 `define SPECVLA_SP_THR_W    44   // T_s, T_d registers: unsigned, one bit above DIST_W
 `define SPECVLA_SP_CNT_W    16   // near-object count: unsigned, saturating
 
+// ---- Accelerator top (numerics.md §10, arch.md "Accelerator top") -----------
+`define SPECVLA_MEM_W       512  // memory port word: one block of X (32 x s16) or of W (32 x s16)
+`define SPECVLA_Y_W         48   // output Y_t register: signed, saturating (numerics §10)
+`define SPECVLA_Y_SLOT_W    64   // Y_t slot in memory: Y_W sign-extended, 8 slots per word
+`define SPECVLA_BB_DEPTH    56   // block buffer entries per lane (8 lanes x 56 x 147 bit = 8.04 KB)
+`define SPECVLA_WB_DEPTH    43   // weight buffer entries per PE (43 x 8 lanes = 344 blocks = K 11008)
+
 `endif  // SPECVLA_PARAMS_VH
