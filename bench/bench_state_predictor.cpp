@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "bench_common.hpp"
 #include "specvla/state_predictor.hpp"
 #include "state_predictor_configs.hpp"
 #include "state_predictor_harness.hpp"
@@ -20,11 +21,7 @@ namespace h = specvla::tb::sp;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using specvla::bench::median;
 
 // Median over reps of nanoseconds per call of f(i), i = 0..calls-1.
 template <class F>
@@ -98,7 +95,7 @@ int main(int argc, char** argv) {
     hw.set_config(c);
     const auto t0 = Clock::now();
     const auto rep = hw.run(txns, {});
-    const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double dt = specvla::bench::seconds_between(t0, Clock::now());
     mism += !rep.ok;
     cycles = rep.cycles;
     cps.push_back(static_cast<double>(rep.cycles) / dt);
