@@ -16,14 +16,6 @@ using namespace specvla::sw;
 
 namespace {
 
-EnvOptions small_opts() {
-  EnvOptions o;
-  o.features.rows = 16;
-  o.features.cols = 64;
-  o.features.patch_px = 6;
-  return o;
-}
-
 FeatMat to_fixed(const FeatureFrame& f) {
   FeatMat m(f.rows, f.cols);
   for (int r = 0; r < f.rows; ++r)
@@ -52,7 +44,7 @@ void expect_same_obs(const Observation& a, const Observation& b, const std::stri
 
 TEST(Env, UnknownSuiteListsValidNames) {
   try {
-    make_env("libero_nonsense", small_opts());
+    make_env("libero_nonsense", test::small_opts());
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();
@@ -62,27 +54,27 @@ TEST(Env, UnknownSuiteListsValidNames) {
 }
 
 TEST(Env, BadOptionsRejected) {
-  EnvOptions o = small_opts();
+  EnvOptions o = test::small_opts();
   o.obs_pos_sigma = std::nan("");
   EXPECT_THROW(make_env("libero_goal", o), std::invalid_argument);
-  o = small_opts();
+  o = test::small_opts();
   o.features.cols = 48;  // not a multiple of 32
   EXPECT_THROW(make_env("libero_goal", o), std::invalid_argument);
-  o = small_opts();
+  o = test::small_opts();
   o.perturb_count = -1;
   EXPECT_THROW(make_env("libero_goal", o), std::invalid_argument);
-  o = small_opts();
+  o = test::small_opts();
   o.control_period_s = 0;
   EXPECT_THROW(make_env("libero_goal", o), std::invalid_argument);
   EXPECT_THROW(parse_noise("rain"), std::invalid_argument);
-  auto env = make_env("maniskill_pickcube", small_opts());
+  auto env = make_env("maniskill_pickcube", test::small_opts());
   Action a;
   a.v[2] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(env->step(a), std::invalid_argument);
 }
 
 TEST(Env, DeterministicPerSeed) {
-  EnvOptions o = small_opts();
+  EnvOptions o = test::small_opts();
   o.noise = SensorNoise::LowLight;
   o.perturb_count = 2;
   for (const auto& suite : suite_names()) {
@@ -113,7 +105,7 @@ TEST(Env, DeterministicPerSeed) {
 
 TEST(Env, ExpertSucceedsWithinStepCapOnEverySuite) {
   for (const auto& suite : suite_names()) {
-    auto env = make_env(suite, small_opts());
+    auto env = make_env(suite, test::small_opts());
     for (uint64_t seed : test::seeds(0, 8)) {
       env->reset(seed);
       int steps = 0;
@@ -131,7 +123,7 @@ TEST(Env, ExpertSucceedsWithinStepCapOnEverySuite) {
 
 TEST(Env, ActionsRespectBounds) {
   for (const auto& suite : suite_names()) {
-    auto env = make_env(suite, small_opts());
+    auto env = make_env(suite, test::small_opts());
     const ActionBounds b = env->bounds();
     for (int k = 0; k < ACTION_DIMS; ++k) ASSERT_LT(b.low[k], b.high[k]) << suite;
     EXPECT_EQ(b.low[6], -1.0);
@@ -162,7 +154,7 @@ TEST(Env, ActionsRespectBounds) {
 }
 
 TEST(Env, SensorNoiseOnlyWhenEnabled) {
-  EnvOptions o = small_opts();
+  EnvOptions o = test::small_opts();
   auto clean = make_env("libero_object", o);
   o.noise = SensorNoise::Fog;
   auto noisy = make_env("libero_object", o);
@@ -185,7 +177,7 @@ TEST(Env, SensorNoiseOnlyWhenEnabled) {
 }
 
 TEST(Env, PerturbationMovesObjectAndMakesPlansStale) {
-  EnvOptions o = small_opts();
+  EnvOptions o = test::small_opts();
   o.perturb_count = 1;
   o.perturb_magnitude = 0.04;
   int targeted = 0;
@@ -232,7 +224,7 @@ TEST(Env, PerturbationMovesObjectAndMakesPlansStale) {
 
 TEST(Env, ExpertPlanFromTruthMatchesClosedLoop) {
   for (const auto& suite : suite_names()) {
-    auto env = make_env(suite, small_opts());
+    auto env = make_env(suite, test::small_opts());
     env->reset(11);
     for (int i = 0; i < 6; ++i) env->step(env->expert_action());
     const std::vector<Action> plan = env->expert_plan(env->observe_true(), 8);
@@ -281,7 +273,7 @@ TEST(Features, StaticSceneGivesZeroBlocksMovingGripperGivesHighBlocks) {
 }
 
 TEST(Features, SensorNoiseRemovesZeroBlocksOfStaticScene) {
-  EnvOptions o = small_opts();
+  EnvOptions o = test::small_opts();
   o.noise = SensorNoise::LowLight;
   auto env = make_env("maniskill_pickcube", o);
   env->reset(2);
@@ -298,7 +290,7 @@ TEST(Features, SensorNoiseRemovesZeroBlocksOfStaticScene) {
 
 TEST(Features, FiniteAndInQ78Range) {
   for (const auto& suite : suite_names()) {
-    EnvOptions o = small_opts();
+    EnvOptions o = test::small_opts();
     o.noise = SensorNoise::Fog;
     auto env = make_env(suite, o);
     env->reset(9);

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "specvla/sw/env.hpp"
+
 namespace specvla::sw::test {
 
 inline std::vector<uint64_t> seeds(uint64_t base, uint64_t count) {
@@ -14,6 +16,15 @@ inline std::vector<uint64_t> seeds(uint64_t base, uint64_t count) {
   std::vector<uint64_t> out;
   for (uint64_t i = 0; i < count; ++i) out.push_back(base + i);
   return out;
+}
+
+// A small feature size so that the quick tests stay fast.
+inline EnvOptions small_opts(int patch_px = 6) {
+  EnvOptions o;
+  o.features.rows = 16;
+  o.features.cols = 64;
+  o.features.patch_px = patch_px;
+  return o;
 }
 
 }  // namespace specvla::sw::test

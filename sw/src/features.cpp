@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Dense>
 #include <fmt/format.h>
 
 #include "specvla/params.hpp"
@@ -109,24 +110,20 @@ FeatureFrame FeatureRenderer::render(const World& w, SensorNoise noise, const No
                                      uint64_t noise_seed) const {
   const std::vector<double> img = image(w, noise, np, noise_seed);
   const int p = cfg_.patch_px, W = gw_ * p, K = cfg_.cols;
-  FeatureFrame f;
-  f.rows = cfg_.rows, f.cols = K;
-  f.data.assign(pos_.begin(), pos_.end());
-  std::vector<double> raw(static_cast<size_t>(raw_));
+  using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMat raw(cfg_.rows, raw_);
   for (int r = 0; r < cfg_.rows; ++r) {
     const int pi = r / gw_, pj = r % gw_;
-    size_t n = 0;
+    int n = 0;
     for (int u = 0; u < p; ++u)
       for (int v = 0; v < p; ++v)
-        for (int c = 0; c < 3; ++c) raw[n++] = img[(static_cast<size_t>(pi * p + u) * W + (pj * p + v)) * 3 + c];
-    double* out = &f.data[static_cast<size_t>(r) * K];
-    for (int q = 0; q < raw_; ++q) {
-      const double x = raw[q];
-      if (x == 0.0) continue;
-      const double* er = &embed_[static_cast<size_t>(q) * K];
-      for (int k = 0; k < K; ++k) out[k] += x * er[k];
-    }
+        for (int c = 0; c < 3; ++c) raw(r, n++) = img[(static_cast<size_t>(pi * p + u) * W + (pj * p + v)) * 3 + c];
   }
+  FeatureFrame f;
+  f.rows = cfg_.rows, f.cols = K;
+  f.data.resize(pos_.size());
+  Eigen::Map<RowMat> out(f.data.data(), cfg_.rows, K);
+  out = raw * Eigen::Map<const RowMat>(embed_.data(), raw_, K) + Eigen::Map<const RowMat>(pos_.data(), cfg_.rows, K);
   return f;
 }
 
