@@ -221,6 +221,13 @@ struct Sim {
         now = std::max({t_robot, t_dec, t_stop});
       } else {
         ++st.rejected;
+        if (env.done()) {  // the speculative action ended the episode (cap or success): nothing to undo
+          now = std::max(t_robot, t_dec);
+          tl.add(GPU1, t0, std::min(now, t0 + pv.total_s), "VLA (spec, unused)", true);
+          ++st.committed;
+          count_state(act);
+          break;
+        }
         ++st.rollbacks;
         tl.add(GPU1, t0, t0 + pv.total_s, "VLA (spec, used)");
         const double t_back = robot_step(std::max(t_robot, t_dec), compensating_action(a, grip_before), "rollback");

@@ -25,14 +25,14 @@ struct EvalConfig {
   double tz = 0.2;                 // paper: T_z = 0.2
   double th = 2.0;                 // paper: T_h = 2
   double period_s = 0.05;          // 20 Hz control (LIBERO, ManiSkill)
-  std::string decoding = "autoregressive";  // OpenVLA chunk decoding: autoregressive | parallel
+  std::string decoding = "parallel";  // OpenVLA chunk decoding: parallel (OpenVLA-OFT) | autoregressive
   int rdt_steps = 5;               // RDT-1B denoising steps (RDT paper: DPM-Solver++, 5 steps)
   int svla_hidden = 256;           // assumption (sVLA layer shapes, docs/sw.md)
   double hw_dram_gbps = 25.6;      // assumption (analytic HW timing)
   double sigma_floor = 0.05;       // assumption (verification weights)
   int sigma_episodes = 4;          // expert episodes used to measure sigma
   double corki_angle_deg = 30.0;   // assumption (waypoint detection)
-  std::string noise = "low_light"; // sensor noise: none | low_light | fog (paper evaluates under noise)
+  std::string noise = "none";      // sensor noise: none | low_light | fog (the paper evaluates under noise; see docs/sw.md)
   int perturb = 2;                 // assumption: object nudges per episode (makes open-loop chunks stale)
   int step_cap = 0;                // 0: the suite's default
   std::string out_dir;             // empty: no files

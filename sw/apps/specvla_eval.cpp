@@ -1,0 +1,283 @@
+// specvla_eval: SpecVLA's evaluation regenerated on the modeled GPU, the
+// hardware module's timing model and the built-in robot task environment.
+// With no arguments: a short evaluation on built-in defaults, printing the
+// tables (the README's main job, `make demo`). See docs/sw.md "CLI".
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "specvla/sw/config.hpp"
+#include "specvla/sw/env.hpp"
+#include "specvla/sw/policy.hpp"
+#include "specvla/sw/report.hpp"
+
+namespace fs = std::filesystem;
+using namespace specvla::sw;
+
+namespace {
+
+// Policies of a suite: the sVLA readout is fitted once per (suite, T_z, T_h) on
+// expert demonstrations whose seeds are disjoint from the evaluation's.
+class Policies {
+ public:
+  explicit Policies(const EvalConfig& c) : cfg_(c) {}
+  PolicySet make(TaskEnv& env, const PolicyParams& p) {
+    SvlaConfig sc;
+    sc.hidden = cfg_.svla_hidden;
+    sc.t_z = p.t_z;
+    sc.t_h = p.t_h;
+    const std::string key = fmt::format("{}|{}|{}", env.suite(), p.t_z, p.t_h);
+    auto it = weights_.find(key);
+    if (it == weights_.end()) {
+      auto demo_env = make_env(env.suite(), env_options(cfg_));
+      it = weights_.emplace(key, fit_svla(*demo_env, sc, kFitEpisodes, 0, cfg_.seed + 7000001ULL)).first;
+    }
+    PolicySet ps;
+    ps.vla = std::make_unique<ChunkVla>(p.seed * 2654435761ULL + 17);
+    ps.svla = std::make_unique<QuantSVla>(it->second, sc);
+    return ps;
+  }
+  static EnvOptions env_options(const EvalConfig& c) {
+    EnvOptions o;
+    o.noise = parse_noise(c.noise);
+    o.perturb_count = c.perturb;
+    o.step_cap = c.step_cap;
+    o.control_period_s = c.period_s;
+    o.validate();
+    return o;
+  }
+  static constexpr int kFitEpisodes = 6;  // assumption: demonstrations for the sVLA readout
+
+ private:
+  EvalConfig cfg_;
+  std::map<std::string, std::shared_ptr<SvlaWeights>> weights_;
+};
+
+EvalSettings settings_for(const EvalConfig& cfg, const std::string& suite, const GpuModel& gpu, const HwTiming& hw) {
+  EvalSettings s;
+  s.modes.clear();
+  for (const auto& m : cfg.modes) s.modes.push_back(parse_mode(m));
+  s.episodes = cfg.episodes;
+  s.seed = cfg.seed;
+  s.dp.L = cfg.L;
+  s.dp.period_s = cfg.period_s;
+  s.dp.corki_angle_deg = cfg.corki_angle_deg;
+  s.gpu = &gpu;
+  s.hw = &hw;
+  s.workload = workload_for(cfg, suite);
+  s.decoding = cfg.decoding == "parallel" ? ChunkDecoding::Parallel : ChunkDecoding::Autoregressive;
+  s.rdt_steps = cfg.rdt_steps;
+  s.svla_hidden = cfg.svla_hidden;
+  s.t_s = cfg.ts;
+  s.t_d = cfg.td;
+  s.t_z = cfg.tz;
+  s.t_h = cfg.th;
+  s.sigma_floor = cfg.sigma_floor;
+  s.sigma_episodes = cfg.sigma_episodes;
+  return s;
+}
+
+struct Progress {
+  int total = 0, done = 0;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  void operator()(const std::string& what) {
+    ++done;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fmt::print(stderr, "[{:>4}/{}] {:6.1f}s  {}\n", done, total, el, what);
+  }
+};
+
+// The directory the plots script is found in: $SPECVLA_PLOT_SCRIPT, or
+// <exe>/../../scripts/plot_eval.py (build*/bin -> source tree).
+fs::path plot_script() {
+  if (const char* p = std::getenv("SPECVLA_PLOT_SCRIPT"); p && *p) return p;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  return exe.parent_path().parent_path().parent_path() / "scripts" / "plot_eval.py";
+}
+
+void check_out_dir(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw ConfigError(fmt::format("--out: cannot create directory '{}'", dir));
+  if (::access(dir.c_str(), W_OK) != 0) throw ConfigError(fmt::format("--out: directory '{}' is not writable", dir));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "specvla_eval: SpecVLA evaluation (speculation metrics, ablation v1-v5 and Dadu-Corki-like baseline, "
+      "threshold / L sweeps) on a modeled GPU, the hardware module's timing model and the built-in robot "
+      "task environment. Without options: a short evaluation on built-in defaults, printing the tables."};
+  EvalConfig cfg;
+  std::string config_file, suite_opt, mode_opt;
+  bool no_plots = false, list = false;
+  app.add_option("--config", config_file, "JSON file with any of the settings below (keys as in docs/sw.md)");
+  app.add_option("--suite", suite_opt,
+                 "comma-separated suites, or 'all' (libero_spatial, libero_object, libero_goal, libero_10, "
+                 "maniskill_pickcube, maniskill_pushcube, maniskill_plugcharger)");
+  app.add_option("--modes", mode_opt, "comma-separated configurations (v1, v2, v3, v4, v5, corki)");
+  app.add_option("--device", cfg.device, "GPU profile: a100_pcie_80gb, h100_sxm, rtx_4090");
+  app.add_option("--workload", cfg.workload, "auto (OpenVLA-7B for LIBERO, RDT-1B for ManiSkill), openvla_7b, rdt_1b");
+  app.add_option("--episodes", cfg.episodes, "episodes per suite and configuration");
+  app.add_option("--seed", cfg.seed, "first episode seed (episode e uses seed + e)");
+  app.add_option("--L", cfg.L, "prediction length (actions per VLA chunk), paper: 8");
+  app.add_option("--ts", cfg.ts, "verification threshold T_s (paper: 5)");
+  app.add_option("--td", cfg.td, "state-prediction distance threshold T_d, metres (paper: 0.2)");
+  app.add_option("--tz", cfg.tz, "zero-block threshold T_z, feature units (paper: 0.2)");
+  app.add_option("--th", cfg.th, "high-precision threshold T_h, feature units (paper: 2)");
+  app.add_option("--noise", cfg.noise, "sensor noise: none, low_light, fog");
+  app.add_option("--perturb", cfg.perturb, "object perturbations per episode");
+  app.add_option("--decoding", cfg.decoding, "OpenVLA chunk decoding: parallel (OFT-style) or autoregressive");
+  app.add_option("--out", cfg.out_dir, "write results.json, CSV files and PNG plots into this directory");
+  app.add_option("--trace", cfg.trace_file, "write a co-simulation trace of one v5 episode to this file");
+  app.add_option("--sweep", cfg.sweep, "sweep one parameter (v5 vs v1): ts, td, tz, th, L");
+  app.add_flag("--full", cfg.full, "all suites, every configuration and all five sweeps (long)");
+  app.add_flag("--no-plots", no_plots, "with --out: do not run scripts/plot_eval.py");
+  app.add_flag("--calibration", list, "print only the GPU model's calibration and exit");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    // Config file first, then explicit options override it.
+    if (!config_file.empty()) {
+      EvalConfig file_cfg;
+      load_config_file(config_file, file_cfg);
+      auto given = [&](const char* o) { return app.count(o) > 0; };
+      EvalConfig merged = file_cfg;
+      if (given("--device")) merged.device = cfg.device;
+      if (given("--workload")) merged.workload = cfg.workload;
+      if (given("--episodes")) merged.episodes = cfg.episodes;
+      if (given("--seed")) merged.seed = cfg.seed;
+      if (given("--L")) merged.L = cfg.L;
+      if (given("--ts")) merged.ts = cfg.ts;
+      if (given("--td")) merged.td = cfg.td;
+      if (given("--tz")) merged.tz = cfg.tz;
+      if (given("--th")) merged.th = cfg.th;
+      if (given("--noise")) merged.noise = cfg.noise;
+      if (given("--perturb")) merged.perturb = cfg.perturb;
+      if (given("--decoding")) merged.decoding = cfg.decoding;
+      merged.out_dir = cfg.out_dir;
+      merged.trace_file = cfg.trace_file;
+      merged.sweep = cfg.sweep;
+      merged.full = cfg.full;
+      cfg = merged;
+    }
+    auto split = [](const std::string& s) {
+      std::vector<std::string> v;
+      std::stringstream ss(s);
+      for (std::string x; std::getline(ss, x, ',');)
+        if (!x.empty()) v.push_back(x);
+      return v;
+    };
+    if (!suite_opt.empty()) cfg.suites = suite_opt == "all" ? known_suites() : split(suite_opt);
+    if (!mode_opt.empty()) cfg.modes = split(mode_opt);
+    validate(cfg);
+    if (!cfg.trace_file.empty())
+      throw ConfigError("--trace: the trace writer (issue 7 item 7) is not available in this build yet");
+    if (!cfg.out_dir.empty()) check_out_dir(cfg.out_dir);
+
+    const GpuModel gpu(device_profile(cfg.device));
+    AnalyticHwParams hp;
+    hp.dram_gbps = cfg.hw_dram_gbps;
+    const AnalyticHwTiming hw(hp);
+    const auto cal = calibration(gpu.assumptions());
+    print_calibration(std::cout, cal);
+    if (list) return 0;
+
+    const std::vector<std::string> table_suites = cfg.full ? known_suites() : cfg.suites;
+    std::vector<std::string> sweeps;
+    if (cfg.full) sweeps = {"ts", "td", "tz", "th", "L"};
+    else if (!cfg.sweep.empty()) sweeps = {cfg.sweep};
+    const bool run_table = cfg.full || cfg.sweep.empty();
+
+    Policies pol(cfg);
+    const EnvFactory envs = [&](const std::string& s) { return make_env(s, Policies::env_options(cfg)); };
+    const PolicyFactory pf = [&](TaskEnv& e, const PolicyParams& p) { return pol.make(e, p); };
+
+    Progress prog;
+    if (run_table) prog.total += static_cast<int>(table_suites.size() * cfg.modes.size()) * cfg.episodes;
+    for (const auto& sw : sweeps)
+      prog.total += static_cast<int>(cfg.suites.size() * (1 + sweep_values(sw).size())) * cfg.episodes;
+    auto progress = [&](const std::string& w) { prog(w); };
+
+    std::vector<SuiteResult> results;
+    if (run_table) {
+      for (const auto& s : table_suites) {
+        EvalSettings es = settings_for(cfg, s, gpu, hw);
+        es.progress = progress;
+        results.push_back(evaluate_suite(s, es, envs, pf));
+      }
+      print_summaries(std::cout, results);
+      print_speculation_table(std::cout, results);
+      print_ablation(std::cout, results);
+    }
+    std::map<std::string, std::vector<SweepPoint>> sweep_pts;
+    for (const auto& p : sweeps) {
+      for (const auto& s : cfg.suites) {
+        EvalSettings base = settings_for(cfg, s, gpu, hw);
+        base.progress = progress;
+        base.modes = {Mode::V1};
+        const double v1_ms = evaluate_suite(s, base, envs, pf).summaries.at(0).per_action_ms;
+        for (double v : sweep_values(p)) {
+          EvalConfig c = cfg;
+          if (p == "ts") c.ts = v;
+          if (p == "td") c.td = v;
+          if (p == "tz") c.tz = std::min(v, c.th);
+          if (p == "th") c.th = std::max(v, c.tz);
+          if (p == "L") c.L = static_cast<int>(v);
+          EvalSettings es = settings_for(c, s, gpu, hw);
+          es.progress = progress;
+          es.modes = {Mode::V5};
+          const auto r = evaluate_suite(s, es, envs, pf);
+          sweep_pts[p].push_back({p, v, s, r.summaries.at(0), v1_ms});
+        }
+      }
+      print_sweep(std::cout, sweep_pts[p]);
+    }
+
+    if (!cfg.out_dir.empty()) {
+      const fs::path dir(cfg.out_dir);
+      std::vector<SweepPoint> all_pts;
+      for (const auto& [p, v] : sweep_pts) all_pts.insert(all_pts.end(), v.begin(), v.end());
+      write_file_atomic((dir / "results.json").string(), results_json(cfg, cal, results, all_pts).dump(2) + "\n");
+      write_file_atomic((dir / "calibration.csv").string(), calibration_csv(cal));
+      if (!results.empty()) {
+        write_file_atomic((dir / "summaries.csv").string(), summaries_csv(results));
+        write_file_atomic((dir / "timeline.csv").string(), timeline_csv(results.front().timeline));
+      }
+      for (const auto& [p, v] : sweep_pts) write_file_atomic((dir / ("sweep_" + p + ".csv")).string(), sweep_csv(v));
+      fmt::print("\nwrote results.json and CSV files to {}\n", dir.string());
+      if (!no_plots) {
+        const fs::path script = plot_script();
+        if (script.empty() || !fs::exists(script)) {
+          fmt::print(stderr, "specvla_eval: warning: plot script not found ({}); no PNG plots\n", script.string());
+        } else {
+          const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}'", script.string(), dir.string());
+          if (std::system(cmd.c_str()) != 0)
+            fmt::print(stderr, "specvla_eval: warning: '{}' failed; JSON/CSV outputs are complete\n", cmd);
+        }
+      }
+    }
+    return 0;
+  } catch (const ConfigError& e) {
+    fmt::print(stderr, "specvla_eval: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "specvla_eval: error: {}\n", e.what());
+    return 1;
+  }
+}
