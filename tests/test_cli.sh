@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# specvla_eval option validation: every bad option gives a clear message and a
+# non-zero exit, and a failing run never touches outputs already written.
+# Usage: test_cli.sh <path to specvla_eval> <scratch dir>
+set -u
+BIN=$1
+TMP=$2
+rm -rf "$TMP" && mkdir -p "$TMP"
+fails=0 n=0
+
+# expect_fail "<message regex>" args...
+expect_fail() {
+  local re=$1; shift
+  n=$((n + 1))
+  local out rc
+  out=$("$BIN" "$@" 2>&1 >/dev/null); rc=$?
+  if [ $rc -eq 0 ]; then
+    echo "FAIL: '$*' exited 0 (expected an error matching /$re/)"; fails=$((fails + 1)); return
+  fi
+  if ! grep -Eq -- "$re" <<<"$out"; then
+    echo "FAIL: '$*' exit $rc, message does not match /$re/: $out"; fails=$((fails + 1)); return
+  fi
+  echo "ok: '$*' -> exit $rc: $(head -n1 <<<"$out")"
+}
+
+# --help works and lists the options.
+n=$((n + 1))
+if help=$("$BIN" --help) && grep -q -- "--sweep" <<<"$help" && grep -q -- "--config" <<<"$help"; then
+  echo "ok: --help"
+else
+  echo "FAIL: --help"; fails=$((fails + 1))
+fi
+
+expect_fail "--ts must be a finite number" --ts -1
+expect_fail "--ts must be a finite number" --ts nan
+expect_fail "--td must be a finite number" --td=-0.5
+expect_fail "--td must be a finite number" --td nan
+expect_fail "--tz must be a finite number" --tz inf
+expect_fail "--th must be a finite number" --th -2
+expect_fail "--tz .* must not exceed --th" --tz 3 --th 2
+expect_fail "--L must be >= 1" --L 0
+expect_fail "--L must be >= 1" --L -3
+expect_fail "--L must be <= 64" --L 65
+expect_fail "--episodes must be >= 1" --episodes 0
+expect_fail "unknown device 'v100'" --device v100
+expect_fail "unknown suite 'libero_foo'" --suite libero_foo
+expect_fail "unknown workload 'gpt4'" --workload gpt4
+expect_fail "unknown mode 'v9'" --modes v1,v9
+expect_fail "unknown sweep 'tx'" --sweep tx
+expect_fail "unknown decoding" --decoding beam
+expect_fail "noise" --noise rain
+expect_fail "not expected|--bogus" --bogus
+expect_fail "Could not convert|--L" --L abc
+expect_fail "cannot read config file" --config "$TMP/missing.json"
+echo '{ "ts": 5, ' >"$TMP/malformed.json"
+expect_fail "malformed JSON" --config "$TMP/malformed.json"
+echo '{ "ts": 5, "tss": 1 }' >"$TMP/unknown.json"
+expect_fail "unknown key 'tss'" --config "$TMP/unknown.json"
+echo '{ "L": "eight" }' >"$TMP/type.json"
+expect_fail "key 'L' has the wrong type" --config "$TMP/type.json"
+echo '{ "td": -1 }' >"$TMP/neg.json"
+expect_fail "--td must be a finite number" --config "$TMP/neg.json"
+echo '[1, 2]' >"$TMP/array.json"
+expect_fail "top level must be a JSON object" --config "$TMP/array.json"
+expect_fail "cannot create directory" --out /proc/specvla_no_such_dir --calibration
+
+# A good small run writes its outputs; a later failing run leaves them intact.
+OUT="$TMP/out"
+n=$((n + 1))
+echo '{ "suites": ["libero_spatial"], "modes": ["v1", "v5"], "episodes": 1, "step_cap": 40 }' >"$TMP/good.json"
+if "$BIN" --config "$TMP/good.json" --out "$OUT" --no-plots >"$TMP/good.log" 2>&1 &&
+   [ -s "$OUT/results.json" ] && [ -s "$OUT/summaries.csv" ] && [ -s "$OUT/timeline.csv" ] &&
+   /usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['version']==1 and len(j['suites'])==1" "$OUT/results.json"; then
+  echo "ok: good run wrote results.json, summaries.csv, timeline.csv"
+else
+  echo "FAIL: good run"; cat "$TMP/good.log"; fails=$((fails + 1))
+fi
+before=$(cat "$OUT"/* | md5sum)
+expect_fail "--ts must be a finite number" --config "$TMP/good.json" --out "$OUT" --ts nan
+expect_fail "unknown suite" --config "$TMP/good.json" --out "$OUT" --suite nope
+n=$((n + 1))
+if [ "$(cat "$OUT"/* | md5sum)" = "$before" ] && [ -z "$(ls "$OUT" | grep '\.tmp\.')" ]; then
+  echo "ok: outputs untouched by the failing runs"
+else
+  echo "FAIL: outputs changed by a failing run"; fails=$((fails + 1))
+fi
+
+echo "$((n - fails))/$n checks passed"
+[ $fails -eq 0 ]
