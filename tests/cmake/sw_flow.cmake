@@ -3,7 +3,13 @@
 foreach(_t test_gpu_model test_controller test_dataflow)
   add_executable(${_t} ${CMAKE_CURRENT_SOURCE_DIR}/${_t}.cpp)
   target_link_libraries(${_t} PRIVATE specvla_sw GTest::gtest_main)
-  gtest_discover_tests(${_t} PROPERTIES LABELS "quick;sw")
+  # gtest_discover_tests flattens a list-valued LABELS property ("quick;sw"
+  # becomes LABELS=quick plus a bogus property "sw"), so the labels are set by a
+  # small include file that runs after the discovered test list is loaded.
+  gtest_discover_tests(${_t} TEST_LIST ${_t}_TESTS PROPERTIES LABELS quick)
+  set(_labels "${CMAKE_CURRENT_BINARY_DIR}/${_t}_labels.cmake")
+  file(WRITE "${_labels}" "foreach(_n IN LISTS ${_t}_TESTS)\n  set_tests_properties(\"\${_n}\" PROPERTIES LABELS \"quick;sw\")\nendforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_labels}")
 endforeach()
 
 # The CLI: every bad option (thresholds, L, names, config file, output dir) exits
