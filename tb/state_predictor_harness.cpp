@@ -48,12 +48,6 @@ void put_bits(Wide& w, int lsb, int width, uint64_t v) {
   }
 }
 
-// One input beat of the stream.
-struct Beat {
-  bool mode = false, hdr = false, last = false, gs = false;
-  m::ActionRaw a{}, b{};
-};
-
 void beats_of(const Txn& t, std::vector<Beat>& out) {
   out.clear();
   if (!t.state) {
@@ -115,6 +109,19 @@ Harness::Harness(const std::string& name, bool trace) : impl_(std::make_unique<I
 Harness::~Harness() = default;
 
 std::string Harness::keep_wave() { return impl_->dut.keep(); }
+
+void Harness::send_raw(const Beat& b) {
+  auto& dut = impl_->dut;
+  for (int i = 0; i < 100; ++i) {
+    impl_->drive(&b, true, true);
+    dut.eval();
+    const bool fire = dut->in_ready_o;
+    dut.tick();
+    if (fire) break;
+  }
+  impl_->drive(nullptr, false, true);
+  dut.eval();
+}
 
 void Harness::set_config(const m::Config& cfg) {
   auto& v = impl_->dut.m();

@@ -26,6 +26,12 @@ struct Txn {
   std::vector<m::CoordRaw> objs;
 };
 
+// One input beat of the stream (numerics.md §9.7).
+struct Beat {
+  bool mode = false, hdr = false, last = false, gs = false;
+  m::ActionRaw a{}, b{};
+};
+
 // One result as the RTL's output stream carries it.
 struct Result {
   bool state = false;
@@ -70,6 +76,9 @@ class Harness {
   void set_config(const m::Config& cfg);
   RunReport run(const std::vector<Txn>& txns, const RunOpts& opts);
   std::string keep_wave();  // keep the waveform, return its path
+  // Drives one raw beat (legal or not) until accepted, output always ready.
+  // For protocol-assertion tests; no result checking.
+  void send_raw(const Beat& b);
 
  private:
   struct Impl;

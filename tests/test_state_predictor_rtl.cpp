@@ -4,6 +4,9 @@
 //   SPECVLA_SEED=<n> replays one seed; SPECVLA_SEEDS=<k> sets the seed count.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <random>
 
 #include <fmt/format.h>
@@ -284,4 +287,31 @@ TEST(StatePredictorRandom, ResetMidStream) {
     resets += r.rep.resets;
   }
   EXPECT_GT(resets, 0u);
+}
+
+// The SPECVLA_ASSERT protocol checks stop the simulation on an illegal sequence
+// (the legal sequences of the tests above never trigger them).
+TEST(StatePredictorProtocolDeathTest, AssertionsCatchIllegalSequences) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  h::Beat hdr;
+  hdr.mode = hdr.hdr = true;  // header, more beats to follow
+  h::Beat ver;                // a verification beat
+  h::Beat obj;
+  obj.mode = true;  // object beat
+  obj.last = true;
+  auto run = [&](std::vector<h::Beat> seq) {
+    h::Harness hw(test_name() + "_death", false);
+    for (const auto& b : seq) hw.send_raw(b);
+    for (int i = 0; i < 4; ++i) hw.send_raw(h::Beat{});  // verification beats: flush
+  };
+  // Verilator prints $error to stdout; the death test matches stderr.
+  auto die = [&](std::vector<h::Beat> seq) {
+    std::fflush(stdout);
+    dup2(2, 1);
+    run(std::move(seq));
+  };
+  EXPECT_DEATH(die({hdr, ver}), "verification beat inside an open state transaction");
+  EXPECT_DEATH(die({hdr, hdr}), "header before the previous transaction");
+  EXPECT_DEATH(die({obj}), "object beat without a header");
+  run({hdr, obj, ver, hdr, obj});  // legal: must not die
 }
