@@ -315,3 +315,64 @@ TEST(StatePredictorProtocolDeathTest, AssertionsCatchIllegalSequences) {
   EXPECT_DEATH(die({obj}), "object beat without a header");
   run({hdr, obj, ver, hdr, obj});  // legal: must not die
 }
+
+// The host path end to end: real configurations and real inputs go through
+// Config::from_real and the host conversions; the RTL gets the converted raw
+// values, and every decision of sp::verify / sp::predict_state (what sw/ calls)
+// equals the RTL's.
+TEST(StatePredictorRandom, HostPathDecisionsMatchRtl) {
+  for (uint64_t seed : specvla::tb::seeds(900, 4)) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    m::RealConfig rc = h::example_config();
+    for (int k = 0; k < m::DIMS; ++k) rc.sigma[k] = 0.05 + 0.5 * u(rng);
+    rc.t_s = 1.0 + 9.0 * u(rng);
+    rc.t_d = 0.05 + 0.35 * u(rng);  // the paper's sweep range
+    const m::Config cfg = m::Config::from_real(rc);
+    std::vector<h::Txn> txns;
+    std::vector<h::Result> host;
+    for (int i = 0; i < 200; ++i) {
+      h::Txn t;
+      h::Result r;
+      t.state = i % 2;
+      r.state = t.state;
+      if (!t.state) {
+        std::array<double, 7> p{}, e{};
+        for (int k = 0; k < 7; ++k) {
+          const double w = rc.a_high[k] - rc.a_low[k];
+          p[k] = rc.a_low[k] - 0.1 * w + 1.2 * w * u(rng);
+          e[k] = p[k] + 0.3 * w * (u(rng) - 0.5);
+        }
+        t.a = m::actions_to_fixed(cfg, p);
+        t.b = m::actions_to_fixed(cfg, e);
+        const auto v = m::verify(cfg, p, e);
+        r.accept = v.accept;
+        r.dist = v.dist_raw;
+      } else {
+        const int gs = u(rng) < 0.3 ? 1 : -1;
+        const std::array<double, 3> g{2 * u(rng) - 1, 2 * u(rng) - 1, u(rng)};
+        std::vector<std::array<double, 3>> objs(static_cast<size_t>(u(rng) * 6));
+        for (auto& o : objs) o = {g[0] + 0.6 * (u(rng) - 0.5), g[1] + 0.6 * (u(rng) - 0.5), g[2]};
+        t.closed = gs == 1;
+        t.g = m::coords_to_fixed(g);
+        for (const auto& o : objs) t.objs.push_back(m::coords_to_fixed(o));
+        const auto env = m::predict_state(cfg, gs, g, objs);
+        r.active = env.active;
+        r.count = env.near_count;
+        r.dist = env.min_dist_raw;
+      }
+      ASSERT_EQ(h::expected(cfg, t), r) << "seed " << seed << " transaction " << i;
+      txns.push_back(t);
+      host.push_back(r);
+    }
+    h::RunOpts o;
+    o.seed = seed;
+    o.bubble = 0.2;
+    o.stall = 0.2;
+    h::Harness hw(fmt::format("{}_seed{}", test_name(), seed));
+    hw.set_config(cfg);
+    const auto rep = hw.run(txns, o);  // RTL == model raw == host decisions
+    ASSERT_TRUE(rep.ok) << "seed " << seed << ": " << rep.message;
+    ASSERT_EQ(rep.results, txns.size());
+  }
+}
