@@ -34,7 +34,7 @@ inline constexpr uint16_t TRACE_VERSION_MINOR = 0;
 // Record types (u32).
 inline constexpr uint32_t TRACE_REC_WEIGHTS = 1;
 inline constexpr uint32_t TRACE_REC_STEP = 2;
-inline constexpr uint32_t TRACE_REC_END = 0x454E4421;  // "!DNE" little-endian: "END!"
+inline constexpr uint32_t TRACE_REC_END = 0x454E4421;  // on disk: bytes 21 44 4e 45 ("!DNE")
 
 class TraceError : public std::runtime_error {
  public:
