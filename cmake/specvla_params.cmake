@@ -1,10 +1,12 @@
 # Turns rtl/specvla_params.vh (the single source of truth for widths and sizes)
 # into a C++ header, so that the model can never disagree with the RTL.
-file(STRINGS "${PROJECT_SOURCE_DIR}/rtl/specvla_params.vh" _specvla_lines
-     REGEX "^`define[ \t]+SPECVLA_[A-Z0-9_]+[ \t]+[0-9]+")
+# file(READ) + MATCHALL rather than file(STRINGS): the matches hold only the
+# define itself, so brackets or semicolons in comments cannot corrupt the list.
+file(READ "${PROJECT_SOURCE_DIR}/rtl/specvla_params.vh" _specvla_text)
+string(REGEX MATCHALL "`define[ \t]+SPECVLA_[A-Z0-9_]+[ \t]+[0-9]+" _specvla_lines "${_specvla_text}")
 set(_specvla_body "")
 foreach(_l IN LISTS _specvla_lines)
-  string(REGEX REPLACE "^`define[ \t]+SPECVLA_([A-Z0-9_]+)[ \t]+([0-9]+).*$" "\\1;\\2" _kv "${_l}")
+  string(REGEX REPLACE "^`define[ \t]+SPECVLA_([A-Z0-9_]+)[ \t]+([0-9]+)$" "\\1;\\2" _kv "${_l}")
   list(GET _kv 0 _k)
   list(GET _kv 1 _v)
   string(APPEND _specvla_body "inline constexpr int ${_k} = ${_v};\n")
