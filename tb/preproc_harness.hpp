@@ -134,11 +134,17 @@ class PreprocHarness {
     dut_.reset();
   }
 
+  // A block accepted at edge t has its first beat out after edge t+4 unless the
+  // output is stalled; with no out_valid for this many cycles the lane is empty.
+  static constexpr int kMinDrain = 4;
+
   // Streams every lane's input to the DUT and captures its output until all
-  // input is accepted and the outputs have been quiet for `drain` cycles. With
-  // stop_after, stops (mid-stream) after that many cycles instead.
+  // input is accepted and the outputs have been quiet for `drain` cycles (at
+  // least kMinDrain, so nothing is left in flight). With stop_after, stops
+  // (mid-stream) after that many cycles instead.
   RunResult run(const std::vector<std::vector<LaneIn>>& in, const Traffic& tr, std::mt19937_64& rng,
                 uint64_t max_cycles, std::optional<uint64_t> stop_after = std::nullopt, int drain = 12) {
+    drain = std::max(drain, kMinDrain);
     RunResult res;
     res.got.assign(lanes_, {});
     std::vector<size_t> next(lanes_, 0);

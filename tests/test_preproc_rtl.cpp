@@ -267,8 +267,8 @@ void run_throughput(int lanes) {
     h.set_config(cfg);
     const RunResult r = h.run(in, Traffic{}, rng, 1u << 22, std::nullopt, 1);
     const int64_t ideal = factor * per_lane;
-    // + pipeline latency (5) + the quiet cycle that ends the run + fill slack
-    if (static_cast<int64_t>(r.cycles) > ideal + 8)
+    // + pipeline latency (4) + the kMinDrain (4) quiet cycles that end the run + slack
+    if (static_cast<int64_t>(r.cycles) > ideal + 10)
       fails += fmt::format("factor {}: {} cycles for {} blocks per lane (ideal {})\n", factor, r.cycles, per_lane, ideal);
     if (auto mm = compare_streams(condense(quantize_residual(fp.cur, fp.prev, cfg), lanes), r.got))
       fails += fmt::format("lane {} beat {}: {}\n", mm->lane, mm->index, mm->what);
