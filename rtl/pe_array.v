@@ -27,7 +27,7 @@ module pe_array #(
   parameter integer LabelW    = `SPECVLA_LABEL_W,
   parameter integer BidxW     = `SPECVLA_BIDX_W,
   parameter integer TileW     = 12,
-  parameter integer ResDepth  = 8
+  parameter integer ResDepth  = 16  // rows per line in flight or finished (docs/arch.md)
 ) (
   input  wire                                   clk_i,
   input  wire                                   rst_ni,

@@ -26,7 +26,7 @@ module pe_line #(
   parameter integer LabelW    = `SPECVLA_LABEL_W,
   parameter integer BidxW     = `SPECVLA_BIDX_W,
   parameter integer TileW     = 12,  // up to 4096 tiles of output columns
-  parameter integer ResDepth  = 8
+  parameter integer ResDepth  = 16  // rows per line in flight or finished (docs/arch.md)
 ) (
   input  wire                            clk_i,
   input  wire                            rst_ni,

@@ -27,7 +27,7 @@ module pe_unit #(
   parameter integer AccW     = `SPECVLA_ACC_W,     // accumulator width (signed)
   parameter integer LabelW   = `SPECVLA_LABEL_W,
   parameter integer AddrW    = `SPECVLA_BIDX_W + 12,  // weight address {tile, bidx}
-  parameter integer ResDepth = 8                   // result FIFO entries (rows)
+  parameter integer ResDepth = 16                  // result FIFO entries (rows)
 ) (
   input  wire                clk_i,
   input  wire                rst_ni,

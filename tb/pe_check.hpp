@@ -45,11 +45,11 @@ struct CheckStats {
 // Runs one layer on the RTL and checks it. `exact_cycles`: also require the
 // cycle count of specvla::pe::cycles() (only meaningful without bubbles,
 // backpressure and reset).
+// `st` must be the condensed streams of `ly` (streams_of() or condense()).
 template <class V>
-CheckStats check_layer(const std::string& name, const ArrayConfig& cfg, const Layer& ly, const RunOptions& o,
-                       bool exact_cycles) {
+CheckStats check_layer_streams(const std::string& name, const ArrayConfig& cfg, const Layer& ly, const Streams& st,
+                               const RunOptions& o, bool exact_cycles) {
   SCOPED_TRACE(fmt::format("{} seed {} (replay: SPECVLA_SEED={})", name, o.seed, o.seed));
-  const Streams st = streams_of(ly, cfg.lines);
   const OutMat model = layer_output(st, ly.w, ly.shape, cfg);
   const OutMat plain = plain_product(ly);
   CheckStats cs;
@@ -77,6 +77,12 @@ CheckStats check_layer(const std::string& name, const ArrayConfig& cfg, const La
                                  ly.shape.rows, ly.shape.k_blocks, ly.shape.cols, tb.keep_wave());
   }
   return cs;
+}
+
+template <class V>
+CheckStats check_layer(const std::string& name, const ArrayConfig& cfg, const Layer& ly, const RunOptions& o,
+                       bool exact_cycles) {
+  return check_layer_streams<V>(name, cfg, ly, streams_of(ly, cfg.lines), o, exact_cycles);
 }
 
 // A random layer shape around the configuration: partial tiles in both

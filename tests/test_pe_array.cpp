@@ -1,5 +1,5 @@
 // PE array RTL cross-checks on small configurations (quick suite):
-//   Vpe_array_l2p4    2 lines x 4 PEs, ResDepth 8
+//   Vpe_array_l2p4    2 lines x 4 PEs, ResDepth 16
 //   Vpe_array_l3p8    3 lines x 8 PEs, ResDepth 2 (frequent admission stalls)
 //   Vpe_array_l2p3a32 2 lines x 3 PEs, 32-bit accumulator (rows at / past the bound)
 // Each result is compared with the golden model and the plain int64 product.
@@ -31,7 +31,7 @@ template <class V>
 struct Cfg;
 template <>
 struct Cfg<Vpe_array_l2p4> {
-  static ArrayConfig get() { return cfg_of(2, 4, 8); }
+  static ArrayConfig get() { return cfg_of(2, 4, 16); }
   static constexpr const char* name = "pe_l2p4";
 };
 template <>
@@ -41,7 +41,7 @@ struct Cfg<Vpe_array_l3p8> {
 };
 template <>
 struct Cfg<Vpe_array_l2p3a32> {
-  static ArrayConfig get() { return cfg_of(2, 3, 8, 32); }
+  static ArrayConfig get() { return cfg_of(2, 3, 16, 32); }
   static constexpr const char* name = "pe_l2p3a32";
 };
 
@@ -56,7 +56,7 @@ TYPED_TEST_SUITE(PeArray, Configs);
 template <class V>
 void random_layers(const char* tag, uint64_t base, bool noisy) {
   const ArrayConfig cfg = Cfg<V>::get();
-  for (uint64_t seed : stb::seeds(base, 25)) {
+  for (uint64_t seed : stb::seeds(base, 80)) {
     std::mt19937_64 rng(seed);
     const Layer ly = random_layer(rng, random_gen(rng, cfg, 10));
     RunOptions o;
@@ -75,7 +75,7 @@ TYPED_TEST(PeArray, RandomLayersBubblesBackpressure) { random_layers<TypeParam>(
 // Reset in the middle of a layer, then the whole layer again.
 TYPED_TEST(PeArray, ResetMidLayer) {
   const ArrayConfig cfg = Cfg<TypeParam>::get();
-  for (uint64_t seed : stb::seeds(3000, 12)) {
+  for (uint64_t seed : stb::seeds(3000, 40)) {
     std::mt19937_64 rng(seed);
     const Layer ly = random_layer(rng, random_gen(rng, cfg, 8));
     const int64_t full = cycles(streams_of(ly, cfg.lines), ly.shape, cfg).cycles;
@@ -113,6 +113,42 @@ TYPED_TEST(PeArray, DirectedEdgeCases) {
     o.seed = 77;
     check_layer<TypeParam>(fmt::format("{}_{}", Cfg<TypeParam>::name, c.what), cfg, random_layer(rng, c.g), o,
                            true);
+  }
+}
+
+// End to end with the preprocessing model: random frames -> quantize_residual()
+// -> condense() -> RTL, against the plain product of the model's codes.
+TYPED_TEST(PeArray, StreamsFromPreprocModel) {
+  const ArrayConfig cfg = Cfg<TypeParam>::get();
+  for (uint64_t seed : stb::seeds(4000, 20)) {
+    std::mt19937_64 rng(seed);
+    const int rows = 1 + static_cast<int>(rng() % 8), nb = 1 + static_cast<int>(rng() % (3 * cfg.lines));
+    const int cols = 1 + static_cast<int>(rng() % (2 * cfg.pe_per_line + 2));
+    specvla::FeatMat prev(rows, nb * specvla::param::BLOCK), cur(rows, nb * specvla::param::BLOCK);
+    std::uniform_int_distribution<int> base(-20000, 20000);
+    const int scale[] = {4, 28, 500};  // mostly zero / low / high blocks at the thresholds below
+    for (int n = 0; n < rows; ++n)
+      for (int b = 0; b < nb; ++b) {
+        const int s = scale[rng() % 3];
+        for (int e = 0; e < specvla::param::BLOCK; ++e) {
+          const int c = b * specvla::param::BLOCK + e;
+          prev(n, c) = static_cast<int16_t>(base(rng));
+          cur(n, c) = static_cast<int16_t>(prev(n, c) + std::uniform_int_distribution<int>(-s, s)(rng));
+        }
+      }
+    const specvla::PreprocConfig pc{200, 4000, 64, 8};
+    const specvla::QuantizedResidual qr = specvla::quantize_residual(cur, prev, pc);
+    LayerGen g;
+    g.rows = rows; g.k_blocks = nb; g.cols = cols;
+    Layer ly = random_layer(rng, g);  // for the weights
+    ly.q = qr.q;
+    ly.cls = qr.cls;
+    RunOptions o;
+    o.seed = seed;
+    o.bubble = 0.1;
+    o.backpressure = 0.2;
+    check_layer_streams<TypeParam>(fmt::format("{}_preproc_{}", Cfg<TypeParam>::name, seed), cfg, ly,
+                                   specvla::condense(qr, cfg.lines), o, false);
   }
 }
 

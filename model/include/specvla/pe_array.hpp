@@ -31,7 +31,7 @@ struct ArrayConfig {
   int lines = param::PE_LINES;
   int pe_per_line = param::PE_PER_LINE;
   int g = param::PE_G;
-  int res_depth = 8;
+  int res_depth = 16;
   int acc_w = param::ACC_W;
   int tile_w = 12;  // RTL TileW: tile index width
   // Throws std::invalid_argument unless g == BLOCK, sizes >= 1, acc_w in [31, 63].
