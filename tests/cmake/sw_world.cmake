@@ -1,8 +1,12 @@
-# Host software: robot task environment, features, VLA/sVLA models, traces (owner: world).
+# Host software, environment half (issue 7 items 1-3, 7; owner: world): robot
+# task environment and scene features, VLA/sVLA models, traces.
 foreach(_t test_env test_policy test_trace)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_t}.cpp)
-    add_executable(${_t} ${CMAKE_CURRENT_SOURCE_DIR}/${_t}.cpp)
-    target_link_libraries(${_t} PRIVATE specvla_sw GTest::gtest_main)
-    gtest_discover_tests(${_t} PROPERTIES LABELS "quick;sw" DISCOVERY_TIMEOUT 60)
-  endif()
+  add_executable(${_t} ${CMAKE_CURRENT_SOURCE_DIR}/${_t}.cpp)
+  target_link_libraries(${_t} PRIVATE specvla_sw GTest::gtest_main)
+  # gtest_discover_tests flattens a list-valued LABELS property, so the labels
+  # are set by an include file that runs after the discovered list is loaded.
+  gtest_discover_tests(${_t} TEST_LIST ${_t}_TESTS PROPERTIES LABELS quick DISCOVERY_TIMEOUT 60)
+  set(_labels "${CMAKE_CURRENT_BINARY_DIR}/${_t}_labels.cmake")
+  file(WRITE "${_labels}" "foreach(_n IN LISTS ${_t}_TESTS)\n  set_tests_properties(\"\${_n}\" PROPERTIES LABELS \"quick;sw\")\nendforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_labels}")
 endforeach()
