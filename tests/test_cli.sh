@@ -85,5 +85,18 @@ else
   echo "FAIL: outputs changed by a failing run"; fails=$((fails + 1))
 fi
 
+# --trace: a co-simulation trace of one v5 episode (magic SPVLATRC); a trace path
+# in a missing directory is rejected before anything runs.
+expect_fail "--trace: cannot write into directory" --trace /nonexistent_dir/x.trc --calibration
+expect_fail "--trace-cols" --trace "$TMP/t.trc" --trace-cols 33
+n=$((n + 1))
+if "$BIN" --config "$TMP/good.json" --modes v1 --trace "$TMP/t.trc" --trace-rows 8 --trace-cols 64 >"$TMP/trace.log" 2>&1 &&
+   [ "$(head -c 8 "$TMP/t.trc")" = "SPVLATRC" ] && grep -q "wrote trace" "$TMP/trace.log" &&
+   [ -z "$(ls "$TMP" | grep 't.trc.tmp')" ]; then
+  echo "ok: --trace wrote $(stat -c %s "$TMP/t.trc") bytes"
+else
+  echo "FAIL: --trace"; cat "$TMP/trace.log"; fails=$((fails + 1))
+fi
+
 echo "$((n - fails))/$n checks passed"
 [ $fails -eq 0 ]

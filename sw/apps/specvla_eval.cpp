@@ -19,6 +19,7 @@
 #include "specvla/sw/env.hpp"
 #include "specvla/sw/policy.hpp"
 #include "specvla/sw/report.hpp"
+#include "specvla/sw/trace.hpp"
 
 namespace fs = std::filesystem;
 using namespace specvla::sw;
@@ -30,20 +31,26 @@ namespace {
 class Policies {
  public:
   explicit Policies(const EvalConfig& c) : cfg_(c) {}
-  PolicySet make(TaskEnv& env, const PolicyParams& p) {
+  SvlaConfig svla_config(const PolicyParams& p) const {
     SvlaConfig sc;
     sc.hidden = cfg_.svla_hidden;
     sc.t_z = p.t_z;
     sc.t_h = p.t_h;
-    const std::string key = fmt::format("{}|{}|{}", env.suite(), p.t_z, p.t_h);
+    return sc;
+  }
+  std::shared_ptr<SvlaWeights> weights(const std::string& suite, const PolicyParams& p) {
+    const std::string key = fmt::format("{}|{}|{}", suite, p.t_z, p.t_h);
     auto it = weights_.find(key);
     if (it == weights_.end()) {
-      auto demo_env = make_env(env.suite(), env_options(cfg_));
-      it = weights_.emplace(key, fit_svla(*demo_env, sc, kFitEpisodes, 0, cfg_.seed + 7000001ULL)).first;
+      auto demo_env = make_env(suite, env_options(cfg_));
+      it = weights_.emplace(key, fit_svla(*demo_env, svla_config(p), kFitEpisodes, 0, cfg_.seed + 7000001ULL)).first;
     }
+    return it->second;
+  }
+  PolicySet make(TaskEnv& env, const PolicyParams& p) {
     PolicySet ps;
     ps.vla = std::make_unique<ChunkVla>(p.seed * 2654435761ULL + 17);
-    ps.svla = std::make_unique<QuantSVla>(it->second, sc);
+    ps.svla = std::make_unique<QuantSVla>(weights(env.suite(), p), svla_config(p));
     return ps;
   }
   static EnvOptions env_options(const EvalConfig& c) {
@@ -106,6 +113,64 @@ fs::path plot_script() {
   return exe.parent_path().parent_path().parent_path() / "scripts" / "plot_eval.py";
 }
 
+// One v5 episode of `suite` (seed cfg.seed) written as a co-simulation trace
+// (sw/include/specvla/sw/trace.hpp, docs/trace_format.md) through a temporary
+// file renamed into place when complete.
+void write_trace(const EvalConfig& cfg, const std::string& suite, const GpuModel& gpu, const HwTiming& hw,
+                 Policies& pol, int rows, int cols) {
+  EvalSettings es = settings_for(cfg, suite, gpu, hw);
+  auto env = make_env(suite, Policies::env_options(cfg));
+  const auto sigma = expert_sigma(*env, es);
+  const StatePredictorAdapter sp(SpSettings{env->bounds(), sigma, cfg.ts, cfg.td});
+  const Platform pf = platform_for(es);
+  env->reset(cfg.seed);
+  const PolicyParams pp{cfg.seed, cfg.tz, cfg.th, cfg.L};
+  PolicySet ps = pol.make(*env, pp);
+  TraceHeader h = trace_header_for(*env, pol.svla_config(pp), cfg.seed);
+  if (rows > 0) h.feature_rows = std::min(rows, h.feature_rows);
+  if (cols > 0) h.feature_cols = std::min(cols, h.feature_cols);
+  h.L = cfg.L;
+  h.t_s = cfg.ts;
+  h.t_d = cfg.td;
+  for (int k = 0; k < ACTION_DIMS; ++k) h.l1_weights[k] = 1.0 / sigma[k];
+  h.noise = cfg.noise;
+  h.extra = {{"producer", "specvla_eval --trace"}, {"mode", "v5"}, {"device", cfg.device},
+             {"workload", es.workload}, {"perturb", cfg.perturb},
+             {"features", "present on the steps where the sVLA processed a frame; the residual is taken "
+                          "against the previous step that has features; refresh marks a frame without one"}};
+  const std::string tmp = fmt::format("{}.tmp.{}", cfg.trace_file, static_cast<long>(::getpid()));
+  try {
+    TraceWriter w(tmp, h);
+    for (const auto& tw : trace_weights(*pol.weights(suite, pp))) w.add_weights(tw);
+    const StepHook hook = [&](const StepEvent& e) {
+      TraceStep s;
+      s.step = e.observed.step;
+      s.observed = e.observed;
+      s.truth = e.truth;
+      s.predicted = e.predicted;
+      s.expected = e.expected;
+      s.executed = e.executed;
+      s.state = e.has_state ? (e.active ? EnvState::Active : EnvState::Inactive) : EnvState::Unknown;
+      s.verify = e.verified ? (e.accept ? Verify::Accept : Verify::Reject) : Verify::None;
+      s.rollback = e.rollback;
+      if (e.verified) s.l1 = e.l1;
+      s.refresh = e.refresh;
+      if (e.features) s.set_features(*e.features, h.feature_rows, h.feature_cols);
+      w.add_step(s);
+    };
+    const auto st = run_episode(Mode::V5, *env, *ps.vla, *ps.svla, sp, pf, es.dp, nullptr, hook);
+    w.close();
+    if (std::rename(tmp.c_str(), cfg.trace_file.c_str()) != 0)
+      throw std::runtime_error(fmt::format("cannot rename '{}' to '{}'", tmp, cfg.trace_file));
+    fmt::print("\nwrote trace {} ({} {} v5 episode, seed {}: {} robot steps, {} verified, {} rollbacks)\n",
+               cfg.trace_file, suite, st.success ? "successful" : "failed", cfg.seed, st.env_steps, st.verified,
+               st.rollbacks);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+}
+
 void check_out_dir(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -141,7 +206,11 @@ int main(int argc, char** argv) {
   app.add_option("--perturb", cfg.perturb, "object perturbations per episode");
   app.add_option("--decoding", cfg.decoding, "OpenVLA chunk decoding: parallel (OFT-style) or autoregressive");
   app.add_option("--out", cfg.out_dir, "write results.json, CSV files and PNG plots into this directory");
-  app.add_option("--trace", cfg.trace_file, "write a co-simulation trace of one v5 episode to this file");
+  int trace_rows = 0, trace_cols = 0;
+  app.add_option("--trace", cfg.trace_file,
+                 "also write a co-simulation trace of one v5 episode (first suite, --seed) to this file");
+  app.add_option("--trace-rows", trace_rows, "feature rows kept per traced frame (0 = all)");
+  app.add_option("--trace-cols", trace_cols, "feature columns kept per traced frame (0 = all; multiple of 32)");
   app.add_option("--sweep", cfg.sweep, "sweep one parameter (v5 vs v1): ts, td, tz, th, L");
   app.add_flag("--full", cfg.full, "all suites, every configuration and all five sweeps (long)");
   app.add_flag("--no-plots", no_plots, "with --out: do not run scripts/plot_eval.py");
@@ -186,8 +255,13 @@ int main(int argc, char** argv) {
     if (!suite_opt.empty()) cfg.suites = suite_opt == "all" ? known_suites() : split(suite_opt);
     if (!mode_opt.empty()) cfg.modes = split(mode_opt);
     validate(cfg);
-    if (!cfg.trace_file.empty())
-      throw ConfigError("--trace: the trace writer (issue 7 item 7) is not available in this build yet");
+    if (trace_rows < 0 || trace_cols < 0 || trace_cols % 32 != 0)
+      throw ConfigError("--trace-rows/--trace-cols must be >= 0 (0 = all) and --trace-cols a multiple of 32");
+    if (!cfg.trace_file.empty()) {
+      const fs::path parent = fs::absolute(cfg.trace_file).parent_path();
+      if (!fs::is_directory(parent) || ::access(parent.c_str(), W_OK) != 0)
+        throw ConfigError(fmt::format("--trace: cannot write into directory '{}'", parent.string()));
+    }
     if (!cfg.out_dir.empty()) check_out_dir(cfg.out_dir);
 
     const GpuModel gpu(device_profile(cfg.device));
@@ -197,6 +271,8 @@ int main(int argc, char** argv) {
     const auto cal = calibration(gpu.assumptions());
     print_calibration(std::cout, cal);
     if (list) return 0;
+    Policies pol(cfg);
+    if (!cfg.trace_file.empty()) write_trace(cfg, cfg.suites.front(), gpu, hw, pol, trace_rows, trace_cols);
 
     const std::vector<std::string> table_suites = cfg.full ? known_suites() : cfg.suites;
     std::vector<std::string> sweeps;
@@ -204,7 +280,6 @@ int main(int argc, char** argv) {
     else if (!cfg.sweep.empty()) sweeps = {cfg.sweep};
     const bool run_table = cfg.full || cfg.sweep.empty();
 
-    Policies pol(cfg);
     const EnvFactory envs = [&](const std::string& s) { return make_env(s, Policies::env_options(cfg)); };
     const PolicyFactory pf = [&](TaskEnv& e, const PolicyParams& p) { return pol.make(e, p); };
 
@@ -267,6 +342,8 @@ int main(int argc, char** argv) {
           fmt::print(stderr, "specvla_eval: warning: plot script not found ({}); no PNG plots\n", script.string());
         } else {
           const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}'", script.string(), dir.string());
+          std::cout.flush();
+          std::fflush(stdout);
           if (std::system(cmd.c_str()) != 0)
             fmt::print(stderr, "specvla_eval: warning: '{}' failed; JSON/CSV outputs are complete\n", cmd);
         }

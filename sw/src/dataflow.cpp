@@ -90,10 +90,12 @@ struct Sim {
   const Platform& pf;
   const DataflowParams& dp;
   Timeline& tl;
+  const StepHook& hook;
   EpisodeStats st;
   GpuPlan plan_chunk, plan_single;
   FeatureFrame prev_frame;
   bool have_prev = false;
+  bool last_refresh = false;
 
   bool verifying() const { return mode == Mode::V3 || mode == Mode::V4 || mode == Mode::V5; }
   bool speculative() const { return mode == Mode::V4 || mode == Mode::V5; }
@@ -102,6 +104,7 @@ struct Sim {
   double svla_time() {
     const FeatureFrame f = env.features();
     const BlockStats bs = frame_block_stats(f, have_prev ? &prev_frame : nullptr, pf.t_z, pf.t_h);
+    last_refresh = !have_prev;
     prev_frame = f;
     have_prev = true;
     st.block_zero += bs.zero;
@@ -121,7 +124,15 @@ struct Sim {
   // Where the sVLA side runs.
   int side() const { return mode == Mode::V5 ? HWM : mode == Mode::V4 ? GPU2 : GPU1; }
 
-  double robot_step(double t, const Action& a, const char* what) {
+  double robot_step(double t, const Action& a, const char* what, StepEvent* ev = nullptr) {
+    if (hook) {
+      StepEvent local;
+      StepEvent& e = ev ? *ev : local;
+      e.observed = env.observe();
+      e.truth = env.observe_true();
+      e.executed = a;
+      hook(e);
+    }
     tl.add(ROBOT, t, t + dp.period_s, what);
     env.step(a);
     ++st.env_steps;
@@ -169,7 +180,11 @@ struct Sim {
       }
       const Action a = chunk[idx];
       if (!verifying() || !act || fresh) {  // commit without verification
-        now = robot_step(now, a, "act");
+        StepEvent ev;
+        ev.predicted = a;
+        ev.active = act;
+        ev.has_state = verifying();
+        now = robot_step(now, a, "act", &ev);
         count_state(act);
         ++st.committed;
         ++idx;
@@ -185,10 +200,20 @@ struct Sim {
       tl.add(side(), t0, t0 + t_sv, "sVLA");
       tl.add(side(), t0 + t_sv, t_dec, "verify");
       ++st.verified;
+      StepEvent ev;
+      ev.predicted = a;
+      ev.expected = expected;
+      ev.active = act;
+      ev.has_state = true;
+      ev.verified = true;
+      ev.accept = verdict.accept;
+      ev.l1 = verdict.dist;
+      ev.refresh = last_refresh;
+      ev.features = &prev_frame;
       if (!speculative()) {  // v3: sequential
         if (verdict.accept) {
           ++st.accepted;
-          now = robot_step(t_dec, a, "act");
+          now = robot_step(t_dec, a, "act", &ev);
           count_state(act);
           ++st.committed;
           ++idx;
@@ -209,7 +234,7 @@ struct Sim {
       const int grip_before = obs.gripper_state;
       std::vector<Action> replacement;
       if (!verdict.accept) replacement = vla.predict_chunk(env, L);  // from the frame at t0
-      const double t_robot = robot_step(t0, a, "act (spec)");
+      const double t_robot = robot_step(t0, a, "act (spec)", &ev);
       if (verdict.accept) {
         ++st.accepted;
         count_state(act);
@@ -230,7 +255,10 @@ struct Sim {
         }
         ++st.rollbacks;
         tl.add(GPU1, t0, t0 + pv.total_s, "VLA (spec, used)");
-        const double t_back = robot_step(std::max(t_robot, t_dec), compensating_action(a, grip_before), "rollback");
+        StepEvent back;
+        back.rollback = true;
+        const double t_back =
+            robot_step(std::max(t_robot, t_dec), compensating_action(a, grip_before), "rollback", &back);
         chunk = std::move(replacement);
         if (chunk.empty()) throw std::runtime_error("dataflow: VLA returned an empty chunk");
         ++st.vla_calls;
@@ -254,7 +282,10 @@ struct Sim {
         next = vla.predict_chunk(env, dp.L);
         t_start = now;
       }
-      now = robot_step(now, chunk[i], "act");
+      StepEvent ev;
+      ev.predicted = chunk[i];
+      ev.active = act;
+      now = robot_step(now, chunk[i], "act", &ev);
       count_state(act);
       ++st.committed;
     }
@@ -277,13 +308,13 @@ struct Sim {
 }  // namespace
 
 EpisodeStats run_episode(Mode mode, TaskEnv& env, Vla& vla, SVla& svla, const StatePredictorAdapter& sp,
-                         const Platform& pf, const DataflowParams& dp, Timeline* tl_in) {
+                         const Platform& pf, const DataflowParams& dp, Timeline* tl_in, const StepHook& hook) {
   if (!pf.gpu || !pf.hw) throw std::invalid_argument("run_episode: platform needs a GPU model and a HW timing");
   if (dp.L < 1) throw std::invalid_argument("run_episode: L must be >= 1");
   if (!(dp.period_s > 0)) throw std::invalid_argument("run_episode: control period must be positive");
   Timeline local;
   Timeline& tl = tl_in ? *tl_in : local;
-  Sim sim{mode, env, vla, svla, sp, pf, dp, tl, {}, {}, {}, {}, false, {}};
+  Sim sim{mode, env, vla, svla, sp, pf, dp, tl, hook, {}, {}, {}, {}, false, false, {}};
   sim.run();
   EpisodeStats st = sim.st;
   st.success = env.success();

@@ -16,6 +16,18 @@ GpuWorkload vla_workload(const EvalSettings& s, int actions) {
   throw std::invalid_argument("unknown workload '" + s.workload + "'");
 }
 
+Platform platform_for(const EvalSettings& s) {
+  Platform pf;
+  pf.gpu = s.gpu;
+  pf.hw = s.hw;
+  pf.vla_chunk = vla_workload(s, s.dp.L);
+  pf.vla_single = vla_workload(s, 1);
+  pf.hidden = s.svla_hidden;
+  pf.t_z = s.t_z;
+  pf.t_h = s.t_h;
+  return pf;
+}
+
 std::array<double, ACTION_DIMS> expert_sigma(TaskEnv& env, const EvalSettings& s) {
   std::vector<Action> acts;
   for (int e = 0; e < s.sigma_episodes; ++e) {
@@ -40,14 +52,7 @@ SuiteResult evaluate_suite(const std::string& suite, const EvalSettings& s, cons
   res.sigma = expert_sigma(*env, s);
   SpSettings sps{env->bounds(), res.sigma, s.t_s, s.t_d};
   const StatePredictorAdapter sp(sps);
-  Platform pf;
-  pf.gpu = s.gpu;
-  pf.hw = s.hw;
-  pf.vla_chunk = vla_workload(s, s.dp.L);
-  pf.vla_single = vla_workload(s, 1);
-  pf.hidden = s.svla_hidden;
-  pf.t_z = s.t_z;
-  pf.t_h = s.t_h;
+  const Platform pf = platform_for(s);
   res.vla_chunk_s = s.gpu->plan(pf.vla_chunk).total_s;
   res.vla_single_s = s.gpu->plan(pf.vla_single).total_s;
   for (Mode m : s.modes) {

@@ -9,6 +9,8 @@
 //          starts on the frame streamed while the robot executes the last action
 #pragma once
 #include <array>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -81,9 +83,26 @@ struct EpisodeStats {
   int svla_frames = 0;
 };
 
+// One robot step as the controller saw it (for co-simulation traces): emitted
+// just before env.step() with the observation of that step.
+struct StepEvent {
+  Observation observed, truth;
+  std::optional<Action> predicted, expected;
+  Action executed;
+  bool active = false;      // environmental state of the step (modes with state prediction)
+  bool has_state = false;
+  bool verified = false, accept = false;
+  bool rollback = false;    // executed is a compensating reverse motion
+  double l1 = 0;            // weighted L1 distance (when verified)
+  bool refresh = false;     // the sVLA processed this frame without a previous one
+  const FeatureFrame* features = nullptr;  // the frame the sVLA processed at this step, if any
+};
+using StepHook = std::function<void(const StepEvent&)>;
+
 // Runs one episode from env's current (reset) state until env.done().
 EpisodeStats run_episode(Mode mode, TaskEnv& env, Vla& vla, SVla& svla, const StatePredictorAdapter& sp,
-                         const Platform& pf, const DataflowParams& dp, Timeline* tl = nullptr);
+                         const Platform& pf, const DataflowParams& dp, Timeline* tl = nullptr,
+                         const StepHook& hook = {});
 
 // Block statistics of a frame against the previous one, through the bit-exact
 // preprocessing model (quantize_residual) with the encoded thresholds.

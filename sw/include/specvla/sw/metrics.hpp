@@ -82,6 +82,8 @@ struct SuiteResult {
 
 // The VLA workloads of a setting: the chunk of L actions and the single action of v1.
 GpuWorkload vla_workload(const EvalSettings& s, int actions);
+// The platform (GPU, HW timing, VLA workloads, sVLA shape) of a setting.
+Platform platform_for(const EvalSettings& s);
 // sigma of the suite's expert actions over sigma_episodes seeded expert episodes.
 std::array<double, ACTION_DIMS> expert_sigma(TaskEnv& env, const EvalSettings& s);
 SuiteResult evaluate_suite(const std::string& suite, const EvalSettings& s, const EnvFactory& envs,
