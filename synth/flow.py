@@ -1,0 +1,334 @@
+#!/usr/bin/python3
+"""SpecVLA synthesis driver: Yosys 0.23 mapping + OpenSTA timing/power per unit.
+
+    /usr/bin/python3 synth/flow.py --config synth/config/default.json --out BUILD/synth
+        [--liberty L] [--abc fast|full] [--fa] [--only UNIT ...] [--activity 0.1]
+
+For every unit of the config whose RTL files exist it writes, under --out:
+  <unit>.ys            the filled-in Yosys script (template synth/scripts/synth.ys.in)
+  <unit>.v             mapped netlist (top renamed <top>_gl)
+  <unit>.stat.txt/json Yosys cell statistics with liberty areas
+  <unit>.words.json    word-level operator statistics (before mapping)
+  <unit>.timing.txt    OpenSTA critical path, <unit>.power.txt OpenSTA power
+  units.json           everything above, parsed (read by synth/report.py)
+A unit whose RTL is missing is recorded as {"status": "missing", ...}; a tool
+failure stops the flow with the tool's log path and a non-zero exit.
+"""
+import argparse
+import glob
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+
+SYNTH_DIR = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(SYNTH_DIR)
+DEFAULT_LIB = os.path.join(SYNTH_DIR, "lib", "specvla_generic45.lib")
+
+
+class FlowError(RuntimeError):
+    pass
+
+
+def read_params_vh(path=None):
+    """Parses `define SPECVLA_<NAME> <int> lines of rtl/specvla_params.vh."""
+    path = path or os.path.join(ROOT, "rtl", "specvla_params.vh")
+    params = {}
+    with open(path) as f:
+        for line in f:
+            m = re.match(r"^`define\s+SPECVLA_([A-Z0-9_]+)\s+([0-9]+)", line)
+            if m:
+                params[m.group(1)] = int(m.group(2))
+    if not params:
+        raise FlowError(f"no SPECVLA_ parameters in {path}")
+    return params
+
+
+def load_config(path):
+    try:
+        with open(path) as f:
+            cfg = json.load(f)
+    except OSError as e:
+        raise FlowError(f"cannot read config {path}: {e}") from e
+    except json.JSONDecodeError as e:
+        raise FlowError(f"config {path} is not valid JSON: {e}") from e
+    if not isinstance(cfg.get("units"), list) or not cfg["units"]:
+        raise FlowError(f"config {path}: 'units' must be a non-empty list")
+    names = set()
+    for u in cfg["units"]:
+        for key in ("name", "top", "files"):
+            if key not in u:
+                raise FlowError(f"config {path}: a unit lacks '{key}': {u}")
+        if u["name"] in names:
+            raise FlowError(f"config {path}: duplicate unit name {u['name']}")
+        names.add(u["name"])
+    return cfg
+
+
+def clean_yosys_json(text):
+    """Yosys 0.23 `stat -json` prints hierarchy lines inside the JSON; drop them."""
+    keep = [ln for ln in text.splitlines() if re.match(r'^\s*([{}\[\]"]|$)', ln)]
+    return json.loads("\n".join(keep))
+
+
+def resolve(path):
+    return path if os.path.isabs(path) else os.path.join(ROOT, path)
+
+
+def expand_files(patterns):
+    """Expands glob patterns (relative to the repo root); returns (files, missing)."""
+    files, missing = [], []
+    for p in patterns:
+        hits = sorted(glob.glob(resolve(p)))
+        if not hits:
+            missing.append(p)
+        files.extend(os.path.relpath(h, ROOT) for h in hits if os.path.relpath(h, ROOT) not in files)
+    return files, missing
+
+
+def cell_area(lib, cell):
+    with open(lib, errors="replace") as f:
+        m = re.search(r"\bcell\s*\(\s*\"?" + re.escape(cell) + r"\"?\s*\)\s*\{[^}]*?\barea\s*:\s*([0-9.eE+-]+)", f.read())
+    if not m:
+        raise FlowError(f"no area for cell {cell} in {lib}")
+    return float(m.group(1))
+
+
+def liberty_cells(lib):
+    """Cell names of a liberty file (used to pick the FA/HA mapping)."""
+    with open(lib, errors="replace") as f:
+        return set(re.findall(r"\bcell\s*\(\s*\"?([A-Za-z0-9_]+)\"?\s*\)", f.read()))
+
+
+def yosys_script(unit, lib, out_prefix, abc, use_fa):
+    with open(os.path.join(SYNTH_DIR, "scripts", "synth.ys.in")) as f:
+        tmpl = f.read()
+    incdirs = unit.get("include_dirs", ["rtl"])
+    inc = " ".join(f"-I{resolve(d)}" for d in incdirs)
+    defines = " ".join(f"-D{d}" for d in unit.get("defines", []))
+    read = "\n".join(f"read_verilog -sv {inc} {defines} {resolve(f)}" for f in unit["files"])
+    read += "".join(f"\nblackbox {m}" for m in unit.get("blackbox", []))
+    chparam = " ".join(f"-chparam {k} {int(v)}" for k, v in unit.get("params", {}).items())
+    fa = ""
+    if use_fa:
+        fa = f"extract_fa\ntechmap -map {os.path.join(SYNTH_DIR, 'techmap', 'fa_map.v')}\nopt_clean"
+    subst = {
+        "@LIB@": lib, "@READ@": read, "@TOP@": unit["top"], "@CHPARAM@": chparam,
+        "@FLATTEN@": "-flatten" if unit.get("flatten", True) else "",
+        "@FA@": fa, "@ABC@": "abc -fast" if abc == "fast" else "abc", "@OUT@": out_prefix,
+    }
+    for k, v in subst.items():
+        tmpl = tmpl.replace(k, v)
+    return tmpl
+
+
+def run(cmd, log_path, timeout):
+    t0 = time.time()
+    with open(log_path, "w") as log:
+        try:
+            p = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, timeout=timeout)
+        except FileNotFoundError as e:
+            raise FlowError(f"tool not found: {cmd[0]} ({e})") from e
+        except subprocess.TimeoutExpired as e:
+            raise FlowError(f"{cmd[0]} timed out after {timeout} s, log {log_path}") from e
+    if p.returncode != 0:
+        with open(log_path, errors="replace") as f:
+            tail = "".join(f.readlines()[-15:])
+        raise FlowError(f"{' '.join(cmd)} failed (exit {p.returncode}), log {log_path}:\n{tail}")
+    return time.time() - t0
+
+
+def parse_power(path):
+    """Total, internal, switching, leakage power in W from an OpenSTA report."""
+    with open(path) as f:
+        for line in f:
+            parts = line.split()
+            if parts and parts[0] == "Total" and len(parts) >= 5:
+                try:
+                    vals = [float(x) for x in parts[1:5]]
+                except ValueError:
+                    continue
+                return {"internal_w": vals[0], "switching_w": vals[1],
+                        "leakage_w": vals[2], "total_w": vals[3]}
+    raise FlowError(f"no power total in {path}")
+
+
+def parse_critical_path(path):
+    """Start/end points of the worst path in an OpenSTA report_checks output."""
+    text = open(path).read()
+    sp = re.search(r"Startpoint:\s*(\S+)", text)
+    ep = re.search(r"Endpoint:\s*(\S+)", text)
+    cells = re.findall(r"\s[\^v]\s+\S+\s+\((\w+)\)", text)
+    return {"startpoint": sp.group(1) if sp else None,
+            "endpoint": ep.group(1) if ep else None,
+            "cells_on_path": len(cells)}
+
+
+def word_components(words):
+    """Counts word-level $mul/$sub/$add/... cells (with widths) over the hierarchy."""
+    design = words.get("design")
+    if design is None:  # a single module: its own counts are the design's
+        mods = list(words.get("modules", {}).values())
+        design = mods[0] if mods else {}
+    out = {}
+    for typ, n in design.get("num_cells_by_type", {}).items():
+        m = re.match(r"^\$(mul|sub|add|neg|lt|le|gt|ge|eq|ne|shl|shr|sshr|sshl|shift|shiftx|mux|pmux)_(\d+)$", typ)
+        if m:
+            out.setdefault(m.group(1), {})
+            out[m.group(1)][m.group(2)] = out[m.group(1)].get(m.group(2), 0) + n
+    return out
+
+
+def mapped_stats(stat, stat_txt):
+    """Cell counts from `stat -json`, areas from the text report (Yosys 0.23's
+    JSON has no area): the hierarchy total if present, else the single module."""
+    design = stat.get("design")
+    if design is None:
+        mods = list(stat.get("modules", {}).values())
+        design = mods[0]
+    per_module = {m.group(1): float(m.group(2)) for m in
+                  re.finditer(r"Chip area for module '\\?(.+?)': ([0-9.eE+-]+)", stat_txt)}
+    top = re.search(r"Chip area for top module '\\?(.+?)': ([0-9.eE+-]+)", stat_txt)
+    if top:
+        area = float(top.group(2))
+    elif len(per_module) == 1:
+        area = next(iter(per_module.values()))
+    else:
+        raise FlowError("cannot find the total area in the Yosys statistics")
+    return {"area_um2": area, "cells": int(design.get("num_cells", 0)),
+            "cells_by_type": design.get("num_cells_by_type", {}),
+            "module_area_um2": {k.split("\\")[-1] if "\\" in k else k: v for k, v in per_module.items()}}
+
+
+def synth_unit(unit, args, lib, use_fa):
+    name = unit["name"]
+    files, missing = expand_files(unit["files"])
+    if missing:
+        return {"name": name, "top": unit["top"], "status": "missing", "missing_files": missing}
+    unit = dict(unit, files=files)
+    prefix = os.path.join(args.out, name)
+    ys = yosys_script(unit, lib, prefix, args.abc, use_fa)
+    with open(prefix + ".ys", "w") as f:
+        f.write(ys)
+    t_yosys = run(["yosys", "-q", "-l", prefix + ".yosys.log", "-s", prefix + ".ys"],
+                  prefix + ".yosys.out", args.timeout)
+    with open(prefix + ".stat.json") as f:
+        stat = clean_yosys_json(f.read())
+    with open(prefix + ".words.json") as f:
+        words = clean_yosys_json(f.read())
+    res = {"name": name, "top": unit["top"], "status": "ok", "params": unit.get("params", {}),
+           "flatten": unit.get("flatten", True), "files": unit["files"],
+           "yosys_seconds": round(t_yosys, 2)}
+    with open(prefix + ".stat.txt") as f:
+        res.update(mapped_stats(stat, f.read()))
+    res["components"] = word_components(words)
+    res["fanout_buffers"] = 0
+    res["fanout_buffers_area_um2"] = 0.0
+    if res["flatten"] and args.max_fanout > 0:
+        os.replace(prefix + ".v", prefix + ".unbuffered.v")
+        run([sys.executable, os.path.join(SYNTH_DIR, "buffer_fanout.py"), prefix + ".unbuffered.v", prefix + ".v",
+             "--liberty", lib, "--max-fanout", str(args.max_fanout)], prefix + ".buffer.log", args.timeout)
+        with open(prefix + ".buffer.log") as f:
+            words = f.read().split()
+        nbuf, bcell = int(words[1]), words[3]
+        barea = cell_area(lib, bcell)
+        res["fanout_buffers"] = nbuf
+        res["fanout_buffers_area_um2"] = nbuf * barea
+        res["area_um2"] += nbuf * barea
+        res["cells"] += nbuf
+        if nbuf:
+            res["cells_by_type"][bcell] = res["cells_by_type"].get(bcell, 0) + nbuf
+    if unit.get("sta", True):
+        period = float(args.period_ns)
+        tcl = prefix + ".sta.tcl"
+        with open(tcl, "w") as f:
+            f.write(f"set lib {{{lib}}}\nset netlist {{{prefix}.v}}\nset top {unit['top']}_gl\n"
+                    f"set clk_port {unit.get('clock', 'clk_i')}\nset period_ns {period}\n"
+                    f"set activity {args.activity}\nset out_load_pf {args.out_load_pf}\n"
+                    f"set report_prefix {{{prefix}}}\n"
+                    f"source {{{os.path.join(SYNTH_DIR, 'scripts', 'sta.tcl')}}}\n")
+        t_sta = run(["sta", "-no_init", "-no_splash", "-exit", tcl], prefix + ".sta.log", args.timeout)
+        with open(prefix + ".sta.log", errors="replace") as f:
+            errs = [ln.strip() for ln in f if ln.startswith("Error")]
+        if errs:
+            raise FlowError(f"OpenSTA reported errors for {name} (log {prefix}.sta.log): {errs[:3]}")
+        with open(prefix + ".slack.txt") as f:
+            ws_s = float(f.read().split()[1])
+        crit_ns = period - ws_s * 1e9
+        res["sta"] = {"period_ns": period, "worst_slack_ns": round(ws_s * 1e9, 4),
+                      "critical_path_ns": round(crit_ns, 4),
+                      "fmax_mhz": round(1000.0 / crit_ns, 1) if crit_ns > 0 else None,
+                      "activity": args.activity, "sta_seconds": round(t_sta, 2)}
+        res["sta"].update(parse_critical_path(prefix + ".timing.txt"))
+        res["power"] = parse_power(prefix + ".power.txt")
+    return res
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--config", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--liberty", default=os.environ.get("LIBERTY") or DEFAULT_LIB)
+    ap.add_argument("--abc", choices=["fast", "full"], default="fast")
+    ap.add_argument("--fa", action="store_true",
+                    help="map adders onto FA_X1/HA_X1 with extract_fa (off by default: extract_fa "
+                         "ran > 8 CPU-minutes on preproc_lane without finishing)")
+    ap.add_argument("--only", nargs="*", default=None, help="synthesize only these units")
+    ap.add_argument("--period-ns", type=float, default=None, help="STA clock period (default: config)")
+    ap.add_argument("--activity", type=float, default=None, help="input toggle probability per cycle")
+    ap.add_argument("--out-load-pf", type=float, default=0.002)
+    ap.add_argument("--timeout", type=int, default=3600)
+    ap.add_argument("--max-fanout", type=int, default=8,
+                    help="buffer nets of flat units above this fan-out (synth/buffer_fanout.py); 0: off")
+    args = ap.parse_args(argv)
+    try:
+        cfg = load_config(args.config)
+        if args.period_ns is None:
+            args.period_ns = float(cfg.get("clock_period_ns", 2.0))
+        if args.activity is None:
+            args.activity = float(cfg.get("activity", 0.1))
+        if not (0.0 < args.activity <= 1.0):
+            raise FlowError(f"--activity must be in (0, 1], got {args.activity}")
+        if not (args.period_ns > 0):
+            raise FlowError(f"--period-ns must be positive, got {args.period_ns}")
+        lib = os.path.abspath(args.liberty)
+        if not os.path.isfile(lib):
+            raise FlowError(f"liberty file not found: {lib}")
+        cells = liberty_cells(lib)
+        use_fa = args.fa
+        if use_fa and not {"FA_X1", "HA_X1"} <= cells:
+            raise FlowError(f"--fa needs FA_X1 and HA_X1 cells in {lib}")
+        os.makedirs(args.out, exist_ok=True)
+        known = {u["name"] for u in cfg["units"]}
+        if args.only:
+            unknown = [n for n in args.only if n not in known]
+            if unknown:
+                raise FlowError(f"unknown unit(s) {unknown}; config has {sorted(known)}")
+        results = []
+        for unit in cfg["units"]:
+            if args.only and unit["name"] not in args.only:
+                continue
+            t0 = time.time()
+            r = synth_unit(unit, args, lib, use_fa)
+            r["seconds"] = round(time.time() - t0, 2)
+            msg = r["status"] if r["status"] != "ok" else \
+                f"{r['cells']} cells, {r['area_um2']:.1f} um^2" + \
+                (f", Fmax {r['sta']['fmax_mhz']} MHz" if "sta" in r else "")
+            print(f"synth: {unit['name']:<22} {msg}  ({r['seconds']} s)", flush=True)
+            results.append(r)
+        out = {"config": os.path.abspath(args.config), "liberty": lib,
+               "liberty_is_default": os.path.samefile(lib, DEFAULT_LIB),
+               "abc": args.abc, "fa_mapping": use_fa, "max_fanout": args.max_fanout, "params_vh": read_params_vh(),
+               "period_ns": args.period_ns, "activity": args.activity, "units": results}
+        with open(os.path.join(args.out, "units.json"), "w") as f:
+            json.dump(out, f, indent=1)
+    except FlowError as e:
+        print(f"synth flow: error: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

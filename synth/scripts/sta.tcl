@@ -1,0 +1,35 @@
+# SpecVLA static timing and power on one mapped netlist (OpenSTA 2.0).
+# synth/flow.py sources this after setting:
+#   lib netlist top clk_port period_ns activity out_load_pf report_prefix
+# Constraints (docs/synth.md "Timing"): one ideal clock on clk_port; every other
+# input arrives at the clock edge and every output is captured at the next edge
+# (zero external delay, i.e. the neighbours are registers); the asynchronous
+# reset is a false path (its tree is built at layout); outputs drive out_load_pf.
+read_liberty $lib
+read_verilog $netlist
+link_design $top
+set_wire_load_model -name specvla_wl
+if {[llength [get_ports -quiet $clk_port]] > 0} {
+  create_clock -name clk -period $period_ns [get_ports $clk_port]
+} else {
+  create_clock -name clk -period $period_ns
+}
+set other_inputs [delete_from_list [all_inputs] [get_ports -quiet $clk_port]]
+if {[llength [get_ports -quiet rst_ni]] > 0} {
+  set_false_path -from [get_ports rst_ni]
+}
+set_input_delay 0 -clock clk $other_inputs
+set_output_delay 0 -clock clk [all_outputs]
+set_load $out_load_pf [all_outputs]
+
+report_checks -path_delay max -digits 4 -fields {fanout cap slew} > ${report_prefix}.timing.txt
+set ws [sta::worst_slack_cmd max]
+set f [open ${report_prefix}.slack.txt w]
+puts $f "worst_slack_ns $ws"
+close $f
+
+# Power: every primary input toggles with probability $activity per cycle
+# (duty 0.5); OpenSTA propagates activities through the cell functions; the
+# clock toggles twice per period.
+set_power_activity -input -activity $activity -duty 0.5
+report_power -digits 8 > ${report_prefix}.power.txt

@@ -1,0 +1,15 @@
+# Synthesis flow tests (tests/test_synth_flow.py, docs/synth.md "Tests").
+# synth_run_flow is the fixture: it runs the flow on the self-test and small
+# configurations; the other quick checks read its results.
+set(_synth_work ${PROJECT_BINARY_DIR}/synth-test)
+set(_synth_py /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/test_synth_flow.py)
+add_test(NAME synth_run_flow COMMAND ${_synth_py} run_flow ${_synth_work})
+set_tests_properties(synth_run_flow PROPERTIES LABELS "quick;synth" FIXTURES_SETUP synth_results TIMEOUT 900)
+foreach(_c hand_count gls_tiny gls_real liberty_sync report scaling)
+  add_test(NAME synth_${_c} COMMAND ${_synth_py} ${_c} ${_synth_work})
+  set_tests_properties(synth_${_c} PROPERTIES LABELS "quick;synth" FIXTURES_REQUIRED synth_results TIMEOUT 600)
+endforeach()
+add_test(NAME synth_models COMMAND ${_synth_py} models ${_synth_work})
+set_tests_properties(synth_models PROPERTIES LABELS "quick;synth" TIMEOUT 60)
+add_test(NAME synth_full_table COMMAND ${_synth_py} full ${PROJECT_BINARY_DIR}/synth-long)
+set_tests_properties(synth_full_table PROPERTIES LABELS "long;synth" TIMEOUT 7200)

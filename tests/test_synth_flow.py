@@ -1,0 +1,247 @@
+#!/usr/bin/python3
+"""Tests of the synthesis flow (synth/). One check per invocation:
+
+    test_synth_flow.py <check> <work_dir>
+
+checks (tests/cmake/synth.cmake registers each as a ctest):
+  run_flow      runs synth/flow.py on the self-test and small configurations
+                into <work_dir> (the fixture every other check uses)
+  hand_count    the tiny known block maps onto exactly the hand-counted cells
+  gls_tiny      gate-level netlist == RTL for the self-test blocks, and a
+                mutated netlist is caught (the check can fail)
+  gls_real      gate-level netlist == RTL for real modules in small configurations
+  liberty_sync  the shipped liberty equals its generator's output and parses in
+                Yosys and OpenSTA; a broken liberty is rejected by the flow
+  models        scaling and SRAM models reproduce their published anchor points
+  report        the table generator runs on the small results; bad inputs fail
+  scaling       the hierarchical-vs-flat area error of the small configurations
+  full          synth/run_synth.sh, the whole paper-size table (label long)
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SYNTH = os.path.join(ROOT, "synth")
+PY = "/usr/bin/python3"
+sys.path.insert(0, SYNTH)
+
+# Public NanGate FreePDK45 X1 areas (um^2), typed in here independently of the liberty.
+NANGATE_AREA = {"INV_X1": 0.532, "BUF_X1": 0.798, "NAND2_X1": 0.798, "NOR2_X1": 0.798,
+                "AND2_X1": 1.064, "OR2_X1": 1.064, "AOI21_X1": 1.064, "OAI21_X1": 1.064,
+                "XOR2_X1": 1.596, "XNOR2_X1": 1.596, "MUX2_X1": 1.862, "HA_X1": 2.660,
+                "FA_X1": 4.256, "DFF_X1": 4.522, "DFFR_X1": 5.320}
+
+failures = []
+
+
+def check(cond, msg):
+    if cond:
+        print(f"  ok: {msg}")
+    else:
+        print(f"  FAIL: {msg}")
+        failures.append(msg)
+
+
+def run(cmd, **kw):
+    print("$ " + " ".join(cmd), flush=True)
+    return subprocess.run(cmd, capture_output=True, text=True, **kw)
+
+
+def units(work, cfg):
+    with open(os.path.join(work, cfg, "units.json")) as f:
+        return {u["name"]: u for u in json.load(f)["units"]}
+
+
+def t_run_flow(work):
+    for cfg in ("selftest", "small"):
+        p = run([PY, os.path.join(SYNTH, "flow.py"), "--config", os.path.join(SYNTH, "config", cfg + ".json"),
+                 "--out", os.path.join(work, cfg)])
+        print(p.stdout + p.stderr)
+        check(p.returncode == 0, f"flow on the {cfg} configuration exits 0")
+
+
+def t_hand_count(work):
+    u = units(work, "selftest")["synth_tiny_known"]
+    # hand count (synth/tests/rtl/synth_tiny_known.v): 4 registered XORs with
+    # asynchronous reset, 1 NAND, a 4-bit 2:1 mux
+    expect = {"DFFR_X1": 4, "XOR2_X1": 4, "NAND2_X1": 1, "MUX2_X1": 4}
+    check(u["cells_by_type"] == expect, f"cells {u['cells_by_type']} == hand count {expect}")
+    area = sum(NANGATE_AREA[c] * n for c, n in expect.items())
+    check(abs(u["area_um2"] - area) < 1e-6, f"area {u['area_um2']} == hand area {area:.3f} um^2")
+    check(u["cells"] == 13, "13 cells")
+
+
+def gls(work, cfg, unit, extra=None, env=None):
+    e = dict(os.environ)
+    e.update(env or {})
+    p = run([PY, os.path.join(SYNTH, "gls.py"), "--units", os.path.join(work, cfg, "units.json"),
+             "--unit", unit] + (extra or []), env=e)
+    print(p.stdout + p.stderr)
+    return p
+
+
+def t_gls_tiny(work):
+    for unit in ("synth_tiny_known", "synth_tiny_counter"):
+        p = gls(work, "selftest", unit)
+        check(p.returncode == 0 and "GLS PASS" in p.stdout, f"{unit}: netlist equals RTL")
+    # mutation: one NAND2 turned into an AND2 must be caught
+    src = os.path.join(work, "selftest", "synth_tiny_counter.v")
+    text = open(src).read()
+    check("NAND2_X1" in text, "the counter netlist has a NAND2 to mutate")
+    mut = os.path.join(work, "selftest", "mutant_counter.v")
+    with open(mut, "w") as f:
+        f.write(text.replace("NAND2_X1", "AND2_X1", 1))
+    p = gls(work, "selftest", "synth_tiny_counter",
+            ["--netlist", mut, "--work", os.path.join(work, "selftest", "gls_mutant")], {"SPECVLA_SEED": "1"})
+    check(p.returncode == 1 and "GLS MISMATCH" in p.stdout, "a mutated netlist is reported as a mismatch")
+    check("waveform:" in p.stdout and os.path.exists(os.path.join(work, "selftest", "gls_mutant", "gls.fst")),
+          "the mismatch leaves an FST waveform")
+
+
+def t_gls_real(work):
+    u = units(work, "small")
+    for unit in ("preproc_lane_b8", "state_predictor", "pe_unit_g4"):
+        if u.get(unit, {}).get("status") != "ok":
+            check(False, f"{unit} was synthesized")
+            continue
+        p = gls(work, "small", unit, ["--cycles", "1500"])
+        check(p.returncode == 0 and "GLS PASS" in p.stdout, f"{unit}: netlist equals RTL on random vectors")
+
+
+def t_liberty_sync(work):
+    p = run([PY, os.path.join(SYNTH, "lib", "gen_liberty.py")])
+    with open(os.path.join(SYNTH, "lib", "specvla_generic45.lib")) as f:
+        shipped = f.read()
+    check(p.returncode == 0 and p.stdout == shipped, "shipped liberty == gen_liberty.py output")
+    import re
+    cells = set(re.findall(r"cell \((\w+)\)", shipped))
+    check(cells == set(NANGATE_AREA), f"library has exactly the 15 cells ({sorted(cells)})")
+    for c, a in NANGATE_AREA.items():
+        m = re.search(r"cell \(" + c + r"\) \{\s*area : ([0-9.]+);", shipped)
+        check(m is not None and abs(float(m.group(1)) - a) < 1e-9, f"{c} area {a}")
+    check(len(re.findall(r'index_1 \("([^"]*)"\)', shipped)[0].split(",")) >= 3,
+          "timing tables have at least 3 index points (ABC -fast asserts on 2)")
+    bad = os.path.join(work, "broken.lib")
+    with open(bad, "w") as f:
+        f.write(shipped[: len(shipped) // 2])
+    p = run([PY, os.path.join(SYNTH, "flow.py"), "--config", os.path.join(SYNTH, "config", "selftest.json"),
+             "--out", os.path.join(work, "broken"), "--liberty", bad])
+    check(p.returncode != 0 and "error" in p.stderr, "a truncated liberty fails the flow with a message")
+    p = run([PY, os.path.join(SYNTH, "flow.py"), "--config", os.path.join(SYNTH, "config", "selftest.json"),
+             "--out", os.path.join(work, "broken"), "--liberty", os.path.join(work, "nonexistent.lib")])
+    check(p.returncode == 2 and "not found" in p.stderr, "a missing liberty is reported")
+
+
+def t_models(_work):
+    import models
+    sf = models.scale_factors(28)
+    check(sf["f20"]["area"] < sf["area"] < sf["f32"]["area"], f"28 nm area factor {sf['area']:.4f} between 20 and 32 nm")
+    check(abs(sf["f32"]["area"] - 1 / 2.2) < 1e-12 and abs(sf["f20"]["area"] - 1 / 4.7) < 1e-12,
+          "Stillmaker area table entries 45->32 (1/2.2) and 45->20 (1/4.7)")
+    check(0.3 < sf["area"] < 0.45, "28 nm area factor near the ideal (28/45)^2 = 0.387")
+    lo, hi = sorted((sf["f32"]["energy"], sf["f20"]["energy"]))
+    check(lo <= sf["energy"] <= hi, "energy factor interpolated between its 32 and 20 nm values")
+    for kb, pj in ((8, 10.0), (32, 20.0), (1024, 100.0)):
+        e = models.e64_pj_45(kb * 1024)
+        check(abs(e - pj) / pj < 0.15, f"SRAM fit {e:.2f} pJ within 15% of Horowitz {pj} pJ at {kb} KB")
+    s = models.sram(8192, 1, 64, 0, 5e8, sf)
+    check(abs(s["area45_um2"] - 8192 * 8 * 0.346 / 0.6) < 1e-6, "SRAM area = bits x bit cell / efficiency")
+    check(abs(s["dyn45_w"] - models.e64_pj_45(8192) * 1e-12 * 5e8) < 1e-12, "one 64-bit read per cycle")
+    try:
+        models.sram(0, 1, 1, 1, 1, sf)
+        check(False, "a zero-size SRAM is rejected")
+    except ValueError:
+        check(True, "a zero-size SRAM is rejected")
+
+
+def t_report(work):
+    small = os.path.join(work, "small", "units.json")
+    p = run([PY, os.path.join(SYNTH, "report.py"), "--units", small, "--check", small])
+    check(p.returncode == 2 and "no 'table'" in p.stderr, "a config without a table is reported")
+    # a table over the small units (fixture built here)
+    with open(small) as f:
+        data = json.load(f)
+    cfg = {"units": [], "table": [
+        {"module": "Preprocessing Module", "paper": {"area_mm2": 0.32, "power_mw": 59.26, "components": ["x"]},
+         "logic": [{"unit": "preproc_small", "count": "1"}], "leaf": {"unit": "preproc_lane_b8", "count": "2"},
+         "srams": [{"name": "buf", "bytes": "8*1024", "banks": "LANES", "read_bits_per_cycle": "64",
+                    "write_bits_per_cycle": "0"}]},
+        {"module": "Missing", "paper": {"area_mm2": 1, "power_mw": 1, "components": ["y"]},
+         "logic": [{"unit": "no_such_unit", "count": "1"}], "leaf": {"unit": "no_such_unit", "count": "1"}}]}
+    cfg_path = os.path.join(work, "report_cfg.json")
+    with open(cfg_path, "w") as f:
+        json.dump(cfg, f)
+    data["config"] = cfg_path
+    up = os.path.join(work, "report_units.json")
+    with open(up, "w") as f:
+        json.dump(data, f)
+    js = os.path.join(work, "report.json")
+    p = run([PY, os.path.join(SYNTH, "report.py"), "--units", up, "--check", small, "--json", js])
+    print(p.stdout + p.stderr)
+    check(p.returncode == 0, "report runs")
+    r = json.load(open(js))
+    row = r["rows"][0]
+    u = {x["name"]: x for x in data["units"]}
+    check(abs(row["logic_area45_mm2"] - u["preproc_small"]["area_um2"] * 1e-6) < 1e-12,
+          "logic area = the unit's netlist area")
+    check(abs(row["logic_area28_mm2"] / row["logic_area45_mm2"] - r["scale_factors"]["area"]) < 1e-9,
+          "28 nm logic area = 45 nm area x area factor")
+    check(r["rows"][1]["status"] == "not synthesized" and "NOT SYNTHESIZED" in p.stdout,
+          "a module without RTL is shown as not synthesized, not as a number")
+    check(r["total"]["incomplete"], "the total says it is incomplete")
+    p = run([PY, os.path.join(SYNTH, "report.py"), "--units", up, "--sram-duty", "2"])
+    check(p.returncode == 2 and "sram-duty" in p.stderr, "an out-of-range SRAM duty is rejected")
+    p = run([PY, os.path.join(SYNTH, "report.py"), "--units", os.path.join(work, "missing.json")])
+    check(p.returncode == 2 and "cannot read" in p.stderr, "a missing results file is reported")
+    p = run([PY, os.path.join(SYNTH, "flow.py"), "--config", os.path.join(SYNTH, "config", "small.json"),
+             "--out", os.path.join(work, "x"), "--only", "no_such_unit"])
+    check(p.returncode == 2 and "unknown unit" in p.stderr, "an unknown unit name is rejected")
+    p = run([PY, os.path.join(SYNTH, "flow.py"), "--config", os.path.join(work, "missing_cfg.json"),
+             "--out", os.path.join(work, "x")])
+    check(p.returncode == 2 and "cannot read config" in p.stderr, "a missing config is reported")
+
+
+def t_scaling(work):
+    import report
+    with open(os.path.join(work, "small", "units.json")) as f:
+        c = report.scaling_check(json.load(f))
+    check(len(c) >= 2, f"{len(c)} hierarchical/flat pairs")
+    for x in c:
+        print(f"  {x['design']}: hier {x['hier_area_um2']:.1f} flat {x['flat_area_um2']:.1f} "
+              f"error {100 * x['area_error']:+.2f} %")
+        check(abs(x["area_error"]) < 0.10, f"{x['design']}: hierarchical area within 10% of flat")
+
+
+def t_full(work):
+    p = run(["bash", os.path.join(SYNTH, "run_synth.sh"), work])
+    print(p.stdout + p.stderr)
+    check(p.returncode == 0, "run_synth.sh exits 0")
+    check("Total" in p.stdout and "Fmax" in p.stdout, "the table and Fmax are printed")
+    check(os.path.exists(os.path.join(work, "synth", "synth_report.json")), "JSON report written")
+
+
+CHECKS = {"run_flow": t_run_flow, "hand_count": t_hand_count, "gls_tiny": t_gls_tiny, "gls_real": t_gls_real,
+          "liberty_sync": t_liberty_sync, "models": t_models, "report": t_report, "scaling": t_scaling,
+          "full": t_full}
+
+
+def main():
+    if len(sys.argv) != 3 or sys.argv[1] not in CHECKS:
+        print(f"usage: {sys.argv[0]} <{'|'.join(CHECKS)}> <work_dir>", file=sys.stderr)
+        return 2
+    work = os.path.abspath(sys.argv[2])
+    os.makedirs(work, exist_ok=True)
+    if shutil.which("yosys") is None or shutil.which("sta") is None or shutil.which("iverilog") is None:
+        print("yosys, sta and iverilog are required (scripts/setup.sh)", file=sys.stderr)
+        return 2
+    print(f"synth check {sys.argv[1]} in {work}")
+    CHECKS[sys.argv[1]](work)
+    print(f"{len(failures)} failure(s)")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
