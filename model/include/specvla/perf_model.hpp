@@ -1,0 +1,90 @@
+// Cycle-level performance model of the accelerator top (rtl/specvla_top.v),
+// documented in docs/perf_model.md. Two entry points:
+//  * layer_timing(LayerShape, BlockMix, HwConfig): any layer shape from its
+//    block statistics (fractions of zero/low/high blocks) - the host
+//    software's and the workload command's model, fast enough for full
+//    OpenVLA-7B / RDT-1B shapes (no per-element work);
+//  * layer_timing(LayerRegs, BeatCounts, HwConfig): the same recurrences fed
+//    with the exact per-row, per-lane beat counts of a frame (from the golden
+//    model), used to validate the model against the RTL's cycle counter.
+// Both follow the RTL's phase structure (PRE / WLOAD / COMP, no overlap) with
+// a DRAM stream model (latency, bandwidth, burst = one 64-byte word,
+// outstanding-request limit).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "specvla/pe_array.hpp"
+#include "specvla/top.hpp"
+
+namespace specvla::perf {
+
+// DRAM seen from the memory port. Every preset states its source or that it is
+// an assumption (docs/perf_model.md).
+struct DramConfig {
+  std::string name = "ideal";
+  double bytes_per_cycle = 64.0;  // sustained bandwidth in bytes per accelerator cycle
+  int latency = 4;                // cycles from request handshake to its response
+  int burst_bytes = 64;           // bytes per request (one memory word)
+  std::string source = "testbench memory (tb/top_mem.hpp)";
+  void check() const;             // throws std::invalid_argument on a non-positive field
+};
+// Presets at freq_hz: "ideal" (the testbench: 1 word/cycle, latency 4),
+// "ddr4-3200", "lpddr4-4266", "lpddr5-6400". Throws on an unknown name.
+DramConfig dram_preset(const std::string& name, double freq_hz = 500e6);
+std::vector<std::string> dram_presets();
+
+struct HwConfig {
+  top::TopConfig top;     // buffers, lanes, PEs (the RTL parameters)
+  DramConfig dram;
+  double freq_hz = 500e6; // paper: 500 MHz
+};
+
+// Real layer dimensions: rows (tokens) x k (input channels) -> m (outputs).
+struct LayerShape {
+  int64_t rows = 0, k = 0, m = 0;
+};
+// Fractions of zero / low / high blocks (sum 1).
+struct BlockMix {
+  double zero = 0.0, low = 1.0, high = 0.0;
+  void check() const;  // throws std::invalid_argument unless each in [0,1] and sum 1 (+-1e-6)
+};
+
+struct LayerTiming {
+  int64_t cycles = 0;                       // whole layer (RTL counter CYCLES)
+  int64_t pre_cycles = 0, wload_cycles = 0, comp_cycles = 0;
+  int64_t groups = 0, tiles = 0, grp_rows = 0;
+  bool tile_outer = false;
+  int64_t dram_read_bytes = 0, dram_write_bytes = 0;
+  double pe_beats = 0;                      // beats into the PE array (all lanes, all tiles)
+  double useful_macs = 0;                   // 4-bit MAC passes on payload beats x real columns
+  double pe_util = 0;                       // useful_macs / (multipliers x cycles)
+  double flops_full = 0;                    // 2 N K M of the full-precision layer
+  double flops_svla = 0;                    // 2 x 32 x M x non-zero blocks
+  double seconds = 0;                       // cycles / freq
+};
+
+// Analytic model from block statistics; `refresh` models a refresh frame
+// (X_{t-1} and Y_{t-1} not read). Throws std::invalid_argument on a shape the
+// configuration cannot run (K beyond the weight buffer, empty shape).
+LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfig& hw,
+                         bool refresh = false);
+
+// Exact beat counts of one frame: beats(n, l) = beats lane l sends for row n.
+struct BeatCounts {
+  int rows = 0, lanes = 0;
+  std::vector<int64_t> beats;     // rows x lanes
+  std::vector<uint8_t> last_high; // per row: the lane-(kb-1 mod lanes) last block is high
+  int64_t zero = 0, low = 0, high = 0, payload = 0;
+  int64_t at(int n, int l) const { return beats[static_cast<size_t>(n) * lanes + l]; }
+};
+BeatCounts beat_counts(const pe::Streams& streams, const QuantizedResidual& qr, int lanes);
+LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatCounts& bc,
+                         const HwConfig& hw);
+
+// Cycle of the last response of a stream of n words that starts issuing at
+// cycle 1 of a phase (docs/perf_model.md, "DRAM streams").
+int64_t stream_end(int64_t n, const DramConfig& d, int max_out);
+
+}  // namespace specvla::perf

@@ -1,0 +1,104 @@
+// Golden model of the accelerator top (rtl/specvla_top.v): one layer step
+// Y_t = sat(Y_{t-1} + (dY_t << dy_shift)) with dY_t the PE array's output for
+// the condensed residual of (X_t, X_{t-1}) (docs/numerics.md §10), the RTL's
+// register-level constraints (group sizing, buffer limits), and the host ops
+// between layers that stay outside the accelerator (requantization to Q7.8,
+// nonlinearity).
+#pragma once
+#include <cstdint>
+
+#include <Eigen/Dense>
+
+#include "specvla/params.hpp"
+#include "specvla/pe_array.hpp"
+#include "specvla/preproc.hpp"
+
+namespace specvla::top {
+
+inline constexpr int64_t Y_MAX = (int64_t{1} << (param::Y_W - 1)) - 1;
+inline constexpr int64_t Y_MIN = -(int64_t{1} << (param::Y_W - 1));
+inline constexpr int SLOTS = param::MEM_W / param::Y_SLOT_W;  // Y values per memory word
+inline constexpr int MAX_DY_SHIFT = 15;
+
+// One RTL configuration of specvla_top (its Verilog parameters).
+struct TopConfig {
+  int lanes = param::LANES;              // = PE lines
+  int pe_per_line = param::PE_PER_LINE;
+  int bb_depth = param::BB_DEPTH;        // block buffer entries per lane
+  int wb_depth = param::WB_DEPTH;        // weight buffer entries per PE
+  int max_out = 16;                      // outstanding read requests
+  int yf_depth = 8;                      // Y_{t-1} prefetch FIFO words
+  int res_depth = 8;                     // PE line result FIFO rows
+  // Throws std::invalid_argument on a size the RTL does not support (lanes not
+  // a power of two, any size < 1).
+  void check() const;
+  int words_per_tile() const { return (pe_per_line + SLOTS - 1) / SLOTS; }
+  int max_k_blocks() const { return lanes * wb_depth; }
+  pe::ArrayConfig array() const;
+  // Block buffer bytes (147-bit entries) and weight buffer bytes.
+  double bb_bytes() const;
+  double wb_bytes() const;
+};
+
+// The register values of one layer run (docs/arch.md register map).
+struct LayerRegs {
+  PreprocConfig pp;       // TZ, TH, QM, QSH
+  int dy_shift = 0;       // DY_SHIFT: dY is shifted left before accumulation
+  bool refresh = false;   // CTRL.REFRESH: X_{t-1} = 0 and Y_{t-1} = 0
+  bool tile_outer = false;  // CTRL.TILE_OUTER: loop order (docs/arch.md)
+  int rows = 0;           // ROWS (N)
+  int k_blocks = 0;       // KBLK (K / 32, padded)
+  int tiles = 0;          // TILES (ceil(M / PePerLine))
+  int grp_rows = 0;       // GRP_ROWS (rows per group)
+};
+
+int tiles_for(int cols, const TopConfig& c);
+// Blocks of a row that lane 0 (the busiest lane) receives: ceil(kb / lanes).
+int blocks_per_lane(int k_blocks, const TopConfig& c);
+// Largest group the block buffer holds in the worst case (every block high:
+// 2 beats): bb_depth / (2 * blocks_per_lane); 0 if not even one row fits.
+int max_group_rows(int k_blocks, const TopConfig& c);
+// Registers for a layer of rows x (k_blocks*32) -> cols with the largest group
+// and the loop order with the fewer DRAM bytes (dram_bytes below).
+LayerRegs make_regs(int rows, int k_blocks, int cols, const PreprocConfig& pp, int dy_shift,
+                    bool refresh, const TopConfig& c);
+// DRAM words the RTL reads (features, weights, Y_{t-1}) and writes (Y_t) for
+// the registers r, exactly (the address streams of docs/arch.md).
+struct Traffic {
+  int64_t feat_words = 0, weight_words = 0, yprev_words = 0, y_words = 0;
+  int64_t read_words() const { return feat_words + weight_words + yprev_words; }
+  int64_t bytes() const { return (read_words() + y_words) * (param::MEM_W / 8); }
+};
+Traffic traffic(const LayerRegs& r, const TopConfig& c);
+// The RTL's start check (STATUS.ERR): false when the RTL refuses to run.
+bool regs_valid(const LayerRegs& r, const TopConfig& c);
+
+// Y_t values: rows x (tiles * pe_per_line), Y_W-bit signed.
+using YMat = Eigen::Matrix<int64_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+int64_t sat_y(int64_t v);
+
+// Weights as the top reads them: (k_blocks*32) x (tiles*pe_per_line), zero
+// padded in both dimensions. w is K x M (K <= k_blocks*32).
+pe::WeightMat pad_weights(const pe::WeightMat& w, int k_blocks, int tiles, const TopConfig& c);
+
+struct StepResult {
+  YMat y;                   // Y_t
+  QuantizedResidual qr;     // the residual the layer computed
+  pe::Streams streams;      // condensed per-lane streams
+};
+// One layer step, bit-exactly as the RTL: the residual of (cur, prev) (prev
+// ignored when regs.refresh), dY from the PE array model, Y_t = sat(Y_{t-1} +
+// (dY << dy_shift)) (Y_{t-1} ignored when regs.refresh). cur/prev are N x K
+// (K <= k_blocks*32), w_padded from pad_weights(), yprev N x tiles*P.
+// Throws std::invalid_argument if the registers are not valid for c or a
+// shape does not match.
+StepResult layer_step(const FeatMat& cur, const FeatMat& prev, const pe::WeightMat& w_padded,
+                      const YMat& yprev, const LayerRegs& regs, const TopConfig& c);
+
+// ---- Host operations between layers (not in the accelerator) -----------------
+// Real value of Y: y = Y * y_step, y_step = quant step s * weight step s_w.
+// The next layer's input: x = relu?(y) converted to Q7.8 (numerics §1,
+// saturating); columns >= cols are dropped.
+FeatMat requantize(const YMat& y, int cols, double y_step, bool relu);
+
+}  // namespace specvla::top

@@ -1,0 +1,139 @@
+#include "specvla/top.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "specvla/fixed.hpp"
+
+namespace specvla::top {
+
+void TopConfig::check() const {
+  if (lanes < 1 || (lanes & (lanes - 1)) != 0)
+    throw std::invalid_argument(fmt::format("top: lanes = {} must be a power of two", lanes));
+  if (pe_per_line < 1 || pe_per_line > 255 || bb_depth < 1 || wb_depth < 1 || max_out < 1 ||
+      yf_depth < 1 || res_depth < 1)
+    throw std::invalid_argument("top: every size must be >= 1 (pe_per_line <= 255)");
+}
+
+pe::ArrayConfig TopConfig::array() const {
+  pe::ArrayConfig a;
+  a.lines = lanes;
+  a.pe_per_line = pe_per_line;
+  a.res_depth = res_depth;
+  return a;
+}
+
+double TopConfig::bb_bytes() const {
+  const int entry_bits = 1 + param::BIDX_W + param::LABEL_W + param::BLOCK * param::LP_W;
+  return static_cast<double>(lanes) * bb_depth * entry_bits / 8.0;
+}
+double TopConfig::wb_bytes() const {
+  return static_cast<double>(lanes) * pe_per_line * wb_depth * param::MEM_W / 8.0;
+}
+
+int tiles_for(int cols, const TopConfig& c) { return (cols + c.pe_per_line - 1) / c.pe_per_line; }
+int blocks_per_lane(int k_blocks, const TopConfig& c) { return (k_blocks + c.lanes - 1) / c.lanes; }
+int max_group_rows(int k_blocks, const TopConfig& c) {
+  const int bpl = blocks_per_lane(k_blocks, c);
+  return bpl > 0 ? c.bb_depth / (2 * bpl) : 0;
+}
+
+LayerRegs make_regs(int rows, int k_blocks, int cols, const PreprocConfig& pp, int dy_shift,
+                    bool refresh, const TopConfig& c) {
+  LayerRegs r;
+  r.pp = pp;
+  r.dy_shift = dy_shift;
+  r.refresh = refresh;
+  r.rows = rows;
+  r.k_blocks = k_blocks;
+  r.tiles = tiles_for(cols, c);
+  r.grp_rows = std::min(rows, max_group_rows(k_blocks, c));
+  LayerRegs a = r, b = r;
+  a.tile_outer = false;
+  b.tile_outer = true;
+  r.tile_outer = traffic(b, c).bytes() < traffic(a, c).bytes();
+  return r;
+}
+
+Traffic traffic(const LayerRegs& r, const TopConfig& c) {
+  Traffic t;
+  if (r.grp_rows <= 0) return t;
+  const int64_t groups = (r.rows + r.grp_rows - 1) / r.grp_rows;
+  const int64_t feat_once = int64_t{r.rows} * r.k_blocks * (r.refresh ? 1 : 2);
+  const int64_t wtile = int64_t{r.k_blocks} * c.pe_per_line;
+  if (r.tile_outer) {
+    t.weight_words = r.tiles * wtile;
+    t.feat_words = (groups == 1 ? 1 : r.tiles) * feat_once;
+  } else {
+    t.weight_words = (r.tiles == 1 ? 1 : groups * r.tiles) * wtile;
+    t.feat_words = feat_once;
+  }
+  t.y_words = int64_t{r.rows} * r.tiles * c.words_per_tile();
+  t.yprev_words = r.refresh ? 0 : t.y_words;
+  return t;
+}
+
+bool regs_valid(const LayerRegs& r, const TopConfig& c) {
+  const int64_t lim = (int64_t{1} << param::BIDX_W);
+  if (r.rows <= 0 || r.k_blocks <= 0 || r.tiles <= 0 || r.grp_rows <= 0) return false;
+  if (r.rows >= lim || r.k_blocks >= lim || r.grp_rows >= lim || r.tiles >= 4096) return false;
+  if (blocks_per_lane(r.k_blocks, c) > c.wb_depth) return false;
+  if (int64_t{r.grp_rows} * blocks_per_lane(r.k_blocks, c) * 2 > c.bb_depth) return false;
+  return r.dy_shift >= 0 && r.dy_shift <= MAX_DY_SHIFT;
+}
+
+int64_t sat_y(int64_t v) { return v > Y_MAX ? Y_MAX : (v < Y_MIN ? Y_MIN : v); }
+
+pe::WeightMat pad_weights(const pe::WeightMat& w, int k_blocks, int tiles, const TopConfig& c) {
+  const int kp = k_blocks * param::BLOCK, mp = tiles * c.pe_per_line;
+  if (w.rows() > kp || w.cols() > mp)
+    throw std::invalid_argument(fmt::format("top: weights {}x{} exceed the padded {}x{}", w.rows(),
+                                            w.cols(), kp, mp));
+  pe::WeightMat p = pe::WeightMat::Zero(kp, mp);
+  p.topLeftCorner(w.rows(), w.cols()) = w;
+  return p;
+}
+
+StepResult layer_step(const FeatMat& cur, const FeatMat& prev, const pe::WeightMat& w_padded,
+                      const YMat& yprev, const LayerRegs& regs, const TopConfig& c) {
+  c.check();
+  if (!regs_valid(regs, c)) throw std::invalid_argument("top: registers rejected by the RTL start check");
+  const int mp = regs.tiles * c.pe_per_line;
+  if (cur.rows() != regs.rows || cur.cols() > regs.k_blocks * param::BLOCK ||
+      padded_cols(static_cast<int>(cur.cols())) != regs.k_blocks * param::BLOCK)
+    throw std::invalid_argument("top: X_t shape does not match ROWS/KBLK");
+  if (w_padded.rows() != regs.k_blocks * param::BLOCK || w_padded.cols() != mp)
+    throw std::invalid_argument("top: weights are not padded to KBLK*32 x TILES*PePerLine");
+  if (!regs.refresh && (yprev.rows() != regs.rows || yprev.cols() != mp))
+    throw std::invalid_argument("top: Y_{t-1} shape does not match");
+  const FeatMat zero = FeatMat::Zero(cur.rows(), cur.cols());
+  StepResult r;
+  r.qr = quantize_residual(cur, regs.refresh ? zero : prev, regs.pp);
+  r.streams = condense(r.qr, c.lanes);
+  pe::LayerShape s{regs.rows, regs.k_blocks, mp};
+  const pe::OutMat dy = pe::layer_output(r.streams, w_padded, s, c.array());
+  r.y.resize(regs.rows, mp);
+  for (int n = 0; n < regs.rows; ++n)
+    for (int m = 0; m < mp; ++m) {
+      const int64_t prev_y = regs.refresh ? 0 : yprev(n, m);
+      // |dY| < 2^39 and dy_shift <= 15: no int64 overflow before saturation.
+      r.y(n, m) = sat_y(prev_y + dy(n, m) * (int64_t{1} << regs.dy_shift));
+    }
+  return r;
+}
+
+FeatMat requantize(const YMat& y, int cols, double y_step, bool relu) {
+  if (cols > y.cols()) throw std::invalid_argument("top: requantize: more columns than Y has");
+  FeatMat x(y.rows(), cols);
+  for (int n = 0; n < y.rows(); ++n)
+    for (int m = 0; m < cols; ++m) {
+      double v = static_cast<double>(y(n, m)) * y_step;
+      if (relu && v < 0) v = 0;
+      x(n, m) = feature_to_fixed(v);
+    }
+  return x;
+}
+
+}  // namespace specvla::top

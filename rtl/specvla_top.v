@@ -1,0 +1,487 @@
+// SpecVLA accelerator top (docs/arch.md "Overview" and "Accelerator top",
+// arithmetic docs/numerics.md §10).
+//
+//   memory read port --> feature pairs (X_t, X_{t-1}) --> preproc (Lanes lanes)
+//        |                                                   | condensed beats
+//        |                                             top_block_buffer (row group)
+//        |                                                   | replayed once per tile
+//        +--> weights ----> top_weight_buffer ----------> pe_array (Lanes lines x PePerLine)
+//        |                                                   | row results dY (AccW)
+//        +--> Y_{t-1} ----> top_out_acc: Y_t = sat(Y_{t-1} + dY << dy_shift) --> memory write port
+//   top_regfile (register port): thresholds, M/SH, shapes, bases, start, status, counters
+//   state_predictor: beside the datapath, own stream ports, configured from the register file
+//
+// A layer (ROWS x KBLK blocks -> TILES x PePerLine columns) runs as a sequence
+// of row groups of GRP_ROWS rows: PRE (fetch the group's features, preprocess
+// into the block buffer), then per tile WLOAD (fetch the tile's weights into
+// the weight buffer; skipped when TILES = 1 and the tile is already loaded)
+// and COMP (replay the group's beats with the tile index, accumulate, write Y_t).
+// Phases do not overlap (no double buffering); see docs/arch.md for the cycle
+// diagram and docs/perf_model.md for the cycle formulas.
+//
+// Memory port (one MemW = 512-bit word per handshake, word addresses):
+//   read request  rd_req_valid_o / rd_req_ready_i / rd_req_addr_o
+//   read response rd_rsp_valid_i / rd_rsp_ready_o / rd_rsp_data_i, in request
+//                 order, any latency; at most MaxOut requests outstanding
+//   write         wr_valid_o / wr_ready_i / wr_addr_o / wr_data_o
+// Layout (word addresses relative to the programmed bases):
+//   X_t, X_{t-1}: row n block b at n*KBLK + b (32 x s16, element e at [16e +: 16])
+//   W:            column m block b at m*KBLK + b (W[32b+e, m] at [16e +: 16]),
+//                 M padded with zero columns to TILES*PePerLine
+//   Y_{t-1}, Y_t: row n, tile t, word j at (n*TILES + t)*WPT + j, 8 slots of
+//                 64 bits per word (column t*PePerLine + 8j + s in slot s)
+`include "specvla_params.vh"
+
+module specvla_top #(
+  parameter integer Lanes     = `SPECVLA_LANES,       // = PE lines
+  parameter integer PePerLine = `SPECVLA_PE_PER_LINE,
+  parameter integer BbDepth   = `SPECVLA_BB_DEPTH,
+  parameter integer WbDepth   = `SPECVLA_WB_DEPTH,
+  parameter integer MaxOut    = 16,                   // outstanding read requests
+  parameter integer YfDepth   = 8,                    // Y_{t-1} prefetch FIFO words
+  parameter integer ResDepth  = 8,
+  parameter integer TileW     = 12,
+  parameter integer AddrW     = 32
+) (
+  input  wire                        clk_i,
+  input  wire                        rst_ni,
+  // register port
+  input  wire                        reg_we_i,
+  input  wire [5:0]                  reg_addr_i,
+  input  wire [31:0]                 reg_wdata_i,
+  output wire [31:0]                 reg_rdata_o,
+  output wire                        busy_o,
+  output wire                        done_o,
+  // memory read port
+  output wire                        rd_req_valid_o,
+  input  wire                        rd_req_ready_i,
+  output wire [AddrW-1:0]            rd_req_addr_o,
+  input  wire                        rd_rsp_valid_i,
+  output wire                        rd_rsp_ready_o,
+  input  wire [`SPECVLA_MEM_W-1:0]   rd_rsp_data_i,
+  // memory write port
+  output wire                        wr_valid_o,
+  input  wire                        wr_ready_i,
+  output wire [AddrW-1:0]            wr_addr_o,
+  output wire [`SPECVLA_MEM_W-1:0]   wr_data_o,
+  // state predictor streams (rtl/state_predictor.v)
+  input  wire                        sp_in_valid_i,
+  output wire                        sp_in_ready_o,
+  input  wire                        sp_in_mode_i,
+  input  wire                        sp_in_hdr_i,
+  input  wire                        sp_in_last_i,
+  input  wire                        sp_in_gs_i,
+  input  wire [`SPECVLA_SP_DIMS*`SPECVLA_SP_IN_W-1:0] sp_in_a_i,
+  input  wire [`SPECVLA_SP_DIMS*`SPECVLA_SP_IN_W-1:0] sp_in_b_i,
+  output wire                        sp_out_valid_o,
+  input  wire                        sp_out_ready_i,
+  output wire                        sp_out_mode_o,
+  output wire                        sp_out_accept_o,
+  output wire                        sp_out_active_o,
+  output wire [`SPECVLA_SP_CNT_W-1:0]  sp_out_count_o,
+  output wire [`SPECVLA_SP_DIST_W-1:0] sp_out_dist_o,
+  output wire                        sp_terminate_o
+);
+  localparam integer Block  = `SPECVLA_BLOCK;
+  localparam integer MemW   = `SPECVLA_MEM_W;
+  localparam integer LpW    = `SPECVLA_LP_W;
+  localparam integer LabelW = `SPECVLA_LABEL_W;
+  localparam integer BidxW  = `SPECVLA_BIDX_W;
+  localparam integer AccW   = `SPECVLA_ACC_W;
+  localparam integer ThrW   = `SPECVLA_THR_W;
+  localparam integer QmW    = `SPECVLA_QM_W;
+  localparam integer QshW   = `SPECVLA_QSH_W;
+  localparam integer Slots  = MemW / `SPECVLA_Y_SLOT_W;
+  localparam integer Wpt    = (PePerLine + Slots - 1) / Slots;
+  localparam integer LogL   = (Lanes > 1) ? $clog2(Lanes) : 0;
+  localparam integer OsW    = $clog2(MaxOut + 1);
+  localparam integer YcW    = $clog2(YfDepth + 1);
+  localparam integer NCnt   = 10;
+  localparam integer DataW  = Block * LpW;
+  localparam integer AddrPe = TileW + BidxW;
+
+  localparam [1:0] SIdle = 2'd0, SPre = 2'd1, SWload = 2'd2, SComp = 2'd3;
+
+  // ---- Register file ------------------------------------------------------------
+  wire             start, refresh, tile_outer;
+  wire [ThrW-1:0]  tz, th;
+  wire [QmW-1:0]   qm;
+  wire [QshW-1:0]  qsh;
+  wire [3:0]       dy_shift;
+  wire [BidxW-1:0] rows, kblk, grp_rows;
+  wire [TileW-1:0] tiles;
+  wire [31:0]      xcur_base, xprev_base, w_base, yprev_base, y_base;
+  wire [`SPECVLA_SP_DIMS*`SPECVLA_SP_COEF_W-1:0] sp_coef;
+  wire [`SPECVLA_SP_THR_W-1:0] sp_ts, sp_td;
+  reg  [1:0]       state_q;
+  reg              done_q, err_q;
+  reg  [NCnt*32-1:0] cnt_q;         // counter k at [32k +: 32]
+  wire [NCnt*32-1:0] cnt_flat = cnt_q;
+
+  top_regfile #(.TileW(TileW), .NCnt(NCnt)) u_regs (
+    .clk_i(clk_i), .rst_ni(rst_ni), .reg_we_i(reg_we_i), .reg_addr_i(reg_addr_i),
+    .reg_wdata_i(reg_wdata_i), .reg_rdata_o(reg_rdata_o),
+    .busy_i(state_q != SIdle), .done_i(done_q), .err_i(err_q), .cnt_i(cnt_flat),
+    .start_o(start), .refresh_o(refresh), .tile_outer_o(tile_outer), .tz_o(tz), .th_o(th), .qm_o(qm), .qsh_o(qsh),
+    .dy_shift_o(dy_shift), .rows_o(rows), .kblk_o(kblk), .tiles_o(tiles), .grp_rows_o(grp_rows),
+    .xcur_base_o(xcur_base), .xprev_base_o(xprev_base), .w_base_o(w_base),
+    .yprev_base_o(yprev_base), .y_base_o(y_base),
+    .sp_coef_o(sp_coef), .sp_ts_o(sp_ts), .sp_td_o(sp_td));
+
+  assign busy_o = (state_q != SIdle);
+  assign done_o = done_q;
+
+  // ---- Shape arithmetic (32-bit) ------------------------------------------------------
+  wire [31:0] kb32    = {{(32-BidxW){1'b0}}, kblk};
+  wire [31:0] tiles32 = {{(32-TileW){1'b0}}, tiles};
+  wire [31:0] kb_lane = (kb32 + Lanes - 1) >> LogL;            // blocks per lane, rounded up
+  wire [31:0] pk      = kb32 * PePerLine;                       // words of one weight tile
+  wire        cfg_bad = (kblk == 0) || (rows == 0) || (tiles == 0) || (grp_rows == 0) ||
+                        (kb_lane > WbDepth) ||
+                        ({{(32-BidxW){1'b0}}, grp_rows} * kb_lane * 2 > BbDepth);
+
+  // ---- Control state ----------------------------------------------------------------
+  reg  [BidxW-1:0] g0_q, gn_q;        // first row and rows of the current group
+  reg  [TileW-1:0] tile_q;
+  reg              wloaded_q;         // weights of tile 0 are in the buffer (TILES = 1)
+  reg              ploaded_q;         // the only group is in the block buffer (one group)
+  reg  [OsW-1:0]   os_q;              // outstanding read requests
+  reg              enter_q;           // first cycle of a phase (clear / rewind pulse)
+  // issue side
+  reg  [BidxW-1:0] ir_q, ib_q;        // PRE: row in group, block
+  reg              isel_q;            // PRE: 0 X_t, 1 X_{t-1}
+  reg  [31:0]      wi_q;              // WLOAD: word index in the tile
+  reg  [BidxW-1:0] yr_q;              // COMP: Y_{t-1} row in group
+  reg  [7:0]       yj_q;              //       word in row
+  reg              idone_q;           // every request of the phase issued
+  // response side
+  reg              rsel_q;
+  reg  [BidxW-1:0] rb_q;
+  reg  [MemW-1:0]  cur_q;
+  reg              pair_v_q, pair_last_q;
+  reg  [MemW-1:0]  pair_cur_q, pair_prev_q;
+  reg  [BidxW-1:0] pair_b_q;
+  reg  [31:0]      wr_cnt_q;          // WLOAD responses written
+  reg  [7:0]       wp_q;              // WLOAD: PE (column) of the next response
+  reg  [BidxW-1:0] wb_q;              //        block of the next response
+  reg  [Lanes*BidxW-1:0] rl_cnt_q;  // PRE: rows closed per lane, lane l at [l*BidxW +: BidxW]
+  reg  [BidxW-1:0] or_q;              // COMP: output row in group
+  reg  [7:0]       oj_q;
+
+  wire in_pre  = (state_q == SPre);
+  wire in_wl   = (state_q == SWload);
+  wire in_comp = (state_q == SComp);
+
+  // ---- Read requests ------------------------------------------------------------------
+  wire [YcW-1:0] yf_cnt;
+  wire [31:0] pre_row = {{(32-BidxW){1'b0}}, g0_q} + {{(32-BidxW){1'b0}}, ir_q};
+  wire [31:0] pre_adr = (isel_q ? xprev_base : xcur_base) + pre_row * kb32 + {{(32-BidxW){1'b0}}, ib_q};
+  wire [31:0] wl_adr  = w_base + {{(32-TileW){1'b0}}, tile_q} * pk + wi_q;
+  wire [31:0] y_row   = {{(32-BidxW){1'b0}}, g0_q} + {{(32-BidxW){1'b0}}, yr_q};
+  wire [31:0] yp_adr  = yprev_base + (y_row * tiles32 + {{(32-TileW){1'b0}}, tile_q}) * Wpt + {24'd0, yj_q};
+  wire os_room = (os_q < MaxOut[OsW-1:0]);
+  wire yf_room = ({{(32-OsW){1'b0}}, os_q} + {{(32-YcW){1'b0}}, yf_cnt}) < YfDepth;
+  assign rd_req_valid_o = !enter_q && !idone_q && os_room &&
+                          (in_pre || in_wl || (in_comp && !refresh && yf_room));
+  assign rd_req_addr_o  = in_pre ? pre_adr[AddrW-1:0] : in_wl ? wl_adr[AddrW-1:0] : yp_adr[AddrW-1:0];
+  wire req_fire = rd_req_valid_o & rd_req_ready_i;
+
+  // ---- Read responses ---------------------------------------------------------------
+  wire [Lanes-1:0] pp_in_ready;
+  wire [BidxW-1:0] pair_lane = pair_b_q - ((pair_b_q >> LogL) << LogL);
+  wire pair_fire  = pair_v_q & pp_in_ready[pair_lane[LogL > 0 ? LogL-1 : 0 : 0]];
+  wire rsp_is_cur = !refresh && !rsel_q;
+  assign rd_rsp_ready_o = in_pre ? (rsp_is_cur | !pair_v_q | pair_fire) : (in_wl | in_comp);
+  wire rsp_fire = rd_rsp_valid_i & rd_rsp_ready_o;
+
+  // ---- Preprocessing ----------------------------------------------------------------
+  wire [Lanes-1:0]           pp_out_valid, pp_out_row_last;
+  wire [Lanes*DataW-1:0]     pp_out_data;
+  wire [Lanes*LabelW-1:0]    pp_out_label;
+  wire [Lanes*BidxW-1:0]     pp_out_bidx;
+  wire [Lanes-1:0]           pp_in_valid;
+  genvar gl;
+  generate
+    for (gl = 0; gl < Lanes; gl = gl + 1) begin : g_ppv
+      assign pp_in_valid[gl] = pair_v_q & (pair_lane == gl);
+    end
+  endgenerate
+
+  preproc #(.Lanes(Lanes)) u_pre (
+    .clk_i(clk_i), .rst_ni(rst_ni), .cfg_tz_i(tz), .cfg_th_i(th), .cfg_qm_i(qm), .cfg_qsh_i(qsh),
+    .in_valid_i(pp_in_valid), .in_ready_o(pp_in_ready),
+    .in_cur_i({Lanes{pair_cur_q}}), .in_prev_i({Lanes{pair_prev_q}}),
+    .in_bidx_i({Lanes{pair_b_q}}), .in_row_last_i({Lanes{pair_last_q}}),
+    .out_valid_o(pp_out_valid), .out_ready_i({Lanes{1'b1}}), .out_data_o(pp_out_data),
+    .out_label_o(pp_out_label), .out_bidx_o(pp_out_bidx), .out_row_last_o(pp_out_row_last));
+
+  // ---- Block buffer -----------------------------------------------------------------
+  wire [Lanes-1:0]        bb_valid, bb_ready, bb_row_last;
+  wire [Lanes*DataW-1:0]  bb_data;
+  wire [Lanes*LabelW-1:0] bb_label;
+  wire [Lanes*BidxW-1:0]  bb_bidx;
+  wire                    bb_ovf;
+  top_block_buffer #(.Lanes(Lanes), .Depth(BbDepth)) u_bb (
+    .clk_i(clk_i), .rst_ni(rst_ni), .clear_i(in_pre & enter_q), .rewind_i(in_comp & enter_q),
+    .wr_valid_i(pp_out_valid), .wr_data_i(pp_out_data), .wr_label_i(pp_out_label),
+    .wr_bidx_i(pp_out_bidx), .wr_row_last_i(pp_out_row_last),
+    .rd_valid_o(bb_valid), .rd_ready_i(bb_ready), .rd_data_o(bb_data), .rd_label_o(bb_label),
+    .rd_bidx_o(bb_bidx), .rd_row_last_o(bb_row_last), .ovf_o(bb_ovf));
+
+  // ---- Weight buffer + PE array ----------------------------------------------------
+  wire [Lanes*PePerLine-1:0]        w_req;
+  wire [Lanes*PePerLine*AddrPe-1:0] w_addr;
+  wire [Lanes*PePerLine*MemW-1:0]   w_data;
+  top_weight_buffer #(.Lanes(Lanes), .PePerLine(PePerLine), .Depth(WbDepth), .TileW(TileW)) u_wb (
+    .clk_i(clk_i), .rst_ni(rst_ni), .wr_en_i(in_wl & rsp_fire), .wr_bidx_i(wb_q), .wr_pe_i(wp_q),
+    .wr_data_i(rd_rsp_data_i), .rd_req_i(w_req), .rd_addr_i(w_addr), .rd_data_o(w_data));
+
+  wire [Lanes-1:0] line_en;
+  generate
+    for (gl = 0; gl < Lanes; gl = gl + 1) begin : g_len
+      assign line_en[gl] = (kblk > gl);
+    end
+  endgenerate
+  wire [Lanes-1:0] pe_in_valid = bb_valid & {Lanes{in_comp}};
+  wire [Lanes-1:0] pe_in_ready;
+  assign bb_ready = pe_in_ready & {Lanes{in_comp}};
+  wire                      pe_out_valid, pe_out_ready;
+  wire [PePerLine*AccW-1:0] pe_out_data;
+  pe_array #(.PePerLine(PePerLine), .Lines(Lanes), .TileW(TileW), .ResDepth(ResDepth)) u_pe (
+    .clk_i(clk_i), .rst_ni(rst_ni), .line_en_i(line_en), .in_valid_i(pe_in_valid),
+    .in_ready_o(pe_in_ready), .in_label_i(bb_label), .in_code_i(bb_data), .in_bidx_i(bb_bidx),
+    .in_tile_i({Lanes{tile_q}}), .in_last_i(bb_row_last), .w_req_o(w_req), .w_addr_o(w_addr),
+    .w_data_i(w_data), .out_valid_o(pe_out_valid), .out_ready_i(pe_out_ready),
+    .out_data_o(pe_out_data));
+
+  // ---- Output accumulation -----------------------------------------------------------
+  wire wr_last;
+  top_out_acc #(.PePerLine(PePerLine), .FDepth(YfDepth)) u_acc (
+    .clk_i(clk_i), .rst_ni(rst_ni), .refresh_i(refresh), .dy_shift_i(dy_shift),
+    .push_i(in_comp & rsp_fire), .push_data_i(rd_rsp_data_i), .count_o(yf_cnt),
+    .pe_valid_i(pe_out_valid & in_comp), .pe_ready_o(pe_out_ready), .pe_data_i(pe_out_data),
+    .wr_valid_o(wr_valid_o), .wr_ready_i(wr_ready_i), .wr_data_o(wr_data_o), .wr_last_o(wr_last));
+  wire [31:0] o_row = {{(32-BidxW){1'b0}}, g0_q} + {{(32-BidxW){1'b0}}, or_q};
+  wire [31:0] o_adr = y_base + (o_row * tiles32 + {{(32-TileW){1'b0}}, tile_q}) * Wpt + {24'd0, oj_q};
+  assign wr_addr_o = o_adr[AddrW-1:0];
+  wire wr_fire = wr_valid_o & wr_ready_i;
+
+  // ---- Phase completion ------------------------------------------------------------
+  reg lanes_closed;
+  integer li;
+  always @* begin
+    lanes_closed = 1'b1;
+    for (li = 0; li < Lanes; li = li + 1)
+      if (line_en[li] && rl_cnt_q[li*BidxW +: BidxW] != gn_q) lanes_closed = 1'b0;
+  end
+  wire pre_done  = in_pre && !enter_q && idone_q && (os_q == 0) && !pair_v_q && lanes_closed;
+  wire wl_done   = in_wl && !enter_q && (wr_cnt_q == pk);
+  wire comp_done = in_comp && wr_fire && wr_last && (or_q == gn_q - 1'b1);
+  wire last_tile = ({{(32-TileW){1'b0}}, tile_q} + 1 >= tiles32);
+  wire [BidxW-1:0] g0_next = g0_q + gn_q;
+  wire [BidxW-1:0] left    = rows - g0_next;
+  wire [BidxW-1:0] gn_next = (left < grp_rows) ? left : grp_rows;
+
+  // beats into the PE array, low and high blocks out of the preprocessing, this cycle
+  reg [31:0] n_beats, n_low, n_high;
+  integer bi;
+  always @* begin
+    n_beats = 32'd0;  n_low = 32'd0;  n_high = 32'd0;
+    for (bi = 0; bi < Lanes; bi = bi + 1) begin
+      if (pe_in_valid[bi] && pe_in_ready[bi]) n_beats = n_beats + 1;
+      if (pp_out_valid[bi] && pp_out_label[bi*LabelW +: LabelW] == 2'd0) n_low = n_low + 1;
+      if (pp_out_valid[bi] && pp_out_label[bi*LabelW +: LabelW] == 2'd2) n_high = n_high + 1;
+    end
+  end
+
+  // ---- Sequencer ----------------------------------------------------------------------
+  integer ci;
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q <= SIdle;  done_q <= 1'b0;  err_q <= 1'b0;  enter_q <= 1'b0;
+      g0_q <= {BidxW{1'b0}};  gn_q <= {BidxW{1'b0}};  tile_q <= {TileW{1'b0}};  wloaded_q <= 1'b0;
+      ploaded_q <= 1'b0;
+      os_q <= {OsW{1'b0}};
+      ir_q <= {BidxW{1'b0}};  ib_q <= {BidxW{1'b0}};  isel_q <= 1'b0;  wi_q <= 32'd0;
+      yr_q <= {BidxW{1'b0}};  yj_q <= 8'd0;  idone_q <= 1'b0;
+      rsel_q <= 1'b0;  rb_q <= {BidxW{1'b0}};  cur_q <= {MemW{1'b0}};
+      pair_v_q <= 1'b0;  pair_last_q <= 1'b0;  pair_cur_q <= {MemW{1'b0}};
+      pair_prev_q <= {MemW{1'b0}};  pair_b_q <= {BidxW{1'b0}};
+      wr_cnt_q <= 32'd0;  wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
+      or_q <= {BidxW{1'b0}};  oj_q <= 8'd0;
+      rl_cnt_q <= {(Lanes*BidxW){1'b0}};
+      cnt_q <= {(NCnt*32){1'b0}};
+    end else begin
+      enter_q <= 1'b0;
+      // outstanding reads
+      if (req_fire && !rsp_fire) os_q <= os_q + 1'b1;
+      else if (rsp_fire && !req_fire) os_q <= os_q - 1'b1;
+
+      // counters: 0 cycles, 1 rd stall, 2 wr stall, 3 rsp wait, 4 PE beats,
+      // 5 low blocks, 6 high blocks, 7 PRE, 8 WLOAD, 9 COMP cycles
+      if (state_q != SIdle) cnt_q[0*32 +: 32] <= cnt_q[0*32 +: 32] + 1;
+      if (rd_req_valid_o && !rd_req_ready_i) cnt_q[1*32 +: 32] <= cnt_q[1*32 +: 32] + 1;
+      if (wr_valid_o && !wr_ready_i) cnt_q[2*32 +: 32] <= cnt_q[2*32 +: 32] + 1;
+      if (os_q != 0 && !rd_rsp_valid_i) cnt_q[3*32 +: 32] <= cnt_q[3*32 +: 32] + 1;
+      cnt_q[4*32 +: 32] <= cnt_q[4*32 +: 32] + n_beats;
+      cnt_q[5*32 +: 32] <= cnt_q[5*32 +: 32] + n_low;
+      cnt_q[6*32 +: 32] <= cnt_q[6*32 +: 32] + n_high;
+      if (in_pre)  cnt_q[7*32 +: 32] <= cnt_q[7*32 +: 32] + 1;
+      if (in_wl)   cnt_q[8*32 +: 32] <= cnt_q[8*32 +: 32] + 1;
+      if (in_comp) cnt_q[9*32 +: 32] <= cnt_q[9*32 +: 32] + 1;
+
+      // rows closed per lane (PRE)
+      for (ci = 0; ci < Lanes; ci = ci + 1)
+        if (pp_out_valid[ci] && pp_out_row_last[ci]) rl_cnt_q[ci*BidxW +: BidxW] <= rl_cnt_q[ci*BidxW +: BidxW] + 1'b1;
+
+      // issue counters
+      if (req_fire) begin
+        if (in_pre) begin
+          if (!refresh && !isel_q) isel_q <= 1'b1;
+          else begin
+            isel_q <= 1'b0;
+            if (ib_q == kblk - 1'b1) begin
+              ib_q <= {BidxW{1'b0}};
+              ir_q <= ir_q + 1'b1;
+              if (ir_q == gn_q - 1'b1) idone_q <= 1'b1;
+            end else ib_q <= ib_q + 1'b1;
+          end
+        end else if (in_wl) begin
+          wi_q <= wi_q + 1;
+          if (wi_q + 1 == pk) idone_q <= 1'b1;
+        end else begin
+          if ({24'd0, yj_q} == Wpt - 1) begin
+            yj_q <= 8'd0;
+            yr_q <= yr_q + 1'b1;
+            if (yr_q == gn_q - 1'b1) idone_q <= 1'b1;
+          end else yj_q <= yj_q + 1'b1;
+        end
+      end
+
+      // responses
+      if (pair_fire) pair_v_q <= 1'b0;
+      if (rsp_fire && in_pre) begin
+        if (rsp_is_cur) begin
+          cur_q  <= rd_rsp_data_i;
+          rsel_q <= 1'b1;
+        end else begin
+          rsel_q      <= 1'b0;
+          pair_v_q    <= 1'b1;
+          pair_cur_q  <= refresh ? rd_rsp_data_i : cur_q;
+          pair_prev_q <= refresh ? {MemW{1'b0}} : rd_rsp_data_i;
+          pair_b_q    <= rb_q;
+          pair_last_q <= ({{(32-BidxW){1'b0}}, rb_q} + Lanes >= kb32);
+          rb_q        <= (rb_q == kblk - 1'b1) ? {BidxW{1'b0}} : rb_q + 1'b1;
+        end
+      end
+      if (rsp_fire && in_wl) begin
+        wr_cnt_q <= wr_cnt_q + 1;
+        if (wb_q == kblk - 1'b1) begin
+          wb_q <= {BidxW{1'b0}};
+          wp_q <= wp_q + 1'b1;
+        end else wb_q <= wb_q + 1'b1;
+      end
+      if (wr_fire) begin
+        if (wr_last) begin
+          oj_q <= 8'd0;
+          or_q <= or_q + 1'b1;
+        end else oj_q <= oj_q + 1'b1;
+      end
+
+      // phase transitions
+      //   group outer (CTRL.TILE_OUTER = 0): per group PRE, then per tile WLOAD + COMP
+      //     (WLOAD skipped when TILES = 1 and the tile is loaded)
+      //   tile outer  (CTRL.TILE_OUTER = 1): per tile WLOAD, then per group PRE + COMP
+      //     (PRE skipped when the layer is one group and it is in the buffer)
+      case (state_q)
+        SIdle: begin
+          if (start) begin
+            done_q <= 1'b0;
+            err_q  <= cfg_bad;
+            if (!cfg_bad) begin
+              enter_q <= 1'b1;
+              g0_q <= {BidxW{1'b0}};
+              gn_q <= (rows < grp_rows) ? rows : grp_rows;
+              tile_q <= {TileW{1'b0}};  wloaded_q <= 1'b0;  ploaded_q <= 1'b0;
+              ir_q <= {BidxW{1'b0}};  ib_q <= {BidxW{1'b0}};  isel_q <= 1'b0;  idone_q <= 1'b0;
+              rsel_q <= 1'b0;  rb_q <= {BidxW{1'b0}};
+              wi_q <= 32'd0;  wr_cnt_q <= 32'd0;  wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
+              rl_cnt_q <= {(Lanes*BidxW){1'b0}};
+              cnt_q <= {(NCnt*32){1'b0}};
+              state_q <= tile_outer ? SWload : SPre;
+            end
+          end
+        end
+        SPre: begin
+          if (pre_done) begin
+            enter_q <= 1'b1;  idone_q <= 1'b0;  ploaded_q <= 1'b1;
+            if (tile_outer || (tiles32 == 1 && wloaded_q)) begin
+              state_q <= SComp;  yr_q <= {BidxW{1'b0}};  yj_q <= 8'd0;
+              or_q <= {BidxW{1'b0}};  oj_q <= 8'd0;
+            end else begin
+              state_q <= SWload;  wi_q <= 32'd0;  wr_cnt_q <= 32'd0;
+              wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
+            end
+          end
+        end
+        SWload: begin
+          if (wl_done) begin
+            enter_q <= 1'b1;  idone_q <= 1'b0;  wloaded_q <= 1'b1;
+            yr_q <= {BidxW{1'b0}};  yj_q <= 8'd0;  or_q <= {BidxW{1'b0}};  oj_q <= 8'd0;
+            if (tile_outer && !(ploaded_q && gn_q == rows)) begin
+              state_q <= SPre;
+              ir_q <= {BidxW{1'b0}};  ib_q <= {BidxW{1'b0}};  isel_q <= 1'b0;
+              rsel_q <= 1'b0;  rb_q <= {BidxW{1'b0}};  rl_cnt_q <= {(Lanes*BidxW){1'b0}};
+            end else begin
+              state_q <= SComp;
+            end
+          end
+        end
+        default: begin  // SComp
+          if (refresh && !enter_q) idone_q <= 1'b1;
+          if (comp_done) begin
+            enter_q <= 1'b1;  idone_q <= 1'b0;
+            if (!tile_outer && !last_tile) begin
+              state_q <= SWload;  tile_q <= tile_q + 1'b1;
+              wi_q <= 32'd0;  wr_cnt_q <= 32'd0;  wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
+            end else if (g0_next < rows) begin
+              state_q <= SPre;  g0_q <= g0_next;  gn_q <= gn_next;
+              if (!tile_outer) tile_q <= {TileW{1'b0}};
+              ir_q <= {BidxW{1'b0}};  ib_q <= {BidxW{1'b0}};  isel_q <= 1'b0;
+              rsel_q <= 1'b0;  rb_q <= {BidxW{1'b0}};  rl_cnt_q <= {(Lanes*BidxW){1'b0}};
+            end else if (tile_outer && !last_tile) begin
+              state_q <= SWload;  tile_q <= tile_q + 1'b1;  g0_q <= {BidxW{1'b0}};
+              gn_q <= (rows < grp_rows) ? rows : grp_rows;
+              wi_q <= 32'd0;  wr_cnt_q <= 32'd0;  wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
+            end else begin
+              state_q <= SIdle;  done_q <= 1'b1;
+            end
+          end
+        end
+      endcase
+    end
+  end
+
+  // ---- State predictor ------------------------------------------------------------------
+  /* verilator lint_off PINCONNECTEMPTY */
+  state_predictor u_sp (
+    .clk_i(clk_i), .rst_ni(rst_ni), .cfg_coef_i(sp_coef), .cfg_ts_i(sp_ts), .cfg_td_i(sp_td),
+    .in_valid_i(sp_in_valid_i), .in_ready_o(sp_in_ready_o), .in_mode_i(sp_in_mode_i),
+    .in_hdr_i(sp_in_hdr_i), .in_last_i(sp_in_last_i), .in_gs_i(sp_in_gs_i), .in_a_i(sp_in_a_i),
+    .in_b_i(sp_in_b_i), .out_valid_o(sp_out_valid_o), .out_ready_i(sp_out_ready_i),
+    .out_mode_o(sp_out_mode_o), .out_accept_o(sp_out_accept_o), .out_active_o(sp_out_active_o),
+    .out_count_o(sp_out_count_o), .out_dist_o(sp_out_dist_o), .terminate_o(sp_terminate_o),
+    .busy_o());
+  /* verilator lint_on PINCONNECTEMPTY */
+
+  /* verilator lint_off UNUSED */
+  wire unused = bb_ovf;  // checked under SPECVLA_ASSERT only
+  /* verilator lint_on UNUSED */
+
+`ifdef SPECVLA_ASSERT
+  always @(posedge clk_i) begin
+    if (bb_ovf) $error("specvla_top: block buffer overflow");
+    if (rsp_fire && os_q == 0) $error("specvla_top: read response without a request");
+  end
+`endif
+endmodule

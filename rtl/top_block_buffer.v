@@ -1,0 +1,90 @@
+// Block buffer of the accelerator top (docs/arch.md "Accelerator top").
+//
+// One store per lane for the condensed beats (docs/numerics.md §6) of a row
+// group: the preprocessing module writes a group once (clear_i empties the
+// store first), then the buffer replays the same beats once per tile of output
+// columns into the PE array (rewind_i restarts every lane's read pointer at
+// entry 0). Entry = {row_last, bidx, label, data}: 1 + 16 + 2 + 128 = 147 bits;
+// Depth entries per lane (default 56: 8 lanes x 56 x 147 bit = 8.04 KB, the
+// paper's 8 KB block buffer). The host sizes a group so that it fits
+// (worst case 2 beats per block, docs/arch.md); a write to a full lane is
+// dropped and flagged on ovf_o (asserted under SPECVLA_ASSERT).
+`include "specvla_params.vh"
+
+module top_block_buffer #(
+  parameter integer Lanes  = `SPECVLA_LANES,
+  parameter integer Depth  = `SPECVLA_BB_DEPTH,
+  parameter integer Block  = `SPECVLA_BLOCK,
+  parameter integer LpW    = `SPECVLA_LP_W,
+  parameter integer LabelW = `SPECVLA_LABEL_W,
+  parameter integer BidxW  = `SPECVLA_BIDX_W
+) (
+  input  wire                       clk_i,
+  input  wire                       rst_ni,
+  input  wire                       clear_i,    // empty every lane (start of a group)
+  input  wire                       rewind_i,   // read pointers to 0 (start of a tile)
+  // write side (preprocessing output, always accepted)
+  input  wire [Lanes-1:0]           wr_valid_i,
+  input  wire [Lanes*Block*LpW-1:0] wr_data_i,
+  input  wire [Lanes*LabelW-1:0]    wr_label_i,
+  input  wire [Lanes*BidxW-1:0]     wr_bidx_i,
+  input  wire [Lanes-1:0]           wr_row_last_i,
+  // replay side (PE array input)
+  output wire [Lanes-1:0]           rd_valid_o,
+  input  wire [Lanes-1:0]           rd_ready_i,
+  output wire [Lanes*Block*LpW-1:0] rd_data_o,
+  output wire [Lanes*LabelW-1:0]    rd_label_o,
+  output wire [Lanes*BidxW-1:0]     rd_bidx_o,
+  output wire [Lanes-1:0]           rd_row_last_o,
+  output wire                       ovf_o
+);
+  localparam integer DataW = Block * LpW;
+  localparam integer EW    = 1 + BidxW + LabelW + DataW;
+  localparam integer PtrW  = $clog2(Depth + 1);
+
+  wire [Lanes-1:0] ovf;
+  assign ovf_o = |ovf;
+
+  genvar l;
+  generate
+    for (l = 0; l < Lanes; l = l + 1) begin : g_lane
+      reg [EW-1:0]   mem [0:Depth-1];
+      reg [PtrW-1:0] wr_q;
+      reg [PtrW-1:0] rd_q;
+      wire           full = (wr_q == Depth[PtrW-1:0]);
+      wire           we   = wr_valid_i[l] & ~full & ~clear_i;
+      assign ovf[l] = wr_valid_i[l] & full & ~clear_i;
+
+      always @(posedge clk_i) begin
+        if (we) mem[wr_q[PtrW-1:0]] <= {wr_row_last_i[l], wr_bidx_i[l*BidxW +: BidxW],
+                                       wr_label_i[l*LabelW +: LabelW], wr_data_i[l*DataW +: DataW]};
+      end
+
+      always @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) begin
+          wr_q <= {PtrW{1'b0}};
+          rd_q <= {PtrW{1'b0}};
+        end else begin
+          if (clear_i) wr_q <= {PtrW{1'b0}};
+          else if (we) wr_q <= wr_q + 1'b1;
+          if (clear_i || rewind_i) rd_q <= {PtrW{1'b0}};
+          else if (rd_valid_o[l] && rd_ready_i[l]) rd_q <= rd_q + 1'b1;
+        end
+      end
+
+      // Read index: rd_q < wr_q <= Depth whenever it is used.
+      wire [EW-1:0] head = (rd_q < Depth[PtrW-1:0]) ? mem[rd_q] : {EW{1'b0}};
+      assign rd_valid_o[l]                    = (rd_q < wr_q) & ~clear_i & ~rewind_i;
+      assign rd_data_o[l*DataW +: DataW]      = head[DataW-1:0];
+      assign rd_label_o[l*LabelW +: LabelW]   = head[DataW +: LabelW];
+      assign rd_bidx_o[l*BidxW +: BidxW]      = head[DataW+LabelW +: BidxW];
+      assign rd_row_last_o[l]                 = head[EW-1];
+
+`ifdef SPECVLA_ASSERT
+      always @(posedge clk_i) begin
+        if (ovf[l]) $error("top_block_buffer: lane %0d overflow (group too large)", l);
+      end
+`endif
+    end
+  endgenerate
+endmodule

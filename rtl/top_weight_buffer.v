@@ -1,0 +1,77 @@
+// Weight buffer of the accelerator top (docs/arch.md "Accelerator top").
+//
+// One bank per PE of the array (Lanes lines x PePerLine PEs). Bank (l, p) holds
+// the Block weights W[32b .. 32b+31, tile*PePerLine + p] of every block b with
+// b mod Lanes == l, at entry b / Lanes, for the one tile being computed. Depth
+// entries per bank (default 43: 8 x 43 = 344 blocks, i.e. K up to 11008, the
+// largest K of OpenVLA-7B; 8 x 32 x 43 x 64 B = 688 KiB, cf. the paper's 680 KB
+// on-chip buffer). The load port writes one 512-bit word per cycle; each PE
+// reads its bank with the PE array's 1-cycle synchronous read (rtl/pe_unit.v).
+// The tile field of a read address is not used: only the current tile is held.
+// Requirements: Lanes a power of two.
+`include "specvla_params.vh"
+
+module top_weight_buffer #(
+  parameter integer Lanes     = `SPECVLA_LANES,
+  parameter integer PePerLine = `SPECVLA_PE_PER_LINE,
+  parameter integer Depth     = `SPECVLA_WB_DEPTH,
+  parameter integer G         = `SPECVLA_PE_G,
+  parameter integer WW        = `SPECVLA_W_W,
+  parameter integer BidxW     = `SPECVLA_BIDX_W,
+  parameter integer TileW     = 12
+) (
+  input  wire                                    clk_i,
+  input  wire                                    rst_ni,
+  // load port: block index b and column p of the current tile
+  input  wire                                    wr_en_i,
+  input  wire [BidxW-1:0]                        wr_bidx_i,
+  input  wire [7:0]                              wr_pe_i,
+  input  wire [G*WW-1:0]                         wr_data_i,
+  // PE read ports (pe_array w_*)
+  input  wire [Lanes*PePerLine-1:0]              rd_req_i,
+  input  wire [Lanes*PePerLine*(TileW+BidxW)-1:0] rd_addr_i,
+  output wire [Lanes*PePerLine*G*WW-1:0]         rd_data_o
+);
+  localparam integer AddrW   = TileW + BidxW;
+  localparam integer LogL    = (Lanes > 1) ? $clog2(Lanes) : 0;
+  localparam integer IdxW    = (Depth > 1) ? $clog2(Depth) : 1;
+  localparam integer DW      = G * WW;
+  localparam [BidxW-1:0] DepthB = Depth[BidxW-1:0];
+
+  // Lane of the written block and its entry.
+  wire [BidxW-1:0] wr_entry = wr_bidx_i >> LogL;
+  wire [BidxW-1:0] wr_lane  = wr_bidx_i - (wr_entry << LogL);
+
+  genvar l;
+  genvar p;
+  generate
+    for (l = 0; l < Lanes; l = l + 1) begin : g_line
+      for (p = 0; p < PePerLine; p = p + 1) begin : g_pe
+        localparam integer I = l * PePerLine + p;
+        reg [DW-1:0] mem [0:Depth-1];
+        reg [DW-1:0] rdata_q;
+        wire [AddrW-1:0] a   = rd_addr_i[I*AddrW +: AddrW];
+        wire [BidxW-1:0] ent = a[BidxW-1:0] >> LogL;
+        wire we = wr_en_i & (wr_lane == l) & (wr_pe_i == p) & (wr_entry < DepthB);
+        always @(posedge clk_i) begin
+          if (we) mem[wr_entry[IdxW-1:0]] <= wr_data_i;
+        end
+        always @(posedge clk_i or negedge rst_ni) begin
+          if (!rst_ni) rdata_q <= {DW{1'b0}};
+          else if (rd_req_i[I]) rdata_q <= (ent < DepthB) ? mem[ent[IdxW-1:0]] : {DW{1'b0}};
+        end
+        assign rd_data_o[I*DW +: DW] = rdata_q;
+        /* verilator lint_off UNUSED */
+        wire unused_tile = ^a[AddrW-1:BidxW];  // one tile held at a time (see header)
+        /* verilator lint_on UNUSED */
+      end
+    end
+  endgenerate
+
+`ifdef SPECVLA_ASSERT
+  always @(posedge clk_i) begin
+    if (wr_en_i && wr_entry >= DepthB) $error("top_weight_buffer: block %0d beyond depth", wr_bidx_i);
+    if ((1 << LogL) != Lanes) $error("top_weight_buffer: Lanes must be a power of two");
+  end
+`endif
+endmodule

@@ -1,0 +1,33 @@
+# Accelerator top (rtl/specvla_top.v): Verilated configurations and the
+# specvla_workload command. Quick configurations are small (Verilator build
+# time on 2 cores); the paper's configuration exists only with SPECVLA_LONG.
+set(SPECVLA_TOP_RTL
+  ${PROJECT_SOURCE_DIR}/rtl/specvla_top.v
+  ${PROJECT_SOURCE_DIR}/rtl/top_regfile.v
+  ${PROJECT_SOURCE_DIR}/rtl/top_block_buffer.v
+  ${PROJECT_SOURCE_DIR}/rtl/top_weight_buffer.v
+  ${PROJECT_SOURCE_DIR}/rtl/top_out_acc.v
+  ${PROJECT_SOURCE_DIR}/rtl/preproc.v
+  ${PROJECT_SOURCE_DIR}/rtl/preproc_lane.v
+  ${PROJECT_SOURCE_DIR}/rtl/preproc_adder_tree.v
+  ${PROJECT_SOURCE_DIR}/rtl/pe_array.v
+  ${PROJECT_SOURCE_DIR}/rtl/pe_line.v
+  ${PROJECT_SOURCE_DIR}/rtl/pe_unit.v
+  ${PROJECT_SOURCE_DIR}/rtl/state_predictor.v)
+# 2 lanes x 4 PEs, 16-entry block buffer lanes, 4-entry weight banks (K <= 256).
+specvla_verilate(specvla_vtop_l2p4 TOP specvla_top PREFIX Vtop_l2p4 SOURCES ${SPECVLA_TOP_RTL}
+  PARAMS -GLanes=2 -GPePerLine=4 -GBbDepth=16 -GWbDepth=4 -GMaxOut=8 -GYfDepth=4 +define+SPECVLA_ASSERT)
+# 2 lanes x 10 PEs (two output words per row, partial word), tight buffers.
+specvla_verilate(specvla_vtop_l2p10 TOP specvla_top PREFIX Vtop_l2p10 SOURCES ${SPECVLA_TOP_RTL}
+  PARAMS -GLanes=2 -GPePerLine=10 -GBbDepth=12 -GWbDepth=3 -GMaxOut=4 -GYfDepth=3 -GResDepth=2
+  +define+SPECVLA_ASSERT)
+if(SPECVLA_LONG)
+  # The paper's configuration: 8 lanes x 32 PEs, 8 KB block buffer, 688 KiB weight buffer.
+  specvla_verilate(specvla_vtop_full TOP specvla_top PREFIX Vtop_full SOURCES ${SPECVLA_TOP_RTL}
+    PARAMS +define+SPECVLA_ASSERT)
+endif()
+
+add_library(specvla_tb_top STATIC ${CMAKE_CURRENT_SOURCE_DIR}/top_mem.cpp)
+target_link_libraries(specvla_tb_top PUBLIC specvla_tb_common)
+target_compile_options(specvla_tb_top PRIVATE -Wall -Wextra)
+

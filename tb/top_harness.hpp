@@ -1,0 +1,177 @@
+// Verilator harness of the accelerator top (rtl/specvla_top.v): programs the
+// registers over the register port, serves the memory port from a
+// top::tb::Memory (latency, random wait states, response gaps), runs one layer
+// and reads Y_t and the counters back. Template over the Verilated
+// configuration (Vtop_l2p4, Vtop_l2p10, ...).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "specvla/top.hpp"
+#include "tb_common.hpp"
+#include "top_mem.hpp"
+
+namespace specvla::top::tb {
+
+// Register word addresses (docs/arch.md register map).
+namespace reg {
+inline constexpr int CTRL = 0, STATUS = 1, TZ = 2, TH = 3, QM = 4, QSH = 5, DY_SHIFT = 6, ROWS = 7,
+                     KBLK = 8, TILES = 9, GRP_ROWS = 10, XCUR = 11, XPREV = 12, WBASE = 13,
+                     YPREV = 14, YOUT = 15, CNT0 = 16, SP_COEF0 = 40, SP_TS_LO = 47, SP_TS_HI = 48,
+                     SP_TD_LO = 49, SP_TD_HI = 50;
+}
+// Counters (register CNT0 + i).
+enum Counter { CYCLES = 0, RD_STALL, WR_STALL, RSP_WAIT, PE_BEATS, BLK_LOW, BLK_HIGH, PRE_CYC, WLOAD_CYC, COMP_CYC, NCOUNTERS };
+inline const char* counter_name(int i) {
+  static const char* n[] = {"cycles", "rd_stall", "wr_stall", "rsp_wait", "pe_beats",
+                            "blk_low", "blk_high", "pre_cycles", "wload_cycles", "comp_cycles"};
+  return n[i];
+}
+
+struct RunResult {
+  YMat y;
+  std::array<uint32_t, NCOUNTERS> cnt{};
+  bool err = false;        // STATUS.ERR: the top refused the registers
+  uint64_t sim_cycles = 0; // clock cycles from START to done (harness view)
+};
+
+template <class V>
+class TopHarness {
+ public:
+  TopHarness(const std::string& name, const TopConfig& c, bool trace = true)
+      : cfg_(c), dut_(name, trace) {
+    auto& m = dut_.m();
+    m.clk_i = 0;
+    m.reg_we_i = 0;
+    m.rd_req_ready_i = 0;
+    m.rd_rsp_valid_i = 0;
+    m.wr_ready_i = 0;
+    m.sp_in_valid_i = 0;
+    m.sp_out_ready_i = 1;
+    dut_.reset();
+  }
+  specvla::tb::Dut<V>& dut() { return dut_; }
+  const TopConfig& config() const { return cfg_; }
+
+  void reg_write(int addr, uint32_t v) {
+    auto& m = dut_.m();
+    m.reg_we_i = 1;
+    m.reg_addr_i = static_cast<uint8_t>(addr);
+    m.reg_wdata_i = v;
+    idle_tick();
+    m.reg_we_i = 0;
+    dut_.eval();
+  }
+  uint32_t reg_read(int addr) {
+    auto& m = dut_.m();
+    m.reg_addr_i = static_cast<uint8_t>(addr);
+    dut_.eval();
+    return m.reg_rdata_o;
+  }
+  void program(const LayerRegs& r, const Bases& b) {
+    reg_write(reg::TZ, r.pp.tz);
+    reg_write(reg::TH, r.pp.th);
+    reg_write(reg::QM, r.pp.qm);
+    reg_write(reg::QSH, r.pp.qsh);
+    reg_write(reg::DY_SHIFT, static_cast<uint32_t>(r.dy_shift));
+    reg_write(reg::ROWS, static_cast<uint32_t>(r.rows));
+    reg_write(reg::KBLK, static_cast<uint32_t>(r.k_blocks));
+    reg_write(reg::TILES, static_cast<uint32_t>(r.tiles));
+    reg_write(reg::GRP_ROWS, static_cast<uint32_t>(r.grp_rows));
+    reg_write(reg::XCUR, b.xcur);
+    reg_write(reg::XPREV, b.xprev);
+    reg_write(reg::WBASE, b.w);
+    reg_write(reg::YPREV, b.yprev);
+    reg_write(reg::YOUT, b.y);
+    reg_write(reg::CTRL, ctrl_bits(r));
+  }
+  static uint32_t ctrl_bits(const LayerRegs& r) { return (r.refresh ? 2u : 0u) | (r.tile_outer ? 4u : 0u); }
+  // Asynchronous reset of the whole top (registers included).
+  void reset(Memory& mem) {
+    dut_.reset();
+    mem.reset_port();
+  }
+
+  // Starts the programmed layer and runs until done (or max_cycles; or until
+  // `stop_at` cycles after start when stop_at >= 0, leaving it mid-layer).
+  // Returns false on a timeout or when stopped.
+  bool start_and_run(Memory& mem, RunResult& r, uint64_t max_cycles, int64_t stop_at = -1) {
+    auto& m = dut_.m();
+    reg_write(reg::CTRL, reg_read(reg::CTRL) | 1u);
+    const uint64_t t0 = dut_.cycle();
+    for (uint64_t i = 0; i < max_cycles; ++i) {
+      if (stop_at >= 0 && static_cast<int64_t>(i) == stop_at) return false;
+      if (!m.busy_o) {
+        r.sim_cycles = dut_.cycle() - t0;
+        const uint32_t st = reg_read(reg::STATUS);
+        r.err = (st >> 2) & 1u;
+        for (int k = 0; k < NCOUNTERS; ++k) r.cnt[k] = reg_read(reg::CNT0 + k);
+        return true;
+      }
+      cycle(mem);
+    }
+    return false;
+  }
+
+  // Full layer: load images, program, run, read Y_t back.
+  RunResult run_layer(Memory& mem, const FeatMat& cur, const FeatMat& prev, const pe::WeightMat& w_padded,
+                      const YMat& yprev, const LayerRegs& r, const Bases& b = Bases{},
+                      uint64_t max_cycles = 5'000'000) {
+    mem.load_features(b.xcur, cur, r.k_blocks);
+    if (!r.refresh) {
+      mem.load_features(b.xprev, prev, r.k_blocks);
+      mem.load_y(b.yprev, yprev, r.tiles, cfg_);
+    }
+    mem.load_weights(b.w, w_padded, r.k_blocks);
+    program(r, b);
+    RunResult res;
+    if (!start_and_run(mem, res, max_cycles))
+      throw std::runtime_error(fmt::format("top: layer did not finish within {} cycles", max_cycles));
+    if (!res.err) res.y = mem.read_y(b.y, r.rows, r.tiles, cfg_);
+    return res;
+  }
+
+ private:
+  static void set_word(VlWide<16>& dst, const Word& w) {
+    for (int i = 0; i < 8; ++i) {
+      dst[2 * i] = static_cast<uint32_t>(w[i]);
+      dst[2 * i + 1] = static_cast<uint32_t>(w[i] >> 32);
+    }
+  }
+  static Word get_word(const VlWide<16>& src) {
+    Word w{};
+    for (int i = 0; i < 8; ++i) w[i] = uint64_t{src[2 * i]} | (uint64_t{src[2 * i + 1]} << 32);
+    return w;
+  }
+  void idle_tick() {
+    auto& m = dut_.m();
+    m.rd_req_ready_i = 0;
+    m.rd_rsp_valid_i = 0;
+    m.wr_ready_i = 0;
+    dut_.eval();
+    dut_.tick();
+  }
+  void cycle(Memory& mem) {
+    auto& m = dut_.m();
+    const uint64_t c = dut_.cycle();
+    m.rd_req_ready_i = mem.req_ready();
+    const bool rv = mem.rsp_valid(c);
+    m.rd_rsp_valid_i = rv;
+    if (rv) set_word(m.rd_rsp_data_i, mem.rsp_data());
+    m.wr_ready_i = mem.wr_ready();
+    dut_.eval();
+    if (m.rd_req_valid_o && m.rd_req_ready_i) mem.on_req(m.rd_req_addr_o, c);
+    if (rv && m.rd_rsp_ready_o) mem.on_rsp();
+    if (m.wr_valid_o && m.wr_ready_i) mem.on_wr(m.wr_addr_o, get_word(m.wr_data_o));
+    dut_.tick();
+  }
+
+  TopConfig cfg_;
+  specvla::tb::Dut<V> dut_;
+};
+
+}  // namespace specvla::top::tb

@@ -1,0 +1,83 @@
+#include "top_mem.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace specvla::top::tb {
+
+Word Memory::read(uint32_t addr) const {
+  auto it = mem_.find(addr);
+  return it == mem_.end() ? Word{} : it->second;
+}
+
+void Memory::load_features(uint32_t base, const FeatMat& x, int k_blocks) {
+  for (int n = 0; n < x.rows(); ++n)
+    for (int b = 0; b < k_blocks; ++b) {
+      Word w{};
+      for (int e = 0; e < param::BLOCK; ++e) {
+        const int k = b * param::BLOCK + e;
+        const uint64_t v = k < x.cols() ? static_cast<uint16_t>(x(n, k)) : 0;
+        w[e / 4] |= v << (16 * (e % 4));
+      }
+      mem_[base + static_cast<uint32_t>(n * k_blocks + b)] = w;
+    }
+}
+
+void Memory::load_weights(uint32_t base, const pe::WeightMat& wp, int k_blocks) {
+  for (int m = 0; m < wp.cols(); ++m)
+    for (int b = 0; b < k_blocks; ++b) {
+      Word w{};
+      for (int e = 0; e < param::BLOCK; ++e)
+        w[e / 4] |= static_cast<uint64_t>(static_cast<uint16_t>(wp(b * param::BLOCK + e, m))) << (16 * (e % 4));
+      mem_[base + static_cast<uint32_t>(m * k_blocks + b)] = w;
+    }
+}
+
+void Memory::load_y(uint32_t base, const YMat& y, int tiles, const TopConfig& c) {
+  const int wpt = c.words_per_tile(), p = c.pe_per_line;
+  for (int n = 0; n < y.rows(); ++n)
+    for (int t = 0; t < tiles; ++t)
+      for (int j = 0; j < wpt; ++j) {
+        Word w{};
+        for (int s = 0; s < SLOTS; ++s) {
+          const int q = j * SLOTS + s, m = t * p + q;
+          if (q < p && m < y.cols()) w[s] = static_cast<uint64_t>(y(n, m));
+        }
+        mem_[base + static_cast<uint32_t>((n * tiles + t) * wpt + j)] = w;
+      }
+}
+
+YMat Memory::read_y(uint32_t base, int rows, int tiles, const TopConfig& c) const {
+  const int wpt = c.words_per_tile(), p = c.pe_per_line;
+  YMat y(rows, tiles * p);
+  for (int n = 0; n < rows; ++n)
+    for (int t = 0; t < tiles; ++t)
+      for (int j = 0; j < wpt; ++j) {
+        const uint32_t a = base + static_cast<uint32_t>((n * tiles + t) * wpt + j);
+        if (!mem_.count(a)) throw std::runtime_error(fmt::format("Y word {:#x} (row {}, tile {}, word {}) never written", a, n, t, j));
+        const Word w = mem_.at(a);
+        for (int s = 0; s < SLOTS; ++s) {
+          const int q = j * SLOTS + s;
+          const int64_t v = static_cast<int64_t>(w[s]);
+          if (q >= p) {
+            if (v != 0) throw std::runtime_error(fmt::format("Y padding slot (row {}, tile {}, slot {}) = {:#x}, expected 0", n, t, q, w[s]));
+            continue;
+          }
+          if (v < Y_MIN || v > Y_MAX)
+            throw std::runtime_error(fmt::format("Y slot (row {}, col {}) = {:#x} is not a sign-extended {}-bit value", n, t * p + q, w[s], param::Y_W));
+          y(n, t * p + q) = v;
+        }
+      }
+  return y;
+}
+
+bool Memory::req_ready() { return !coin(t_.req_stall); }
+bool Memory::wr_ready() { return !coin(t_.wr_stall); }
+bool Memory::rsp_valid(uint64_t cycle) {
+  if (pending_.empty() || pending_.front().due > cycle || coin(t_.rsp_gap)) return false;
+  head_ = read(pending_.front().addr);
+  return true;
+}
+
+}  // namespace specvla::top::tb

@@ -1,0 +1,78 @@
+// Memory model that serves the accelerator top's memory port in the tests
+// (docs/arch.md "Accelerator top", memory port protocol): 512-bit words at
+// word addresses, a fixed read latency, random wait states on the request and
+// write channels and random gaps in the response stream. The same object holds
+// the layer images (X_t, X_{t-1}, W, Y_{t-1}) and receives Y_t.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <random>
+#include <unordered_map>
+
+#include "specvla/pe_array.hpp"
+#include "specvla/preproc.hpp"
+#include "specvla/top.hpp"
+
+namespace specvla::top::tb {
+
+using Word = std::array<uint64_t, 8>;  // 512 bits, little-endian 64-bit limbs
+
+struct MemTiming {
+  int latency = 4;          // cycles from request handshake to the earliest response
+  double req_stall = 0.0;   // probability that rd_req_ready is low in a cycle
+  double rsp_gap = 0.0;     // probability that a due response is withheld in a cycle
+  double wr_stall = 0.0;    // probability that wr_ready is low in a cycle
+  uint64_t seed = 1;
+};
+
+// Word address bases the tests program (any non-overlapping values work).
+struct Bases {
+  uint32_t xcur = 0x010000, xprev = 0x020000, w = 0x040000, yprev = 0x080000, y = 0x0c0000;
+};
+
+class Memory {
+ public:
+  explicit Memory(const MemTiming& t) : t_(t), rng_(t.seed) {}
+  void reset_port() { pending_.clear(); }  // requests in flight are lost (DUT reset)
+
+  // ---- images --------------------------------------------------------------
+  void write(uint32_t addr, const Word& w) { mem_[addr] = w; }
+  Word read(uint32_t addr) const;
+  // X: row n block b at base + n*kb + b, element e in bits [16e +: 16].
+  void load_features(uint32_t base, const FeatMat& x, int k_blocks);
+  // W (padded, K x M'): column m block b at base + m*kb + b.
+  void load_weights(uint32_t base, const pe::WeightMat& w_padded, int k_blocks);
+  // Y: row n, tile t, word j at base + (n*tiles + t)*wpt + j; slot s = column t*P + 8j + s.
+  void load_y(uint32_t base, const YMat& y, int tiles, const TopConfig& c);
+  // Reads Y back; throws std::runtime_error if a slot is not a sign-extended
+  // Y_W-bit value or a padding slot is not 0 (reports the first one).
+  YMat read_y(uint32_t base, int rows, int tiles, const TopConfig& c) const;
+
+  // ---- port, one call per cycle ----------------------------------------------
+  // Before eval: values to drive this cycle.
+  bool req_ready();
+  bool rsp_valid(uint64_t cycle);  // also latches the head for rsp_data()
+  const Word& rsp_data() const { return head_; }
+  bool wr_ready();
+  // After eval, before the clock edge: the handshakes of this cycle.
+  void on_req(uint32_t addr, uint64_t cycle) { pending_.push_back({addr, cycle + t_.latency}); }
+  void on_rsp() { pending_.pop_front(); }
+  void on_wr(uint32_t addr, const Word& w) { mem_[addr] = w; ++writes_; }
+  uint64_t writes() const { return writes_; }
+
+ private:
+  struct Pending {
+    uint32_t addr;
+    uint64_t due;
+  };
+  bool coin(double p) { return p > 0 && std::uniform_real_distribution<double>(0, 1)(rng_) < p; }
+  MemTiming t_;
+  std::mt19937_64 rng_;
+  std::unordered_map<uint32_t, Word> mem_;
+  std::deque<Pending> pending_;
+  Word head_{};
+  uint64_t writes_ = 0;
+};
+
+}  // namespace specvla::top::tb

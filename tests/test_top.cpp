@@ -1,0 +1,168 @@
+// Accelerator top (rtl/specvla_top.v) vs golden model (specvla::top): random
+// single layers on two small configurations with memory backpressure, reset
+// in the middle of a layer, register checks, bad configurations.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "Vtop_l2p10.h"
+#include "Vtop_l2p4.h"
+#include "specvla/perf_model.hpp"
+#include "top_check.hpp"
+
+using namespace specvla;
+using namespace specvla::top;
+using namespace specvla::top::tb;
+namespace stb = specvla::tb;
+
+namespace {
+
+template <class V>
+struct Cfg;
+template <>
+struct Cfg<Vtop_l2p4> {
+  static TopConfig get() {
+    TopConfig c;
+    c.lanes = 2; c.pe_per_line = 4; c.bb_depth = 16; c.wb_depth = 4; c.max_out = 8; c.yf_depth = 4;
+    return c;
+  }
+  static constexpr const char* name = "top_l2p4";
+};
+template <>
+struct Cfg<Vtop_l2p10> {
+  static TopConfig get() {
+    TopConfig c;
+    c.lanes = 2; c.pe_per_line = 10; c.bb_depth = 12; c.wb_depth = 3; c.max_out = 4; c.yf_depth = 3;
+    c.res_depth = 2;
+    return c;
+  }
+  static constexpr const char* name = "top_l2p10";
+};
+
+template <class V>
+class Top : public ::testing::Test {};
+using Configs = ::testing::Types<Vtop_l2p4, Vtop_l2p10>;
+TYPED_TEST_SUITE(Top, Configs);
+
+// Random layers, ideal memory (latency only) and noisy memory (wait states,
+// response gaps, write stalls): Y_t bit-exact; with the ideal memory the
+// performance model's cycles within 5 % of the RTL's.
+template <class V>
+void random_layers(uint64_t base, bool noisy) {
+  const TopConfig c = Cfg<V>::get();
+  for (uint64_t seed : stb::seeds(base, 12)) {
+    std::mt19937_64 rng(seed);
+    const LayerCase lc = random_case(rng, c);
+    MemTiming mt;
+    mt.seed = seed;
+    mt.latency = std::uniform_int_distribution<int>(1, 12)(rng);
+    if (noisy) {
+      mt.req_stall = 0.3;
+      mt.rsp_gap = 0.3;
+      mt.wr_stall = 0.4;
+    }
+    const std::string name = fmt::format("{}_{}_{}", Cfg<V>::name, noisy ? "noisy" : "ideal", seed);
+    const auto ref = layer_step(lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, c);
+    TopHarness<V> h(name, c);
+    Memory mem(mt);
+    const RunResult r = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs);
+    ASSERT_FALSE(r.err) << "seed " << seed;
+    const std::string diff = first_mismatch(r.y, ref.y);
+    if (!diff.empty()) FAIL() << fmt::format("seed {} ({}): {}; FST {}", seed, describe(lc.regs), diff, h.dut().keep());
+    check_counters(r, ref, lc.regs, c, seed);
+    if (!noisy) check_perf(r, ref, lc.regs, c, mt, seed, name);
+  }
+}
+
+TYPED_TEST(Top, RandomLayersIdealMemory) { random_layers<TypeParam>(1000, false); }
+TYPED_TEST(Top, RandomLayersNoisyMemory) { random_layers<TypeParam>(2000, true); }
+
+// Reset in the middle of a layer (in every phase), then the same layer again
+// from scratch: the second run must be bit-exact.
+TYPED_TEST(Top, ResetMidLayer) {
+  using V = TypeParam;
+  const TopConfig c = Cfg<V>::get();
+  for (uint64_t seed : stb::seeds(3000, 6)) {
+    std::mt19937_64 rng(seed);
+    const LayerCase lc = random_case(rng, c, 0.0);
+    MemTiming mt;
+    mt.seed = seed;
+    mt.req_stall = 0.2;
+    mt.rsp_gap = 0.2;
+    const auto ref = layer_step(lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, c);
+    const std::string name = fmt::format("{}_reset_{}", Cfg<V>::name, seed);
+    TopHarness<V> h(name, c);
+    Memory mem(mt);
+    // First a full run to learn the length, then a run cut at a random point.
+    const RunResult full = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs);
+    ASSERT_FALSE(full.err);
+    const int64_t cut = std::uniform_int_distribution<int64_t>(1, full.sim_cycles - 1)(rng);
+    h.program(lc.regs, Bases{});
+    RunResult tmp;
+    ASSERT_FALSE(h.start_and_run(mem, tmp, 10'000'000, cut)) << "seed " << seed;
+    ASSERT_TRUE(h.reg_read(reg::STATUS) & 1u) << "busy after " << cut << " cycles, seed " << seed;
+    h.reset(mem);
+    EXPECT_EQ(h.reg_read(reg::STATUS), 0u) << "seed " << seed;
+    EXPECT_EQ(h.reg_read(reg::ROWS), 0u) << "registers not reset, seed " << seed;
+    Bases b2;
+    b2.y = 0x0e0000;  // fresh output area: nothing left from the cut run can pass for Y_t
+    const RunResult r = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, b2);
+    const std::string diff = first_mismatch(r.y, ref.y);
+    if (!diff.empty()) FAIL() << fmt::format("seed {} (reset at {}): {}; FST {}", seed, cut, diff, h.dut().keep());
+    check_counters(r, ref, lc.regs, c, seed);  // counters restarted: nothing of the cut run is counted
+  }
+}
+
+// Registers read back what was written; START with a bad configuration sets
+// STATUS.ERR and does not run.
+TYPED_TEST(Top, RegistersAndBadConfig) {
+  using V = TypeParam;
+  const TopConfig c = Cfg<V>::get();
+  TopHarness<V> h(std::string(Cfg<V>::name) + "_regs", c);
+  const int rw[] = {reg::TZ, reg::TH, reg::QM, reg::QSH, reg::DY_SHIFT, reg::ROWS, reg::KBLK, reg::TILES,
+                    reg::GRP_ROWS, reg::XCUR, reg::XPREV, reg::WBASE, reg::YPREV, reg::YOUT};
+  const uint32_t mask[] = {0x3fffff, 0x3fffff, 0xffff, 0x1f, 0xf, 0xffff, 0xffff, 0xfff, 0xffff,
+                           0xffffffff, 0xffffffff, 0xffffffff, 0xffffffff, 0xffffffff};
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 14; ++i) {
+    const uint32_t v = static_cast<uint32_t>(rng());
+    h.reg_write(rw[i], v);
+    EXPECT_EQ(h.reg_read(rw[i]), v & mask[i]) << "register " << rw[i];
+  }
+  for (int k = 0; k < 7; ++k) {
+    h.reg_write(reg::SP_COEF0 + k, 0x123456u + k);
+    EXPECT_EQ(h.reg_read(reg::SP_COEF0 + k), 0x123456u + k);
+  }
+  EXPECT_EQ(h.reg_read(63), 0u) << "unmapped address reads 0";
+  Memory mem(MemTiming{});
+  struct Bad {
+    const char* what;
+    LayerRegs r;
+  };
+  LayerRegs ok = make_regs(2, 2, 4, PreprocConfig{}, 0, false, c);
+  ASSERT_TRUE(regs_valid(ok, c));
+  std::vector<Bad> bad;
+  auto add = [&](const char* w, auto f) { LayerRegs r = ok; f(r); bad.push_back({w, r}); };
+  add("rows 0", [](LayerRegs& r) { r.rows = 0; });
+  add("kblk 0", [](LayerRegs& r) { r.k_blocks = 0; });
+  add("tiles 0", [](LayerRegs& r) { r.tiles = 0; });
+  add("group 0", [](LayerRegs& r) { r.grp_rows = 0; });
+  add("K beyond weight buffer", [&](LayerRegs& r) { r.k_blocks = c.max_k_blocks() + 1; });
+  add("group beyond block buffer", [&](LayerRegs& r) { r.grp_rows = max_group_rows(r.k_blocks, c) + 1; });
+  for (const auto& b : bad) {
+    EXPECT_FALSE(regs_valid(b.r, c)) << b.what;
+    h.program(b.r, Bases{});
+    RunResult res;
+    ASSERT_TRUE(h.start_and_run(mem, res, 100)) << b.what;
+    EXPECT_TRUE(res.err) << b.what;
+    EXPECT_EQ(res.cnt[CYCLES], 0u) << b.what;
+    EXPECT_EQ(mem.writes(), 0u) << b.what;
+  }
+  // A good configuration after a bad one clears ERR.
+  h.program(ok, Bases{});
+  RunResult res;
+  ASSERT_TRUE(h.start_and_run(mem, res, 100000));
+  EXPECT_FALSE(res.err);
+}
+
+}  // namespace
