@@ -20,17 +20,20 @@ struct SpSettings {
   double t_d = 0.2;                      // paper's choice, metres
 };
 
+// The two decisions are virtual so that the RTL co-simulation (tb/cosim_*) can
+// make them with the Verilated state predictor instead (docs/cosim.md).
 class StatePredictorAdapter {
  public:
   explicit StatePredictorAdapter(const SpSettings& s);  // throws std::invalid_argument
+  virtual ~StatePredictorAdapter() = default;
   // Algorithm 1 on an observation: active iff gripper closed or an object within T_d.
-  bool active(const Observation& obs) const;
+  virtual bool active(const Observation& obs) const;
   struct Verdict {
     bool accept = false;
     bool terminate = false;  // termination signal to the speculative VLA
     double dist = 0;
   };
-  Verdict verify(const Action& predicted, const Action& expected) const;
+  virtual Verdict verify(const Action& predicted, const Action& expected) const;
   const sp::Config& config() const { return cfg_; }
 
  private:
