@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "specvla/sw/gpu_model.hpp"
+#include "specvla/sw/dataflow.hpp"
 #include "specvla/sw/hw_timing.hpp"
 
 namespace specvla::sw {
@@ -129,5 +130,19 @@ TEST(GpuModel, SvlaOnGpuPaysLaunchesAndSkipsZeroBlocks) {
   EXPECT_GT(g.plan(dense).total_s, 2 * 7 * 10e-6);
 }
 
+}  // namespace
+}  // namespace specvla::sw
+
+namespace specvla::sw {
+namespace {
+TEST(HwTiming, PaperScaleSvlaShapes) {
+  // Llama-2-7B's decoder: 32 x (4 d^2 + 3 d f) = 6.48e9 weights.
+  double w = 0;
+  for (const auto& l : openvla_svla_layers()) w += double(l.k) * l.m;
+  EXPECT_DOUBLE_EQ(w, 32 * (4.0 * 4096 * 4096 + 3.0 * 4096 * 11008));
+  // At 25.6 GB/s the module cannot stream them within a control period.
+  AnalyticHwTiming hw;
+  EXPECT_GT(hw.svla_seconds(openvla_svla_layers(), {0.95, 0.05, 0}), 0.05);
+}
 }  // namespace
 }  // namespace specvla::sw

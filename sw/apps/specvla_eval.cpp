@@ -84,6 +84,7 @@ EvalSettings settings_for(const EvalConfig& cfg, const std::string& suite, const
   s.decoding = cfg.decoding == "parallel" ? ChunkDecoding::Parallel : ChunkDecoding::Autoregressive;
   s.rdt_steps = cfg.rdt_steps;
   s.svla_hidden = cfg.svla_hidden;
+  s.svla_openvla = cfg.svla_timing == "openvla";
   s.t_s = cfg.ts;
   s.t_d = cfg.td;
   s.t_z = cfg.tz;
@@ -205,6 +206,10 @@ int main(int argc, char** argv) {
   app.add_option("--noise", cfg.noise, "sensor noise: none, low_light, fog");
   app.add_option("--perturb", cfg.perturb, "object perturbations per episode");
   app.add_option("--decoding", cfg.decoding, "OpenVLA chunk decoding: parallel (OFT-style) or autoregressive");
+  app.add_option("--svla-timing", cfg.svla_timing,
+                 "time the sVLA as 'policy' (the small network that runs) or 'openvla' (paper scale: "
+                 "OpenVLA-7B's decoder layers with the frame's block statistics)");
+  app.add_option("--hw-dram-gbps", cfg.hw_dram_gbps, "hardware module DRAM bandwidth, GB/s (assumption 25.6)");
   app.add_option("--out", cfg.out_dir, "write results.json, CSV files and PNG plots into this directory");
   int trace_rows = 0, trace_cols = 0;
   app.add_option("--trace", cfg.trace_file,
@@ -239,6 +244,8 @@ int main(int argc, char** argv) {
       if (given("--noise")) merged.noise = cfg.noise;
       if (given("--perturb")) merged.perturb = cfg.perturb;
       if (given("--decoding")) merged.decoding = cfg.decoding;
+      if (given("--svla-timing")) merged.svla_timing = cfg.svla_timing;
+      if (given("--hw-dram-gbps")) merged.hw_dram_gbps = cfg.hw_dram_gbps;
       merged.out_dir = cfg.out_dir;
       merged.trace_file = cfg.trace_file;
       merged.sweep = cfg.sweep;

@@ -59,6 +59,18 @@ std::vector<LinearShape> svla_layers(int rows, int cols, int hidden) {
   return {{rows, cols, hidden}, {rows, hidden, hidden}, {1, hidden, ACTION_DIMS}};
 }
 
+std::vector<LinearShape> openvla_svla_layers() {
+  constexpr int N = 256, D = 4096, F = 11008;
+  std::vector<LinearShape> v;
+  for (int l = 0; l < 32; ++l) {
+    for (int i = 0; i < 4; ++i) v.push_back({N, D, D});  // q, k, v, o
+    v.push_back({N, D, F});                             // gate
+    v.push_back({N, D, F});                             // up
+    v.push_back({N, F, D});                             // down
+  }
+  return v;
+}
+
 BlockStats frame_block_stats(const FeatureFrame& cur, const FeatureFrame* prev, double t_z, double t_h) {
   if (cur.rows < 1 || cur.cols < 1 || cur.data.size() != size_t(cur.rows) * cur.cols)
     throw std::invalid_argument("frame_block_stats: malformed feature frame");
@@ -111,7 +123,7 @@ struct Sim {
     st.block_low += bs.low;
     st.block_high += bs.high;
     ++st.svla_frames;
-    const auto layers = svla_layers(f.rows, f.cols, pf.hidden);
+    const auto layers = pf.svla_openvla ? openvla_svla_layers() : svla_layers(f.rows, f.cols, pf.hidden);
     if (mode == Mode::V5) return pf.hw->svla_seconds(layers, bs);
     return pf.gpu->plan(svla_on_gpu(layers, bs)).total_s;
   }

@@ -23,6 +23,7 @@ Platform platform_for(const EvalSettings& s) {
   pf.vla_chunk = vla_workload(s, s.dp.L);
   pf.vla_single = vla_workload(s, 1);
   pf.hidden = s.svla_hidden;
+  pf.svla_openvla = s.svla_openvla;
   pf.t_z = s.t_z;
   pf.t_h = s.t_h;
   return pf;

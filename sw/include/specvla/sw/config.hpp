@@ -28,6 +28,7 @@ struct EvalConfig {
   std::string decoding = "parallel";  // OpenVLA chunk decoding: parallel (OpenVLA-OFT) | autoregressive
   int rdt_steps = 5;               // RDT-1B denoising steps (RDT paper: DPM-Solver++, 5 steps)
   int svla_hidden = 256;           // assumption (sVLA layer shapes, docs/sw.md)
+  std::string svla_timing = "policy";  // sVLA timed as: policy (the network that runs) | openvla (paper scale)
   double hw_dram_gbps = 25.6;      // assumption (analytic HW timing)
   double sigma_floor = 0.05;       // assumption (verification weights)
   int sigma_episodes = 4;          // expert episodes used to measure sigma

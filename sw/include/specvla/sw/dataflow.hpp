@@ -53,12 +53,18 @@ struct Platform {
   GpuWorkload vla_chunk;             // one VLA inference predicting L actions
   GpuWorkload vla_single;            // one VLA inference predicting 1 action (v1)
   int hidden = 256;                  // sVLA hidden width (see svla_layers)
+  bool svla_openvla = false;         // time the sVLA as OpenVLA-7B's decoder (openvla_svla_layers)
   double t_z = 0.2, t_h = 2.0;       // block thresholds (feature units) for the block statistics
 };
 
 // sVLA layer shapes for a frame of rows x cols features (docs/sw.md): rows x cols
 // -> hidden, rows x hidden -> hidden, pooled 1 x hidden -> 7.
 std::vector<LinearShape> svla_layers(int rows, int cols, int hidden);
+
+// The paper-scale reading of the sVLA ("constructed from OpenVLA", ~10 % of its
+// FLOPs through zero blocks): the 7 linear layers of each of Llama-2-7B's 32
+// decoder layers over OpenVLA's 256 patch tokens, with the frame's block statistics.
+std::vector<LinearShape> openvla_svla_layers();
 
 struct DataflowParams {
   int L = 8;

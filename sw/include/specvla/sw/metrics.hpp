@@ -65,6 +65,7 @@ struct EvalSettings {
   ChunkDecoding decoding = ChunkDecoding::Parallel;
   int rdt_steps = 5;
   int svla_hidden = 256;
+  bool svla_openvla = false;  // sVLA timed at OpenVLA-7B scale (openvla_svla_layers)
   double t_s = 5.0, t_d = 0.2, t_z = 0.2, t_h = 2.0;
   double sigma_floor = 0.05;
   int sigma_episodes = 4;
