@@ -200,6 +200,43 @@ TEST(Dataflow, TimelineInvariants) {
   }
 }
 
+// The step hook sees every robot step once, before it is executed, with the
+// decisions of that step (what a co-simulation trace records).
+TEST(Dataflow, StepHookReportsEveryRobotStep) {
+  int total_rollbacks = 0;
+  for (uint64_t seed : testing::test_seeds(200, 6)) {
+    SCOPED_TRACE(fmt::format("seed {} (replay: SPECVLA_SEED={})", seed, seed));
+    Rig r;
+    r.env.perturb_at = 3;
+    r.env.perturb_by = {0, 0.03, 0};
+    int steps = 0, rollbacks = 0, verified = 0, accepted = 0, with_frame = 0;
+    int64_t last = -1;
+    const StepHook hook = [&](const StepEvent& e) {
+      ++steps;
+      EXPECT_EQ(e.observed.step, last + 1);  // before env.step(): one observation per step
+      last = e.observed.step;
+      rollbacks += e.rollback;
+      verified += e.verified;
+      accepted += e.verified && e.accept;
+      with_frame += e.features != nullptr;
+      if (e.verified) {
+        ASSERT_TRUE(e.predicted && e.expected);
+        EXPECT_EQ(e.executed.v, e.predicted->v);  // v5 executes the action while verifying it
+      }
+      if (e.rollback) EXPECT_FALSE(e.predicted.has_value());
+    };
+    r.env.reset(seed);
+    const auto st = run_episode(Mode::V5, r.env, r.vla, r.svla, r.sp(1.0, 0.2), r.pf, r.dp, nullptr, hook);
+    EXPECT_EQ(steps, st.env_steps);
+    EXPECT_EQ(rollbacks, st.rollbacks);
+    EXPECT_EQ(verified, st.verified);
+    EXPECT_EQ(accepted, st.accepted);
+    EXPECT_EQ(with_frame, st.svla_frames);
+    total_rollbacks += rollbacks;
+  }
+  if (testing::test_seeds(200, 6).size() > 1) EXPECT_GT(total_rollbacks, 0);  // the rollback path was exercised
+}
+
 TEST(Dataflow, DeterministicForASeed) {
   Rig a, b;
   const auto x = a.run(Mode::V5, 77), y = b.run(Mode::V5, 77);
