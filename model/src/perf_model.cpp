@@ -20,11 +20,19 @@ int64_t comp_cycles(const std::vector<std::vector<double>>& beats, const top::To
   // Lane l's last accepted beat so far; the first beat is accepted in cycle 1.
   std::vector<double> t(lanes, 0.0);
   std::vector<double> pop(rows, 0.0), wlast(rows, 0.0);
-  // Y_{t-1} words: a stream limited by the prefetch FIFO (treated as the
-  // outstanding limit); a word is usable the cycle after its response.
+  // Y_{t-1} words: word i may be requested once the prefetch FIFO has a free
+  // slot (a slot is held from the request until the word is written: the
+  // RTL issues while outstanding + FIFO count < yf_depth), at most one per
+  // bandwidth interval; it is usable the cycle after its response.
+  const int yslots = std::min(c.yf_depth, c.max_out);
+  const double bw_iv = std::max(1.0, static_cast<double>(WORD_BYTES) / d.bytes_per_cycle);
+  std::vector<double> yreq, wtime;
   auto y_avail = [&](int64_t i) -> double {
     if (refresh) return 0;
-    return static_cast<double>(stream_end(i + 1, d, c.yf_depth)) + 1;
+    double q = i == 0 ? 1.0 : yreq[static_cast<size_t>(i - 1)] + bw_iv;
+    if (i >= yslots) q = std::max(q, wtime[static_cast<size_t>(i - yslots)] + 1);
+    yreq.push_back(q);
+    return q + d.latency + 1;
   };
   double w_prev = 0;
   for (int r = 0; r < rows; ++r) {
@@ -45,6 +53,7 @@ int64_t comp_cycles(const std::vector<std::vector<double>>& beats, const top::To
     for (int j = 0; j < wpt; ++j) {
       w = std::max({p + 1 + j, w_prev + 1, y_avail(int64_t{r} * wpt + j)});
       w_prev = w;
+      wtime.push_back(w);
     }
     wlast[r] = w;
   }
