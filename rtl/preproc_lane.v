@@ -31,7 +31,8 @@
 // through the beat-select mux only. With out_ready_i held high the lane accepts
 // a block every cycle (steady-state occupancy 4 of 5); a high block occupies
 // the output for two cycles, so a run of high blocks halves the input rate.
-// Latency: a block accepted at clock edge t is on the output after edge t+4.
+// Latency: a block accepted in cycle t (at the clock edge ending it) has its
+// first beat on the output in cycle t+4, unless the output is stalled.
 //
 // Configuration (cfg_*) is sampled combinationally by S2 (M), S3 (SH) and the
 // class decision (T_z, T_h); the user must hold it stable while any block is

@@ -134,7 +134,7 @@ class PreprocHarness {
     dut_.reset();
   }
 
-  // A block accepted at edge t has its first beat out after edge t+4 unless the
+  // A block accepted in cycle t has its first beat out in cycle t+4 unless the
   // output is stalled; with no out_valid for this many cycles the lane is empty.
   static constexpr int kMinDrain = 4;
 
