@@ -202,6 +202,23 @@ def mapped_stats(stat, stat_txt):
             "module_area_um2": {k.split("\\")[-1] if "\\" in k else k: v for k, v in per_module.items()}}
 
 
+def reusable(ys_path, ys_text, outputs, inputs):
+    """--reuse: the previous Yosys run had the same script and is newer than its inputs."""
+    try:
+        with open(ys_path) as f:
+            if f.read() != ys_text:
+                return False
+        oldest_out = min(os.path.getmtime(o) for o in [ys_path] + outputs
+                         if not o.endswith(".v") or os.path.exists(o))
+        newest_in = max(os.path.getmtime(i) for i in inputs)
+    except (OSError, ValueError):
+        return False
+    base_v = outputs[0]
+    if not (os.path.exists(base_v) or os.path.exists(base_v[:-2] + ".unbuffered.v")):
+        return False
+    return oldest_out >= newest_in
+
+
 def synth_unit(unit, args, lib, use_fa):
     name = unit["name"]
     files, missing = expand_files(unit["files"])
@@ -210,24 +227,34 @@ def synth_unit(unit, args, lib, use_fa):
     unit = dict(unit, files=files)
     prefix = os.path.join(args.out, name)
     ys = yosys_script(unit, lib, prefix, args.abc, use_fa)
-    with open(prefix + ".ys", "w") as f:
-        f.write(ys)
-    t_yosys = run(["yosys", "-q", "-l", prefix + ".yosys.log", "-s", prefix + ".ys"],
-                  prefix + ".yosys.out", args.timeout)
+    outputs = [prefix + ext for ext in (".v", ".stat.json", ".stat.txt", ".words.json", ".yosys.log")]
+    deps = [resolve(f) for f in files] + [lib, os.path.join(ROOT, "rtl", "specvla_params.vh")]
+    if args.reuse and reusable(prefix + ".ys", ys, outputs, deps):
+        t_yosys = 0.0
+        reused = True
+    else:
+        reused = False
+        with open(prefix + ".ys", "w") as f:
+            f.write(ys)
+        t_yosys = run(["yosys", "-q", "-l", prefix + ".yosys.log", "-s", prefix + ".ys"],
+                      prefix + ".yosys.out", args.timeout)
+        if os.path.exists(prefix + ".unbuffered.v"):
+            os.remove(prefix + ".unbuffered.v")
     with open(prefix + ".stat.json") as f:
         stat = clean_yosys_json(f.read())
     with open(prefix + ".words.json") as f:
         words = clean_yosys_json(f.read())
     res = {"name": name, "top": unit["top"], "status": "ok", "params": unit.get("params", {}),
            "flatten": unit.get("flatten", True), "files": unit["files"],
-           "yosys_seconds": round(t_yosys, 2)}
+           "yosys_seconds": round(t_yosys, 2), "reused_yosys_results": reused}
     with open(prefix + ".stat.txt") as f:
         res.update(mapped_stats(stat, f.read()))
     res["components"] = word_components(words)
     res["fanout_buffers"] = 0
     res["fanout_buffers_area_um2"] = 0.0
     if res["flatten"] and args.max_fanout > 0:
-        os.replace(prefix + ".v", prefix + ".unbuffered.v")
+        if not os.path.exists(prefix + ".unbuffered.v"):
+            os.replace(prefix + ".v", prefix + ".unbuffered.v")
         run([sys.executable, os.path.join(SYNTH_DIR, "buffer_fanout.py"), prefix + ".unbuffered.v", prefix + ".v",
              "--liberty", lib, "--max-fanout", str(args.max_fanout)], prefix + ".buffer.log", args.timeout)
         with open(prefix + ".buffer.log") as f:
@@ -280,6 +307,9 @@ def main(argv=None):
     ap.add_argument("--activity", type=float, default=None, help="input toggle probability per cycle")
     ap.add_argument("--out-load-pf", type=float, default=0.002)
     ap.add_argument("--timeout", type=int, default=3600)
+    ap.add_argument("--reuse", action="store_true",
+                    help="keep a unit's previous Yosys results if its script is unchanged and newer "
+                         "than its RTL files and the liberty (buffering and STA are always redone)")
     ap.add_argument("--max-fanout", type=int, default=8,
                     help="buffer nets of flat units above this fan-out (synth/buffer_fanout.py); 0: off")
     args = ap.parse_args(argv)
@@ -311,7 +341,13 @@ def main(argv=None):
             if args.only and unit["name"] not in args.only:
                 continue
             t0 = time.time()
-            r = synth_unit(unit, args, lib, use_fa)
+            try:
+                r = synth_unit(unit, args, lib, use_fa)
+            except FlowError as e:
+                if not unit.get("optional", False):
+                    raise
+                print(f"synth flow: optional unit {unit['name']} failed: {e}", file=sys.stderr)
+                r = {"name": unit["name"], "top": unit["top"], "status": "failed", "error": str(e)}
             r["seconds"] = round(time.time() - t0, 2)
             msg = r["status"] if r["status"] != "ok" else \
                 f"{r['cells']} cells, {r['area_um2']:.1f} um^2" + \

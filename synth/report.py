@@ -18,6 +18,7 @@ import operator
 import os
 import sys
 
+sys.dont_write_bytecode = True  # keep synth/ free of __pycache__
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import models  # noqa: E402
 

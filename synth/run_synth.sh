@@ -3,7 +3,9 @@
 #   synth/run_synth.sh [BUILD_DIR]          (make synth runs it via CMake)
 # Environment: LIBERTY=<file.lib> uses your own PDK library instead of the shipped
 # synth/lib/specvla_generic45.lib; SYNTH_ABC=full uses ABC's default (slow)
-# mapping instead of -fast; SYNTH_SRAM_DUTY (default 1) scales SRAM accesses.
+# mapping instead of -fast; SYNTH_SRAM_DUTY (default 1) scales SRAM accesses;
+# SYNTH_FRESH=1 re-runs Yosys on every unit (by default a unit whose script,
+# RTL files and liberty are unchanged since the last run keeps its netlist).
 # Reports: BUILD_DIR/synth/synth_report.{txt,json}, per-unit files under
 # BUILD_DIR/synth/{default,small}/.
 set -euo pipefail
@@ -14,6 +16,8 @@ lib=${LIBERTY:-$root/synth/lib/specvla_generic45.lib}
 abc=${SYNTH_ABC:-fast}
 duty=${SYNTH_SRAM_DUTY:-1}
 py=/usr/bin/python3
+reuse=--reuse
+[ "${SYNTH_FRESH:-0}" = 1 ] && reuse=
 for tool in yosys sta iverilog $py; do
   command -v "$tool" >/dev/null || { echo "run_synth: $tool not found (scripts/setup.sh installs it)" >&2; exit 2; }
 done
@@ -22,10 +26,10 @@ mkdir -p "$out"
 t0=$(date +%s)
 echo "== synthesis, paper default parameters (liberty: $lib)"
 $py "$root/synth/flow.py" --config "$root/synth/config/default.json" --out "$out/default" \
-    --liberty "$lib" --abc "$abc"
+    --liberty "$lib" --abc "$abc" $reuse
 echo "== small configurations (hierarchical vs flat scaling check)"
 $py "$root/synth/flow.py" --config "$root/synth/config/small.json" --out "$out/small" \
-    --liberty "$lib" --abc "$abc"
+    --liberty "$lib" --abc "$abc" $reuse
 echo
 $py "$root/synth/report.py" --units "$out/default/units.json" --check "$out/small/units.json" \
     --sram-duty "$duty" --json "$out/synth_report.json" --text "$out/synth_report.txt"

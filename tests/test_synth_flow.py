@@ -26,6 +26,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SYNTH = os.path.join(ROOT, "synth")
 PY = "/usr/bin/python3"
+sys.dont_write_bytecode = True  # keep synth/ free of __pycache__
 sys.path.insert(0, SYNTH)
 
 # Public NanGate FreePDK45 X1 areas (um^2), typed in here independently of the liberty.
@@ -56,9 +57,12 @@ def units(work, cfg):
 
 
 def t_run_flow(work):
+    # the quick suite skips the preprocessing hierarchical/flat pair (minutes on
+    # a loaded 2-core machine); make synth runs the whole small configuration
+    quick_small = ["pe_unit_g4", "pe_line_small", "pe_line_small_flat", "preproc_lane_b8", "state_predictor"]
     for cfg in ("selftest", "small"):
         p = run([PY, os.path.join(SYNTH, "flow.py"), "--config", os.path.join(SYNTH, "config", cfg + ".json"),
-                 "--out", os.path.join(work, cfg)])
+                 "--out", os.path.join(work, cfg)] + (["--only"] + quick_small if cfg == "small" else []))
         print(p.stdout + p.stderr)
         check(p.returncode == 0, f"flow on the {cfg} configuration exits 0")
 
@@ -165,8 +169,8 @@ def t_report(work):
     with open(small) as f:
         data = json.load(f)
     cfg = {"units": [], "table": [
-        {"module": "Preprocessing Module", "paper": {"area_mm2": 0.32, "power_mw": 59.26, "components": ["x"]},
-         "logic": [{"unit": "preproc_small", "count": "1"}], "leaf": {"unit": "preproc_lane_b8", "count": "2"},
+        {"module": "PE Array", "paper": {"area_mm2": 1.58, "power_mw": 495.06, "components": ["x"]},
+         "logic": [{"unit": "pe_line_small", "count": "1"}], "leaf": {"unit": "pe_unit_g4", "count": "4"},
          "srams": [{"name": "buf", "bytes": "8*1024", "banks": "LANES", "read_bits_per_cycle": "64",
                     "write_bits_per_cycle": "0"}]},
         {"module": "Missing", "paper": {"area_mm2": 1, "power_mw": 1, "components": ["y"]},
@@ -185,8 +189,9 @@ def t_report(work):
     r = json.load(open(js))
     row = r["rows"][0]
     u = {x["name"]: x for x in data["units"]}
-    check(abs(row["logic_area45_mm2"] - u["preproc_small"]["area_um2"] * 1e-6) < 1e-12,
-          "logic area = the unit's netlist area")
+    expect = u["pe_line_small"]["area_um2"] + 4 * u["pe_unit_g4"]["fanout_buffers_area_um2"]
+    check(abs(row["logic_area45_mm2"] - expect * 1e-6) < 1e-12,
+          "logic area = the hierarchical netlist's area + the leaf's fan-out buffers per instance")
     check(abs(row["logic_area28_mm2"] / row["logic_area45_mm2"] - r["scale_factors"]["area"]) < 1e-9,
           "28 nm logic area = 45 nm area x area factor")
     check(r["rows"][1]["status"] == "not synthesized" and "NOT SYNTHESIZED" in p.stdout,
@@ -208,7 +213,7 @@ def t_scaling(work):
     import report
     with open(os.path.join(work, "small", "units.json")) as f:
         c = report.scaling_check(json.load(f))
-    check(len(c) >= 2, f"{len(c)} hierarchical/flat pairs")
+    check(len(c) >= 1, f"{len(c)} hierarchical/flat pair(s)")
     for x in c:
         print(f"  {x['design']}: hier {x['hier_area_um2']:.1f} flat {x['flat_area_um2']:.1f} "
               f"error {100 * x['area_error']:+.2f} %")
