@@ -1,5 +1,7 @@
 // Run traces (sw/trace.hpp): round trip, replay of the hardware's work from the
 // trace alone, and every rejection case of the reader.
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>

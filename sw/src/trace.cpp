@@ -1,6 +1,7 @@
 // Trace writer and reader (trace.hpp, docs/trace_format.md).
 #include "specvla/sw/trace.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <iterator>
@@ -40,13 +41,15 @@ struct Bytes {
   }
 };
 
-void check_finite(double v, const std::string& what) {
-  if (!std::isfinite(v)) throw std::invalid_argument(fmt::format("trace: {} is not finite ({})", what, v));
+// `what` builds the field name only for the error message.
+template <class What>
+void check_finite(double v, What&& what) {
+  if (!std::isfinite(v)) throw std::invalid_argument(fmt::format("trace: {} is not finite ({})", what(), v));
 }
 
 void put_obs(Bytes& o, const Observation& ob, const char* which) {
-  for (int k = 0; k < 3; ++k) check_finite(ob.gripper_pos[k], fmt::format("{}.gripper_pos[{}]", which, k));
-  for (int k = 0; k < 3; ++k) check_finite(ob.gripper_rpy[k], fmt::format("{}.gripper_rpy[{}]", which, k));
+  for (int k = 0; k < 3; ++k) check_finite(ob.gripper_pos[k], [&] { return fmt::format("{}.gripper_pos[{}]", which, k); });
+  for (int k = 0; k < 3; ++k) check_finite(ob.gripper_rpy[k], [&] { return fmt::format("{}.gripper_rpy[{}]", which, k); });
   if (ob.gripper_state != -1 && ob.gripper_state != 1)
     throw std::invalid_argument(fmt::format("trace: {}.gripper_state = {} (must be -1 or +1)", which, ob.gripper_state));
   if (ob.objects.size() > 65535) throw std::invalid_argument("trace: more than 65535 objects");
@@ -58,14 +61,14 @@ void put_obs(Bytes& o, const Observation& ob, const char* which) {
     const ObjectState& s = ob.objects[i];
     if (s.name.size() > 65535) throw std::invalid_argument("trace: object name longer than 65535 bytes");
     o.str(s.name);
-    for (int k = 0; k < 3; ++k) check_finite(s.pos[k], fmt::format("{}.objects[{}].pos[{}]", which, i, k));
+    for (int k = 0; k < 3; ++k) check_finite(s.pos[k], [&] { return fmt::format("{}.objects[{}].pos[{}]", which, i, k); });
     for (double v : s.pos) o.f64(v);
     o.u8(s.grasped ? 1 : 0);
   }
 }
 
 void put_action(Bytes& o, const Action& a, const char* which) {
-  for (int k = 0; k < ACTION_DIMS; ++k) check_finite(a.v[k], fmt::format("{}[{}]", which, k));
+  for (int k = 0; k < ACTION_DIMS; ++k) check_finite(a.v[k], [&] { return fmt::format("{}[{}]", which, k); });
   for (double v : a.v) o.f64(v);
 }
 
@@ -103,14 +106,16 @@ struct Cursor {
     return v;
   }
   int64_t i64(const char* f) { return static_cast<int64_t>(u64(f)); }
-  double f64(const std::string& f) {
+  // `name` builds the field name only when the value is rejected.
+  template <class Name>
+  double f64(Name&& name) {
     const size_t at = pos;
-    const uint64_t u = u64(f.c_str());
+    const uint64_t u = u64("f64");
     double v;
     std::memcpy(&v, &u, 8);
     if (!std::isfinite(v)) {
       pos = at;
-      fail(fmt::format("field '{}' is {} (expected a finite number)", f, v));
+      fail(fmt::format("field '{}' is {} (expected a finite number)", name(), v));
     }
     return v;
   }
@@ -119,8 +124,8 @@ struct Cursor {
 Observation get_obs(Cursor& c, const char* which, int64_t step) {
   Observation o;
   o.step = step;
-  for (int k = 0; k < 3; ++k) o.gripper_pos[k] = c.f64(fmt::format("{}.gripper_pos[{}]", which, k));
-  for (int k = 0; k < 3; ++k) o.gripper_rpy[k] = c.f64(fmt::format("{}.gripper_rpy[{}]", which, k));
+  for (int k = 0; k < 3; ++k) o.gripper_pos[k] = c.f64([&] { return fmt::format("{}.gripper_pos[{}]", which, k); });
+  for (int k = 0; k < 3; ++k) o.gripper_rpy[k] = c.f64([&] { return fmt::format("{}.gripper_rpy[{}]", which, k); });
   const size_t at = c.pos;
   o.gripper_state = static_cast<int8_t>(c.u8("gripper_state"));
   if (o.gripper_state != -1 && o.gripper_state != 1) {
@@ -133,7 +138,7 @@ Observation get_obs(Cursor& c, const char* which, int64_t step) {
     const uint16_t len = c.u16("object name length");
     const uint8_t* q = c.take(len, "object name");
     s.name.assign(reinterpret_cast<const char*>(q), len);
-    for (int k = 0; k < 3; ++k) s.pos[k] = c.f64(fmt::format("{}.objects[{}].pos[{}]", which, i, k));
+    for (int k = 0; k < 3; ++k) s.pos[k] = c.f64([&] { return fmt::format("{}.objects[{}].pos[{}]", which, i, k); });
     const size_t g = c.pos;
     const uint8_t gr = c.u8("grasped");
     if (gr > 1) {
@@ -148,7 +153,7 @@ Observation get_obs(Cursor& c, const char* which, int64_t step) {
 
 Action get_action(Cursor& c, const char* which) {
   Action a;
-  for (int k = 0; k < ACTION_DIMS; ++k) a.v[k] = c.f64(fmt::format("{}[{}]", which, k));
+  for (int k = 0; k < ACTION_DIMS; ++k) a.v[k] = c.f64([&] { return fmt::format("{}[{}]", which, k); });
   return a;
 }
 
@@ -288,12 +293,23 @@ std::string hex_magic(const uint8_t* p, size_t n) {
 
 }  // namespace
 
+namespace {
+struct CrcTable {
+  uint32_t t[256];
+  constexpr CrcTable() : t() {
+    for (uint32_t i = 0; i < 256; ++i) {
+      uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+      t[i] = c;
+    }
+  }
+};
+constexpr CrcTable CRC_TABLE{};
+}  // namespace
+
 uint32_t crc32(const uint8_t* data, size_t n, uint32_t crc) {
   crc = ~crc;
-  for (size_t i = 0; i < n; ++i) {
-    crc ^= data[i];
-    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
-  }
+  for (size_t i = 0; i < n; ++i) crc = CRC_TABLE.t[(crc ^ data[i]) & 0xFFu] ^ (crc >> 8);
   return ~crc;
 }
 
@@ -408,7 +424,7 @@ void TraceWriter::add_step(const TraceStep& s) {
   if (s.expected) put_action(b, *s.expected, "expected");
   if (s.executed) put_action(b, *s.executed, "executed");
   if (s.l1) {
-    check_finite(*s.l1, "l1");
+    check_finite(*s.l1, [] { return std::string("l1"); });
     b.f64(*s.l1);
   }
   if (!s.features.empty()) {
@@ -435,7 +451,12 @@ void TraceWriter::close() {
 Trace read_trace(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(fmt::format("{}: cannot open trace", path));
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  std::vector<uint8_t> bytes(static_cast<size_t>(std::max<std::streamoff>(size, 0)));
+  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size))
+    throw std::runtime_error(fmt::format("{}: read failed", path));
   return parse_trace(bytes, path);
 }
 
@@ -517,7 +538,7 @@ Trace parse_trace(const std::vector<uint8_t>& bytes, const std::string& name) {
       if (flags & F_PRED) s.predicted = get_action(pc, "predicted");
       if (flags & F_EXP) s.expected = get_action(pc, "expected");
       if (flags & F_EXEC) s.executed = get_action(pc, "executed");
-      if (flags & F_L1) s.l1 = pc.f64("l1");
+      if (flags & F_L1) s.l1 = pc.f64([] { return std::string("l1"); });
       if (flags & F_FEAT) {
         const uint32_t r = pc.u32("feature rows"), k = pc.u32("feature cols");
         if (static_cast<int64_t>(r) != h.feature_rows || static_cast<int64_t>(k) != h.feature_cols)
