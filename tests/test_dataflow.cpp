@@ -298,6 +298,10 @@ TEST(Dataflow, SummaryAggregates) {
   EXPECT_DOUBLE_EQ(s.rollback_pct, 100.0 * 4 / 40);
   EXPECT_DOUBLE_EQ(s.rollback_complex_pct, 100.0 * 3 / 30);  // the longer half: b
   EXPECT_DOUBLE_EQ(s.active_pct, 100.0 * 14 / 40);
+  // With differing sub-task counts the complex episodes are those with the most.
+  a.stages = 3;
+  b.stages = 1;
+  EXPECT_DOUBLE_EQ(summarize("x", Mode::V5, {a, b}).rollback_complex_pct, 100.0 * 1 / 10);
 }
 
 }  // namespace

@@ -331,6 +331,7 @@ EpisodeStats run_episode(Mode mode, TaskEnv& env, Vla& vla, SVla& svla, const St
   EpisodeStats st = sim.st;
   st.success = env.success();
   st.path_m = env.path_length();
+  st.stages = env.stages();
   st.busy = tl.busy;
   st.wasted = tl.wasted;
   st.present = {true, mode == Mode::V4, mode == Mode::V5, true};

@@ -61,15 +61,21 @@ Summary summarize(const std::string& suite, Mode mode, const std::vector<Episode
     s.block_low = lf / frames;
     s.block_high = hf / frames;
   }
-  // Complex episodes: the longer half by committed actions (ties included).
+  // Complex episodes: the most sub-tasks if the episodes differ in that, else the
+  // longer half by committed actions (ties included).
+  int smin = eps[0].stages, smax = eps[0].stages;
   std::vector<int> len;
-  for (const auto& e : eps) len.push_back(e.committed);
-  std::vector<int> sorted = len;
-  std::sort(sorted.begin(), sorted.end());
-  const int median = sorted[sorted.size() / 2];
+  for (const auto& e : eps) {
+    len.push_back(e.committed);
+    smin = std::min(smin, e.stages);
+    smax = std::max(smax, e.stages);
+  }
+  std::sort(len.begin(), len.end());
+  const int median = len[len.size() / 2];
+  auto complex = [&](const EpisodeStats& e) { return smax > smin ? e.stages == smax : e.committed >= median; };
   double c_rb = 0, c_committed = 0;
   for (const auto& e : eps)
-    if (e.committed >= median) {
+    if (complex(e)) {
       c_rb += e.rollbacks;
       c_committed += e.committed;
     }

@@ -80,6 +80,7 @@ struct EpisodeStats {
   int vla_calls = 0;        // completed VLA inferences whose chunk was used
   int spec_launched = 0, spec_terminated = 0;
   int env_steps = 0;        // robot steps including reverse motions
+  int stages = 1;           // sub-tasks of the episode (TaskEnv::stages())
   double wall_s = 0;
   double path_m = 0;
   std::array<double, NUM_RESOURCES> busy{}, wasted{};

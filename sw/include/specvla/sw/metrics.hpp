@@ -18,7 +18,9 @@ struct Summary {
   double speedup_vs_v1 = 0;      // filled by add_speedups(); 0 when no v1 of the suite
   double eff_action_len = 0;     // committed actions / completed VLA inferences
   double rollback_pct = 0;       // rollbacks / committed actions, %
-  double rollback_complex_pct = 0;  // same over the longer half of the episodes (by committed actions)
+  // Same over the complex episodes: those with the most sub-tasks when the suite's
+  // episodes differ in sub-task count, else the longer half by committed actions.
+  double rollback_complex_pct = 0;
   double reject_pct = 0;         // rejected / verified, %
   double active_pct = 0;         // active / (active + inactive), %
   double path_m = 0;             // mean gripper path per episode, metres
