@@ -18,3 +18,9 @@ add_test(NAME sw_cli_options
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh" "$<TARGET_FILE:specvla_eval>"
           "${PROJECT_BINARY_DIR}/test_cli_scratch")
 set_tests_properties(sw_cli_options PROPERTIES LABELS "quick;sw;cli" TIMEOUT 300)
+
+# Long: the whole evaluation (`--full`, one episode per point) and every output.
+add_test(NAME sw_cli_full
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_cli_full.sh" "$<TARGET_FILE:specvla_eval>"
+          "${PROJECT_BINARY_DIR}/test_cli_full_out")
+set_tests_properties(sw_cli_full PROPERTIES LABELS "long;sw;cli" TIMEOUT 1800)
