@@ -31,3 +31,7 @@ add_library(specvla_tb_top STATIC ${CMAKE_CURRENT_SOURCE_DIR}/top_mem.cpp)
 target_link_libraries(specvla_tb_top PUBLIC specvla_tb_common)
 target_compile_options(specvla_tb_top PRIVATE -Wall -Wextra)
 
+
+add_executable(specvla_workload ${CMAKE_CURRENT_SOURCE_DIR}/specvla_workload.cpp)
+target_link_libraries(specvla_workload PRIVATE specvla_tb_top specvla_vtop_l2p4 CLI11::CLI11)
+target_compile_definitions(specvla_workload PRIVATE SPECVLA_WORKLOAD_DIR="${PROJECT_SOURCE_DIR}/workloads")

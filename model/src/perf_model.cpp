@@ -185,8 +185,8 @@ int64_t stream_end(int64_t n, const DramConfig& d, int max_out) {
   return 1 + static_cast<int64_t>(std::ceil(static_cast<double>(n - 1) * bw_iv)) + d.latency;
 }
 
-LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfig& hw, bool refresh) {
-  mix.check();
+namespace {
+LayerTiming layer_timing_one(const LayerShape& s, const BlockMix& mix, const HwConfig& hw, bool refresh) {
   hw.dram.check();
   hw.top.check();
   if (s.rows <= 0 || s.k <= 0 || s.m <= 0) throw std::invalid_argument("layer_timing: empty shape");
@@ -239,6 +239,50 @@ LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfi
   finish(total, r, c, s.m, blocks * (mix.low + mix.high), blocks * per_block, hw.freq_hz);
   total.flops_full = 2.0 * static_cast<double>(s.rows) * static_cast<double>(s.k) * static_cast<double>(s.m);
   return total;
+}
+}  // namespace
+
+LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfig& hw, bool refresh) {
+  mix.check();
+  hw.top.check();
+  if (s.rows <= 0 || s.k <= 0 || s.m <= 0) throw std::invalid_argument("layer_timing: empty shape");
+  const int64_t kb = (s.k + param::BLOCK - 1) / param::BLOCK;
+  if (top::max_group_rows(static_cast<int>(std::min<int64_t>(kb, 1 << 20)), hw.top) > 0 || kb > hw.top.max_k_blocks())
+    return layer_timing_one(s, mix, hw, refresh);
+  // K split (host): the block buffer cannot hold one worst-case row, so the
+  // host runs the layer as `parts` passes over K slices; each pass adds its
+  // dY to Y (pass 0 may be a refresh; later passes read the partial Y back,
+  // with X_{t-1} pointed at a zero buffer in a refresh frame).
+  const int64_t kb_max = static_cast<int64_t>(hw.top.lanes) * (hw.top.bb_depth / 2);
+  if (kb_max < 1) throw std::invalid_argument("layer_timing: the block buffer cannot hold one block per lane");
+  const int64_t parts = (kb + kb_max - 1) / kb_max;
+  LayerTiming t;
+  int64_t k_left = s.k;
+  for (int64_t i = 0; i < parts; ++i) {
+    const int64_t kbi = kb / parts + (i < kb % parts ? 1 : 0);
+    const int64_t ki = std::min(k_left, kbi * param::BLOCK);
+    k_left -= ki;
+    const LayerTiming p = layer_timing_one({s.rows, ki, s.m}, mix, hw, refresh && i == 0);
+    t.cycles += p.cycles;
+    t.pre_cycles += p.pre_cycles;
+    t.wload_cycles += p.wload_cycles;
+    t.comp_cycles += p.comp_cycles;
+    t.dram_read_bytes += p.dram_read_bytes;
+    t.dram_write_bytes += p.dram_write_bytes;
+    t.pe_beats += p.pe_beats;
+    t.useful_macs += p.useful_macs;
+    t.flops_full += p.flops_full;
+    t.flops_svla += p.flops_svla;
+    t.groups += p.groups;
+    t.tiles = p.tiles;
+    t.grp_rows = p.grp_rows;
+    t.tile_outer = p.tile_outer;
+  }
+  t.k_parts = parts;
+  const double mults = static_cast<double>(hw.top.lanes) * hw.top.pe_per_line * param::PE_G;
+  t.pe_util = t.useful_macs / (mults * static_cast<double>(t.cycles));
+  t.seconds = static_cast<double>(t.cycles) / hw.freq_hz;
+  return t;
 }
 
 BeatCounts beat_counts(const pe::Streams& streams, const QuantizedResidual& qr, int lanes) {

@@ -9,3 +9,21 @@ add_executable(test_top_sequence ${CMAKE_CURRENT_SOURCE_DIR}/test_top_sequence.c
 target_link_libraries(test_top_sequence PRIVATE specvla_tb_top specvla_vtop_l2p4 GTest::gtest_main)
 target_compile_definitions(test_top_sequence PRIVATE SPECVLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_top_sequence PROPERTIES LABELS "quick;rtl;top" TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+
+add_executable(test_perf_model ${CMAKE_CURRENT_SOURCE_DIR}/test_perf_model.cpp)
+target_link_libraries(test_perf_model PRIVATE specvla_model GTest::gtest_main)
+target_compile_definitions(test_perf_model PRIVATE SPECVLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_perf_model PROPERTIES LABELS "quick;model;top")
+
+# The workload command: bad input gives a clear error and a non-zero exit.
+foreach(_case "unknown;no_such_workload" "malformed;${PROJECT_SOURCE_DIR}/tests/data/top_malformed.json"
+              "missing_file;/nonexistent/w.json" "bad_option;rtl_small;--frobnicate")
+  list(GET _case 0 _n)
+  list(SUBLIST _case 1 -1 _args)
+  add_test(NAME workload_bad_${_n} COMMAND specvla_workload ${_args})
+  set_tests_properties(workload_bad_${_n} PROPERTIES WILL_FAIL TRUE LABELS "quick;top")
+endforeach()
+add_test(NAME workload_rtl_small COMMAND specvla_workload rtl_small --rtl)
+set_tests_properties(workload_rtl_small PROPERTIES LABELS "quick;rtl;top" PASS_REGULAR_EXPRESSION "bit-exact with the golden model")
+add_test(NAME workload_openvla7b COMMAND specvla_workload openvla7b)
+set_tests_properties(workload_openvla7b PROPERTIES LABELS "quick;top" PASS_REGULAR_EXPRESSION "TOTAL")

@@ -55,6 +55,7 @@ struct LayerTiming {
   int64_t cycles = 0;                       // whole layer (RTL counter CYCLES)
   int64_t pre_cycles = 0, wload_cycles = 0, comp_cycles = 0;
   int64_t groups = 0, tiles = 0, grp_rows = 0;
+  int64_t k_parts = 1;                      // host K split (block buffer too small for one row)
   bool tile_outer = false;
   int64_t dram_read_bytes = 0, dram_write_bytes = 0;
   double pe_beats = 0;                      // beats into the PE array (all lanes, all tiles)
@@ -66,8 +67,10 @@ struct LayerTiming {
 };
 
 // Analytic model from block statistics; `refresh` models a refresh frame
-// (X_{t-1} and Y_{t-1} not read). Throws std::invalid_argument on a shape the
-// configuration cannot run (K beyond the weight buffer, empty shape).
+// (X_{t-1} and Y_{t-1} not read). A row that does not fit the block buffer in
+// the worst case is run as K slices (k_parts passes, docs/perf_model.md).
+// Throws std::invalid_argument on a shape the configuration cannot run (K
+// beyond the weight buffer, empty shape).
 LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfig& hw,
                          bool refresh = false);
 

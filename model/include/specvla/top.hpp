@@ -26,7 +26,7 @@ struct TopConfig {
   int pe_per_line = param::PE_PER_LINE;
   int bb_depth = param::BB_DEPTH;        // block buffer entries per lane
   int wb_depth = param::WB_DEPTH;        // weight buffer entries per PE
-  int max_out = 16;                      // outstanding read requests
+  int max_out = 64;                      // outstanding read requests (RTL MaxOut)
   int yf_depth = 8;                      // Y_{t-1} prefetch FIFO words
   int res_depth = 8;                     // PE line result FIFO rows
   // Throws std::invalid_argument on a size the RTL does not support (lanes not

@@ -1,0 +1,176 @@
+// Performance model (specvla::perf) on its own: hand-derived DRAM stream
+// timings, invariants (traffic = the RTL's address streams, monotonicity in
+// the block mix and the bandwidth), the analytic (block-mix) model against the
+// exact (beat-count) model, full OpenVLA-7B / RDT-1B shapes, bad input. The
+// RTL comparisons are in test_top*.cpp.
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "specvla/perf_model.hpp"
+#include "specvla/workload.hpp"
+
+using namespace specvla;
+using namespace specvla::perf;
+
+namespace {
+
+top::TopConfig small() {
+  top::TopConfig c;
+  c.lanes = 2; c.pe_per_line = 4; c.bb_depth = 16; c.wb_depth = 4; c.max_out = 8; c.yf_depth = 4;
+  return c;
+}
+
+TEST(PerfModel, StreamEndHandDerived) {
+  DramConfig d;  // 64 B/cycle, latency 4
+  EXPECT_EQ(stream_end(0, d, 16), 0);
+  EXPECT_EQ(stream_end(1, d, 16), 1 + 4);            // issued in cycle 1, answered 4 later
+  EXPECT_EQ(stream_end(10, d, 16), 10 + 4);          // one per cycle
+  // 2 outstanding, latency 4: a slot recycles every 5 cycles: requests at
+  // 1,2, 6,7, 11 -> the 5th answer at 11 + 4.
+  EXPECT_EQ(stream_end(5, d, 2), 15);
+  // Half the bandwidth: 2 cycles per word.
+  d.bytes_per_cycle = 32;
+  EXPECT_EQ(stream_end(10, d, 16), 1 + 18 + 4);
+}
+
+TEST(PerfModel, TrafficIsTheRtlAddressStreams) {
+  const top::TopConfig c = small();
+  // 5 rows, 6 blocks (3 per lane: 2 rows per group -> 3 groups), 9 columns (3 tiles).
+  top::LayerRegs r = top::make_regs(5, 6, 9, PreprocConfig{}, 0, false, c);
+  ASSERT_EQ(r.grp_rows, 2);
+  ASSERT_EQ(r.tiles, 3);
+  r.tile_outer = false;
+  top::Traffic t = top::traffic(r, c);
+  EXPECT_EQ(t.feat_words, 5 * 6 * 2);
+  EXPECT_EQ(t.weight_words, 3 * 3 * 6 * 4);  // groups x tiles x (KBLK x P)
+  EXPECT_EQ(t.y_words, 5 * 3 * 1);
+  EXPECT_EQ(t.yprev_words, 5 * 3 * 1);
+  r.tile_outer = true;
+  t = top::traffic(r, c);
+  EXPECT_EQ(t.feat_words, 3 * 5 * 6 * 2);    // features again for every tile
+  EXPECT_EQ(t.weight_words, 3 * 6 * 4);
+  r.refresh = true;
+  t = top::traffic(r, c);
+  EXPECT_EQ(t.yprev_words, 0);
+  EXPECT_EQ(t.feat_words, 3 * 5 * 6);
+}
+
+TEST(PerfModel, MonotoneInMixAndBandwidth) {
+  HwConfig hw;  // paper configuration
+  hw.dram = dram_preset("ddr4-3200");
+  const LayerShape s{64, 2048, 2048};
+  double prev = 1e30;
+  for (double z = 0.0; z <= 1.0001; z += 0.25) {
+    const LayerTiming t = layer_timing(s, BlockMix{z, 1 - z, 0}, hw);
+    EXPECT_LE(t.cycles, prev) << "zero fraction " << z;
+    prev = static_cast<double>(t.cycles);
+  }
+  const LayerTiming lo = layer_timing(s, BlockMix{0, 1, 0}, hw);
+  const LayerTiming hi = layer_timing(s, BlockMix{0, 0, 1}, hw);
+  EXPECT_GE(hi.comp_cycles, lo.comp_cycles) << "high blocks are two beats";
+  EXPECT_DOUBLE_EQ(hi.flops_svla, hi.flops_full);
+  HwConfig fast = hw;  // same latency, twice the bandwidth
+  fast.dram.bytes_per_cycle *= 2;
+  EXPECT_LT(layer_timing(s, BlockMix{0.3, 0.6, 0.1}, fast).cycles, layer_timing(s, BlockMix{0.3, 0.6, 0.1}, hw).cycles);
+  // Too few outstanding requests for the latency: the stream is latency bound.
+  HwConfig few = hw;
+  few.top.max_out = 4;
+  EXPECT_GT(layer_timing(s, BlockMix{0.3, 0.6, 0.1}, few).cycles, layer_timing(s, BlockMix{0.3, 0.6, 0.1}, hw).cycles);
+}
+
+// The analytic model (expected beats from the mix) against the exact model
+// (beat counts of real condensed streams) on random frames.
+TEST(PerfModel, AnalyticVsExact) {
+  HwConfig hw;
+  hw.top = small();
+  double worst = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    std::mt19937_64 rng(seed);
+    wl::FrameGen g;
+    g.count = 2;
+    g.seed = seed;
+    g.drift = 0.004 + 0.002 * (seed % 5);
+    const int rows = 2 + static_cast<int>(seed % 7), k = 256, m = 4 + static_cast<int>(seed % 9);
+    const wl::Frames f = wl::generate_frames(g, rows, k);
+    FeatMat a(rows, k), b(rows, k);
+    for (int n = 0; n < rows; ++n)
+      for (int i = 0; i < k; ++i) {
+        a(n, i) = feature_to_fixed(f[1](n, i));
+        b(n, i) = feature_to_fixed(f[0](n, i));
+      }
+    PreprocConfig pp;
+    pp.tz = encode_tz(0.2);
+    pp.th = encode_th(2.0);
+    const auto qs = choose_quant_step(2.0 / 128);
+    pp.qm = qs.m;
+    pp.qsh = qs.sh;
+    const QuantizedResidual qr = quantize_residual(a, b, pp);
+    const auto st = condense(qr, hw.top.lanes);
+    const BeatCounts bc = beat_counts(st, qr, hw.top.lanes);
+    const double nb = static_cast<double>(bc.zero + bc.low + bc.high);
+    const top::LayerRegs r = top::make_regs(rows, k / 32, m, pp, 0, false, hw.top);
+    const LayerTiming ex = layer_timing(r, m, bc, hw);
+    const LayerTiming an = layer_timing({rows, k, m}, BlockMix{bc.zero / nb, bc.low / nb, bc.high / nb}, hw);
+    const double err = (static_cast<double>(an.cycles) - ex.cycles) / ex.cycles;
+    worst = std::max(worst, std::abs(err));
+    EXPECT_EQ(an.dram_read_bytes, ex.dram_read_bytes);
+    EXPECT_LE(std::abs(err), 0.10) << "seed " << seed;
+  }
+  fmt::print("[perf] analytic vs exact beat counts, 20 random layers: max |error| {:.2f}%\n", 100 * worst);
+}
+
+TEST(PerfModel, FullModelShapes) {
+  const std::string dir = std::string(SPECVLA_SOURCE_DIR) + "/workloads";
+  for (const char* name : {"openvla7b", "rdt1b"}) {
+    const wl::Workload w = wl::load_workload(name, dir);
+    const auto t0 = std::chrono::steady_clock::now();
+    double cyc = 0, bytes = 0;
+    for (const auto& l : w.layers) {
+      const LayerTiming t = layer_timing({w.tokens, l.k, l.m}, BlockMix{0.3, 0.6, 0.1}, w.hw);
+      ASSERT_GT(t.cycles, 0);
+      ASSERT_TRUE(std::isfinite(t.pe_util) && t.pe_util > 0 && t.pe_util <= 1) << l.name;
+      cyc += static_cast<double>(t.cycles);
+      bytes += static_cast<double>(t.dram_read_bytes + t.dram_write_bytes);
+    }
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    fmt::print("[perf] {}: {} layers, {:.3g} cycles = {:.1f} ms at 500 MHz, {:.3g} GB DRAM (model evaluated in {:.1f} ms)\n",
+               name, w.layers.size(), cyc, cyc / 500e3, bytes / 1e9, ms);
+  }
+}
+
+TEST(PerfModel, BadInput) {
+  HwConfig hw;
+  EXPECT_THROW(layer_timing({1, 64, 64}, BlockMix{0.5, 0.6, 0}, hw), std::invalid_argument);
+  EXPECT_THROW(layer_timing({1, 64, 64}, BlockMix{-0.1, 1.1, 0}, hw), std::invalid_argument);
+  EXPECT_THROW(layer_timing({0, 64, 64}, BlockMix{}, hw), std::invalid_argument);
+  EXPECT_THROW(layer_timing({1, 200000, 64}, BlockMix{}, hw), std::invalid_argument);  // beyond the weight buffer
+  EXPECT_THROW(dram_preset("ddr9"), std::invalid_argument);
+  hw.dram.bytes_per_cycle = 0;
+  EXPECT_THROW(layer_timing({1, 64, 64}, BlockMix{}, hw), std::invalid_argument);
+}
+
+TEST(Workload, BadFiles) {
+  EXPECT_THROW(wl::load_workload("no_such_workload", "/nonexistent"), std::runtime_error);
+  EXPECT_THROW(wl::parse_workload("{ not json", "t"), std::runtime_error);
+  EXPECT_THROW(wl::parse_workload(R"({"name":"x","tokens":2})", "t"), std::runtime_error);  // no layers
+  EXPECT_THROW(wl::parse_workload(R"({"name":"x","tokens":2,"layers":[{"k":32,"m":0}]})", "t"), std::runtime_error);
+  EXPECT_THROW(wl::parse_workload(R"({"name":"x","tokens":2,"layers":[{"k":32,"m":4}],"bogus":1})", "t"), std::runtime_error);
+  EXPECT_THROW(wl::parse_workload(R"({"name":"x","tokens":2,"layers":[{"k":32,"m":4},{"k":8,"m":4}]})", "t"),
+               std::runtime_error);  // chain k != previous m
+  EXPECT_THROW(wl::parse_workload(R"({"name":"x","tokens":2,"layers":[{"k":"a","m":4}]})", "t"), std::runtime_error);
+  EXPECT_THROW(wl::parse_workload(R"({"name":"x","tokens":2,"layers":[{"k":32,"m":4}],"thresholds":{"t_z":3,"t_h":2}})", "t"),
+               std::runtime_error);
+  EXPECT_THROW(wl::parse_workload(R"({"name":"x","tokens":2,"layers":[{"k":32,"m":4}],"mix":{"zero":0.5}})", "t"),
+               std::runtime_error);
+  EXPECT_THROW(wl::parse_workload(R"({"name":"x","tokens":2,"layers":[{"k":32,"m":4}],"hw":{"dram":"x"}})", "t"),
+               std::runtime_error);
+  EXPECT_THROW(wl::load_frames("/nonexistent.json", 1, 1), std::runtime_error);
+  const wl::Workload ok = wl::parse_workload(R"({"name":"x","tokens":2,"layers":[{"k":32,"m":4}]})", "t");
+  EXPECT_EQ(ok.layers.size(), 1u);
+}
+
+}  // namespace
