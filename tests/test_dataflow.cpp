@@ -152,11 +152,12 @@ TEST(Dataflow, CorkiCutsAtTheWaypoint) {
   r.env.target = {1.0, 0.0, 0.1};  // far away: straight motion for the whole episode
   r.env.cap = 40;
   const auto st = r.run(Mode::Corki, 4);
-  // Segments of exactly 3 actions: 13 full ones and 1 cut by the step cap. The
-  // first chunk is computed before moving; each full segment streams the frame
-  // of its last action into the next inference (13 of them).
+  // The first segment has 3 actions; the later chunks start one action late (their
+  // first action, the motion in progress when the frame was streamed, is dropped),
+  // so they cut after 2: 3 + 18 x 2 + 1 cut by the step cap. Calls: the first
+  // chunk, plus one streamed by each full segment (1 + 18).
   EXPECT_EQ(st.committed, 40);
-  EXPECT_EQ(st.vla_calls, 14);
+  EXPECT_EQ(st.vla_calls, 20);
   // The inference (parallel decoding, < 1 period) hides behind the last action.
   ASSERT_LT(r.tv(), r.dp.period_s);
   EXPECT_NEAR(st.wall_s, r.tv() + 40 * r.dp.period_s, 1e-9);

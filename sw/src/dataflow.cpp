@@ -306,6 +306,9 @@ struct Sim {
         if (next.empty()) throw std::runtime_error("dataflow: VLA returned an empty chunk");
         tl.add(GPU1, t_start, t_start + pv.total_s, "VLA (streamed)");
         ++st.vla_calls;
+        // The streamed frame precedes the action in progress, whose motion the new
+        // chunk's first action repeats: it is dropped (unless it is the only one).
+        if (next.size() > 1) next.erase(next.begin());
         pending = std::move(next);
         now = std::max(now, t_start + pv.total_s);
       } else {  // the episode ended meanwhile: the streamed inference is discarded
