@@ -35,7 +35,7 @@ struct RunOptions {
 
 struct RunResult {
   OutMat out;            // rows x cols (the harness drops columns of a partial tile beyond cols)
-  int64_t outputs = 0;   // row results received
+  int64_t outputs = 0;   // row results received (more than expected is an error)
   int64_t cycles = 0;    // first cycle after reset .. last output handshake, inclusive
   bool timeout = false;
 };
@@ -103,14 +103,15 @@ class PeArrayTb {
         o.max_cycles ? o.max_cycles
                      : static_cast<int64_t>((4 * (static_cast<double>(longest) + expect) + 4 * P + 1000) *
                                             (1.0 + 20.0 * (o.bubble + o.backpressure)));
+    int64_t drain_left = 2 * P + 8;
     std::vector<bool> presenting(L, false);
     std::vector<uint64_t> req_addr(size_t(L) * P);
     std::vector<bool> req(size_t(L) * P);
     for (int64_t cyc = 0;; ++cyc) {
       if (stop_after >= 0 && cyc >= stop_after) return r;
-      if (r.outputs == expect) {
-        return r;
-      }
+      // After the last expected row, keep clocking for a while: a spurious
+      // extra row result would show up as outputs > expected.
+      if (r.outputs >= expect && drain_left-- == 0) return r;
       if (cyc > limit) {
         r.timeout = true;
         return r;

@@ -4,7 +4,7 @@
 // first differing (row, column, expected, got) and the path of an FST
 // waveform (the run is replayed with tracing on, runs are deterministic).
 #pragma once
-#include <chrono>
+#include <ctime>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -39,7 +39,7 @@ inline bool within_bound(const OutMat& plain, int acc_w) {
 
 struct CheckStats {
   int64_t rtl_cycles = 0;
-  double seconds = 0;
+  double seconds = 0;  // CPU seconds of the RTL run
 };
 
 // Runs one layer on the RTL and checks it. `exact_cycles`: also require the
@@ -56,13 +56,15 @@ CheckStats check_layer_streams(const std::string& name, const ArrayConfig& cfg, 
   RunResult r;
   {
     PeArrayTb<V> tb(name, cfg, false);
-    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t t0 = std::clock();  // process CPU time (the machine is shared)
     r = tb.run(st, ly.w, ly.shape, o);
-    cs.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cs.seconds = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
     cs.rtl_cycles = static_cast<int64_t>(tb.sim_cycles());
   }
   std::string err;
-  if (r.timeout) err = fmt::format("timeout after {} outputs", r.outputs);
+  const int64_t expect = int64_t{tiles(ly.shape, cfg)} * ly.shape.rows;
+  if (r.timeout) err = fmt::format("timeout after {} of {} row results", r.outputs, expect);
+  if (err.empty() && r.outputs != expect) err = fmt::format("{} row results, expected {}", r.outputs, expect);
   if (err.empty()) err = first_mismatch(model, r.out, "RTL vs model");
   if (err.empty() && within_bound(plain, cfg.acc_w)) err = first_mismatch(plain, r.out, "RTL vs plain int64");
   int64_t want_cycles = -1;
