@@ -1,0 +1,146 @@
+// bench_pe: PE array utilization (useful MACs / (multipliers x cycles)) and
+// cycles vs the analytic lower bound, on long condensed streams with the paper's
+// block mix (35.8 % zero, 59.3 % low, 4.9 % high) and all-low, all-high and
+// mostly-zero mixes, for the full configuration (8 lines x 32 PEs x 32).
+// Cycles come from specvla::pe::cycles(), which the RTL tests check to be
+// cycle-exact against rtl/pe_array.v. Then the Verilator speed of the RTL
+// (median of --rtl-reps runs). Prints figures, asserts nothing.
+#include <algorithm>
+#include <ctime>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "Vpe_array_l3p8.h"
+#ifdef SPECVLA_BENCH_PE_FULL
+#include "Vpe_array_full.h"
+#endif
+#include "pe_array_tb.hpp"
+#include "pe_stream.hpp"
+
+using namespace specvla;
+using namespace specvla::pe;
+using namespace specvla::pe::tb;
+
+namespace {
+
+struct Mix {
+  const char* name;
+  double zero, low;  // high = 1 - zero - low
+};
+
+// Streams of a layer whose blocks are drawn i.i.d. from the mix (no forced
+// all-zero / all-high rows).
+Streams mix_streams(const Mix& mix, int rows, int k_blocks, int lanes, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  LayerGen g;
+  g.rows = rows; g.k_blocks = k_blocks; g.cols = 1;
+  g.zero = mix.zero; g.low = mix.low; g.zero_row = 0; g.high_row = 0;
+  return streams_of(random_layer(rng, g), lanes);
+}
+
+void row(const std::string& name, const Streams& st, const LayerShape& s, const ArrayConfig& c) {
+  const CycleReport r = cycles(st, s, c);
+  const int act = active_lines(s, c);
+  const double mean = static_cast<double>(r.beats_total) / act;
+  fmt::print("{:<22} {:>7.2f} {:>11} {:>11} {:>7.4f} {:>7.2f}% | {:>7.2f}% {:>7.2f}% {:>7.2f}% {:>7.2f}%\n", name,
+             mean / r.rows_out, r.cycles, r.lower_bound(), static_cast<double>(r.cycles) / r.lower_bound(),
+             100 * r.utilization(c), 100.0 * r.payload_beats / r.beats_total, 100 * mean / r.beats_max,
+             100.0 * r.beats_max / r.lower_bound(), 100.0 * r.lower_bound() / r.cycles);
+}
+
+void header() {
+  fmt::print("{:<22} {:>7} {:>11} {:>11} {:>7} {:>8} | {:>8} {:>8} {:>8} {:>8}\n", "stream", "b/l/row", "cycles",
+             "lower bnd", "cyc/LB", "util", "payload", "balance", "fill", "coupling");
+}
+
+template <class V>
+void rtl_speed(const char* name, const ArrayConfig& cfg, int rows, int k_blocks, int cols, int reps) {
+  std::mt19937_64 rng(9);
+  LayerGen g;
+  g.rows = rows; g.k_blocks = k_blocks; g.cols = cols;
+  const Layer ly = random_layer(rng, g);
+  const Streams st = streams_of(ly, cfg.lines);
+  std::vector<double> cps;
+  int64_t cyc = 0, bad = 0;
+  const OutMat want = layer_output(st, ly.w, ly.shape, cfg);
+  for (int i = 0; i < reps; ++i) {
+    PeArrayTb<V> tb(fmt::format("bench_{}", name), cfg, false);
+    RunOptions o;
+    // Process CPU time, not wall time: the machine is shared.
+    const std::clock_t t0 = std::clock();
+    const RunResult r = tb.run(st, ly.w, ly.shape, o);
+    const double sec = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
+    cyc = static_cast<int64_t>(tb.sim_cycles());
+    cps.push_back(cyc / sec);
+    bad += !(r.out == want);
+  }
+  std::sort(cps.begin(), cps.end());
+  fmt::print("RTL {:<10} {} rows x {} blocks x {} cols: {} cycles, median {:.0f} cycles/s over {} runs "
+             "(CPU time, harness included, no trace), result mismatches {}\n",
+             name, rows, k_blocks, cols, cyc, cps[cps.size() / 2], reps, bad);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"PE array utilization and cycle bound (figures only)"};
+  int rows = 256, k = 4096, cols = 4096, rtl_reps = 3;
+  app.add_option("--rows", rows, "rows (tokens) per layer")->check(CLI::Range(1, 1 << 16));
+  app.add_option("--k", k, "input channels (multiple of 32)")->check(CLI::Range(32, 131040));
+  app.add_option("--cols", cols, "output columns")->check(CLI::Range(1, 1 << 17));
+  app.add_option("--rtl-reps", rtl_reps, "Verilator repetitions")->check(CLI::Range(1, 100));
+  CLI11_PARSE(app, argc, argv);
+  if (k % param::BLOCK) {
+    fmt::print(stderr, "bench_pe: --k {} is not a multiple of {}\n", k, param::BLOCK);
+    return 2;
+  }
+  const int nb = k / param::BLOCK;
+  const ArrayConfig full;  // 8 x 32 x 32, ResDepth 16
+  const LayerShape shape{rows, nb, cols};
+  const Mix mixes[] = {{"paper 35.8/59.3/4.9", 0.358, 0.593}, {"all low", 0.0, 1.0}, {"all high", 0.0, 0.0},
+                       {"mostly zero 90/10/0", 0.9, 0.1}};
+
+  fmt::print("PE array {} lines x {} PEs x {} multipliers, ResDepth {}; layer {} rows x K {} x {} cols ({} tiles)\n",
+             full.lines, full.pe_per_line, full.g, full.res_depth, rows, k, cols, tiles(shape, full));
+  fmt::print("cycles: exact RTL cycle model; lower bnd = busiest line's beats + fill/drain (P + 3)\n");
+  fmt::print("util = useful MACs / (multipliers x cycles) = payload x balance x fill x coupling x column use\n");
+  header();
+  for (const Mix& m : mixes) row(m.name, mix_streams(m, rows, nb, full.lines, 1), shape, full);
+
+  for (int mi : {0, 3}) {
+    fmt::print("\nResult-FIFO depth (ResDepth) sweep, {}:\n", mixes[mi].name);
+    header();
+    const Streams st = mix_streams(mixes[mi], rows, nb, full.lines, 1);
+    for (int d : {2, 4, 8, 16, 32}) {
+      ArrayConfig c = full;
+      c.res_depth = d;
+      row(fmt::format("depth {}", d), st, shape, c);
+    }
+  }
+
+  fmt::print("\nLayer shapes, paper mix (OpenVLA-7B: hidden 4096, MLP 11008):\n");
+  header();
+  for (const auto& [kk, mm, nn] : {std::tuple{4096, 4096, 256}, std::tuple{4096, 11008, 256},
+                                   std::tuple{11008, 4096, 256}, std::tuple{4096, 4096, 8},
+                                   std::tuple{4096, 32, 256}}) {
+    const LayerShape s{nn, kk / param::BLOCK, mm};
+    row(fmt::format("K{} M{} N{}", kk, mm, nn), mix_streams(mixes[0], nn, s.k_blocks, full.lines, 2), s, full);
+  }
+
+  fmt::print("\n");
+  ArrayConfig small;
+  small.lines = 3;
+  small.pe_per_line = 8;
+  small.res_depth = 2;
+  rtl_speed<Vpe_array_l3p8>("3x8x32", small, 64, 48, 24, rtl_reps);
+#ifdef SPECVLA_BENCH_PE_FULL
+  rtl_speed<Vpe_array_full>("8x32x32", full, 16, 128, 64, rtl_reps);
+#else
+  fmt::print("(full-configuration Verilator speed: configure with -DSPECVLA_LONG=ON)\n");
+#endif
+  return 0;
+}
