@@ -44,6 +44,18 @@ int quantize_weights(const Eigen::MatrixXd& w, SvlaWeightMat& wi, Eigen::MatrixX
 
 Eigen::MatrixXd to_real(const FeatMat& x) { return x.cast<double>() / 256.0; }
 
+// Mean of the rows of a (rows x hidden) in `bands` contiguous groups of rows
+// (horizontal bands of the patch grid), concatenated: bands * hidden values.
+Eigen::VectorXd band_pool(const Eigen::MatrixXd& a, int bands) {
+  const int R = static_cast<int>(a.rows()), M = static_cast<int>(a.cols());
+  Eigen::VectorXd p(static_cast<Eigen::Index>(bands) * M);
+  for (int b = 0; b < bands; ++b) {
+    const int r0 = b * R / bands, r1 = (b + 1) * R / bands;
+    p.segment(static_cast<Eigen::Index>(b) * M, M) = a.middleRows(r0, r1 - r0).colwise().mean().transpose();
+  }
+  return p;
+}
+
 FeatMat relu_fixed(const Eigen::MatrixXd& h) {
   FeatMat a(h.rows(), h.cols());
   for (int i = 0; i < h.rows(); ++i)
@@ -116,6 +128,7 @@ void SvlaConfig::validate() const {
     throw std::invalid_argument(fmt::format("quant_step = {} must be positive", quant_step));
   finite_nonneg(ridge, "ridge");
   if (refresh_period < 0) throw std::invalid_argument("refresh_period must be >= 0");
+  if (pool_bands < 1 || pool_bands > 64) throw std::invalid_argument(fmt::format("pool_bands = {} not in 1..64", pool_bands));
 }
 
 namespace {
@@ -177,7 +190,7 @@ Eigen::VectorXd SvlaNet::pooled_float(const FeatureFrame& f) const {
                                                                                                     f.cols);
   const Eigen::MatrixXd a1 = (x * w.w1_real).cwiseMax(0.0);
   const Eigen::MatrixXd a2 = (a1 * w.w2_real).cwiseMax(0.0);
-  return a2.colwise().mean().transpose();
+  return band_pool(a2, cfg_.pool_bands);
 }
 
 Action SvlaNet::forward_float(const FeatureFrame& f, const Observation& o) const {
@@ -210,7 +223,7 @@ Action SvlaNet::forward_quantized(const FeatureFrame& f, const Observation& o, S
   have_prev_ = true;
   since_refresh_ = dense ? 1 : since_refresh_ + 1;
   ++frames_;
-  return readout(h2_.cwiseMax(0.0).colwise().mean().transpose(), o);
+  return readout(band_pool(h2_.cwiseMax(0.0), cfg_.pool_bands), o);
 }
 
 std::shared_ptr<SvlaWeights> fit_svla(TaskEnv& env, const SvlaConfig& cfg, int episodes, int val_episodes,
@@ -234,7 +247,9 @@ std::shared_ptr<SvlaWeights> fit_svla(TaskEnv& env, const SvlaConfig& cfg, int e
   for (int i = 0; i < w2.size(); ++i) w2.data()[i] = r.normal(0.0, std::sqrt(2.0 / cfg.hidden));
   w->w1_frac = quantize_weights(w1, w->w1, w->w1_real);
   w->w2_frac = quantize_weights(w2, w->w2, w->w2_real);
-  const int D = cfg.hidden + SVLA_PROPRIO + 1;
+  if (cfg.pool_bands > f0.rows)
+    throw std::invalid_argument(fmt::format("fit_svla: {} pooling bands for {} rows", cfg.pool_bands, f0.rows));
+  const int D = cfg.pool_bands * cfg.hidden + SVLA_PROPRIO + 1;
   w->readout = Eigen::MatrixXd::Zero(D, ACTION_DIMS);
 
   const ActionBounds& b = w->bounds;

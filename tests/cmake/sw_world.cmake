@@ -10,3 +10,15 @@ foreach(_t test_env test_policy test_trace)
   file(WRITE "${_labels}" "foreach(_n IN LISTS ${_t}_TESTS)\n  set_tests_properties(\"\${_n}\" PROPERTIES LABELS \"quick;sw\")\nendforeach()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_labels}")
 endforeach()
+
+# trace_dump CLI: exit status and messages for valid / malformed traces and bad options.
+if(TARGET trace_dump)
+  set(_eval "")
+  if(TARGET specvla_eval)
+    set(_eval "$<TARGET_FILE:specvla_eval>")
+  endif()
+  add_test(NAME sw_trace_dump_cli
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_trace_dump.sh" "$<TARGET_FILE:trace_dump>"
+            "${PROJECT_BINARY_DIR}/test_trace_dump_scratch" ${_eval})
+  set_tests_properties(sw_trace_dump_cli PROPERTIES LABELS "quick;sw;cli" TIMEOUT 300)
+endif()

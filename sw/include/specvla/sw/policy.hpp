@@ -73,6 +73,9 @@ struct SvlaConfig {
   // Re-run a dense (non-differential) frame every `refresh_period` frames to stop
   // the accumulated quantization error from drifting; 0 = only at episode start.
   int refresh_period = 0;
+  // The readout pools ReLU(H2) over `pool_bands` horizontal bands of the patch
+  // grid (contiguous row groups) and concatenates them: bands * hidden inputs.
+  int pool_bands = 1;
   void validate() const;       // throws std::invalid_argument
 };
 
