@@ -97,9 +97,25 @@ def cell_area(lib, cell):
 
 
 def liberty_cells(lib):
-    """Cell names of a liberty file (used to pick the FA/HA mapping)."""
+    """Cell names of a liberty file, after a sanity check (Yosys 0.23 hangs on a
+    truncated liberty instead of reporting it)."""
     with open(lib, errors="replace") as f:
-        return set(re.findall(r"\bcell\s*\(\s*\"?([A-Za-z0-9_]+)\"?\s*\)", f.read()))
+        text = f.read()
+    body = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
+    body = re.sub(r'"[^"]*"', '""', body)
+    if not re.search(r"\blibrary\s*\(", body):
+        raise FlowError(f"{lib} is not a liberty file (no library group)")
+    depth = 0
+    for ch in body:
+        depth += (ch == "{") - (ch == "}")
+        if depth < 0:
+            break
+    if depth != 0:
+        raise FlowError(f"liberty {lib} is malformed: unbalanced braces (truncated file?)")
+    cells = set(re.findall(r"\bcell\s*\(\s*\"?([A-Za-z0-9_]+)\"?\s*\)", body))
+    if not cells:
+        raise FlowError(f"liberty {lib} has no cells")
+    return cells
 
 
 def yosys_script(unit, lib, out_prefix, abc, use_fa):

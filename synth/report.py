@@ -142,10 +142,15 @@ def scaling_check(small):
         flat = u.get(name + "_flat")
         if not flat or h.get("status") != "ok" or flat.get("status") != "ok":
             continue
-        err = (h["area_um2"] - flat["area_um2"]) / flat["area_um2"]
+        # compare before fan-out buffering (only flat netlists are buffered)
+        ha = h["area_um2"] - h.get("fanout_buffers_area_um2", 0.0)
+        fa = flat["area_um2"] - flat.get("fanout_buffers_area_um2", 0.0)
+        hc = h["cells"] - h.get("fanout_buffers", 0)
+        fc = flat["cells"] - flat.get("fanout_buffers", 0)
         out.append({"design": name, "params": h.get("params", {}),
-                    "hier_area_um2": h["area_um2"], "flat_area_um2": flat["area_um2"],
-                    "hier_cells": h["cells"], "flat_cells": flat["cells"], "area_error": err})
+                    "hier_area_um2": ha, "flat_area_um2": fa, "hier_cells": hc, "flat_cells": fc,
+                    "area_error": (ha - fa) / fa,
+                    "flat_fanout_buffers_area_um2": flat.get("fanout_buffers_area_um2", 0.0)})
     return out
 
 
@@ -216,7 +221,8 @@ def render(rows, totals, sf, data, check, sram_duty):
                  f"{r['fmax28_mhz']:.0f} MHz at 28 nm ({ok} 500 MHz); path {r['critical_path']}")
     if check:
         L.append("")
-        L.append("Hierarchical scaling check (small configurations, hierarchical vs flat synthesis):")
+        L.append("Hierarchical scaling check (small configurations, hierarchical vs flat synthesis, "
+                 "areas before fan-out buffering):")
         for c in check:
             L.append(f"  {c['design']:<22} {c['params']}: hier {c['hier_area_um2']:.1f} um2 "
                      f"({c['hier_cells']} cells), flat {c['flat_area_um2']:.1f} um2 "
