@@ -238,6 +238,32 @@ TEST(Dataflow, StepHookReportsEveryRobotStep) {
   if (testing::test_seeds(200, 6).size() > 1) EXPECT_GT(total_rollbacks, 0);  // the rollback path was exercised
 }
 
+// Per-layer statistics reported by the sVLA drive its timing (layers it does not
+// report, the readout, are dense).
+TEST(Dataflow, SvlaReportedBlockStatsSetTheModuleTime) {
+  for (const std::vector<BlockStats>& rep :
+       {std::vector<BlockStats>{{1, 0, 0}, {1, 0, 0}}, std::vector<BlockStats>{{0, 0, 1}, {0.5, 0.5, 0}}}) {
+    Rig r;
+    r.pf.svla_stats = [&](std::vector<BlockStats>& out) {
+      out = rep;
+      return true;
+    };
+    Timeline tl;
+    tl.keep = true;
+    const auto st = r.run(Mode::V5, 11, 5, 0.2, &tl);
+    ASSERT_GT(st.svla_frames, 0);
+    const double want = r.hw.svla_seconds(svla_layers(4, 64, r.pf.hidden), rep);
+    int n = 0;
+    for (const auto& iv : tl.iv[HWM])
+      if (iv.what == "sVLA") {
+        EXPECT_NEAR(iv.t1 - iv.t0, want, 1e-15);
+        ++n;
+      }
+    EXPECT_EQ(n, st.svla_frames);
+    EXPECT_NEAR(st.block_zero, (rep[0].zero + rep[1].zero) / 2, 1e-12);
+  }
+}
+
 TEST(Dataflow, DeterministicForASeed) {
   Rig a, b;
   const auto x = a.run(Mode::V5, 77), y = b.run(Mode::V5, 77);

@@ -114,6 +114,11 @@ TEST(HwTiming, AnalyticStandInByHand) {
   EXPECT_DOUBLE_EQ(hw.svla_seconds({{64, 256, 128}}, st), 256.0 / 500e6);
   EXPECT_DOUBLE_EQ(hw.verify_seconds(), 6 / 500e6);
   EXPECT_DOUBLE_EQ(hw.state_predict_seconds(4), 10 / 500e6);
+  // Per-layer statistics: each layer with its own, missing ones dense.
+  const std::vector<LinearShape> two{{64, 256, 128}, {64, 256, 128}};
+  EXPECT_DOUBLE_EQ(hw.svla_seconds(two, std::vector<BlockStats>{st, {1, 0, 0}}), (256.0 + 64.0) / 500e6);
+  // dense low: 512 beats / 8 lines x 4 column groups = 256 cycles
+  EXPECT_DOUBLE_EQ(hw.svla_seconds(two, std::vector<BlockStats>{st}), (256.0 + 256.0) / 500e6);
   AnalyticHwParams bad;
   bad.dram_gbps = 0;
   EXPECT_THROW(AnalyticHwTiming{bad}, std::invalid_argument);

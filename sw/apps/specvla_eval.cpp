@@ -50,7 +50,21 @@ class Policies {
   PolicySet make(TaskEnv& env, const PolicyParams& p) {
     PolicySet ps;
     ps.vla = std::make_unique<ChunkVla>(p.seed * 2654435761ULL + 17);
-    ps.svla = std::make_unique<QuantSVla>(weights(env.suite(), p), svla_config(p));
+    auto q = std::make_unique<QuantSVla>(weights(env.suite(), p), svla_config(p));
+    const QuantSVla* qp = q.get();
+    // Block statistics of both quantized layers of the frame the sVLA just ran on.
+    ps.svla_stats = [qp](std::vector<BlockStats>& out) {
+      const SvlaFrameStats& s = qp->last_stats();
+      if (s.refresh) return false;
+      out.clear();
+      for (int l = 0; l < 2; ++l) {
+        const double n = double(s.zero[l] + s.low[l] + s.high[l]);
+        if (!(n > 0)) return false;
+        out.push_back({s.zero[l] / n, s.low[l] / n, s.high[l] / n});
+      }
+      return true;
+    };
+    ps.svla = std::move(q);
     return ps;
   }
   static EnvOptions env_options(const EvalConfig& c) {
@@ -123,10 +137,11 @@ void write_trace(const EvalConfig& cfg, const std::string& suite, const GpuModel
   auto env = make_env(suite, Policies::env_options(cfg));
   const auto sigma = expert_sigma(*env, es);
   const StatePredictorAdapter sp(SpSettings{env->bounds(), sigma, cfg.ts, cfg.td});
-  const Platform pf = platform_for(es);
+  Platform pf = platform_for(es);
   env->reset(cfg.seed);
   const PolicyParams pp{cfg.seed, cfg.tz, cfg.th, cfg.L};
   PolicySet ps = pol.make(*env, pp);
+  pf.svla_stats = ps.svla_stats;
   TraceHeader h = trace_header_for(*env, pol.svla_config(pp), cfg.seed);
   if (rows > 0) h.feature_rows = std::min(rows, h.feature_rows);
   if (cols > 0) h.feature_cols = std::min(cols, h.feature_cols);

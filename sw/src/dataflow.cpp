@@ -112,20 +112,36 @@ struct Sim {
   bool verifying() const { return mode == Mode::V3 || mode == Mode::V4 || mode == Mode::V5; }
   bool speculative() const { return mode == Mode::V4 || mode == Mode::V5; }
 
-  // sVLA inference time on the frame the robot sees now (updates the block statistics).
+  // sVLA inference time on the frame the robot sees now, called after the sVLA
+  // ran on it (updates the block statistics).
   double svla_time() {
     const FeatureFrame f = env.features();
     const BlockStats bs = frame_block_stats(f, have_prev ? &prev_frame : nullptr, pf.t_z, pf.t_h);
     last_refresh = !have_prev;
     prev_frame = f;
     have_prev = true;
-    st.block_zero += bs.zero;
-    st.block_low += bs.low;
-    st.block_high += bs.high;
+    std::vector<BlockStats> per_layer;
+    if (pf.svla_openvla || !pf.svla_stats || !pf.svla_stats(per_layer) || per_layer.empty()) per_layer = {bs};
+    BlockStats mean{0, 0, 0};
+    for (const auto& b : per_layer) {
+      mean.zero += b.zero / per_layer.size();
+      mean.low += b.low / per_layer.size();
+      mean.high += b.high / per_layer.size();
+    }
+    st.block_zero += mean.zero;
+    st.block_low += mean.low;
+    st.block_high += mean.high;
     ++st.svla_frames;
-    const auto layers = pf.svla_openvla ? openvla_svla_layers() : svla_layers(f.rows, f.cols, pf.hidden);
-    if (mode == Mode::V5) return pf.hw->svla_seconds(layers, bs);
-    return pf.gpu->plan(svla_on_gpu(layers, bs)).total_s;
+    std::vector<LinearShape> layers;
+    if (pf.svla_openvla) {
+      layers = openvla_svla_layers();
+      per_layer.assign(layers.size(), bs);
+    } else {
+      layers = svla_layers(f.rows, f.cols, pf.hidden);
+      if (per_layer.size() == 1) per_layer.assign(2, bs);  // the readout (layer 3) is dense
+    }
+    if (mode == Mode::V5) return pf.hw->svla_seconds(layers, per_layer);
+    return pf.gpu->plan(svla_on_gpu(layers, per_layer)).total_s;
   }
   double sp_time(int n_obj) const {
     return mode == Mode::V5 ? pf.hw->state_predict_seconds(n_obj) : pf.gpu->plan(state_predict_on_gpu(n_obj)).total_s;
@@ -205,8 +221,8 @@ struct Sim {
       }
       // Verification of a stale predicted action against the sVLA's expected action.
       const double t0 = now;
-      const double t_sv = svla_time();
       const Action expected = svla.expected_action(env);
+      const double t_sv = svla_time();
       const auto verdict = sp.verify(a, expected);
       const double t_dec = t0 + t_sv + verify_time();
       tl.add(side(), t0, t0 + t_sv, "sVLA");

@@ -157,11 +157,16 @@ GpuWorkload rdt_1b(int steps) {
 }
 
 GpuWorkload svla_on_gpu(const std::vector<LinearShape>& layers, const BlockStats& st) {
+  return svla_on_gpu(layers, std::vector<BlockStats>(layers.size(), st));
+}
+
+GpuWorkload svla_on_gpu(const std::vector<LinearShape>& layers, const std::vector<BlockStats>& per_layer) {
   GpuWorkload w;
   w.name = "svla";
-  const double nonzero = std::clamp(st.low + st.high, 0.0, 1.0);
   int i = 0;
   for (const auto& s : layers) {
+    const BlockStats st = size_t(i) < per_layer.size() ? per_layer[i] : BlockStats{0, 1, 0};
+    const double nonzero = std::clamp(st.low + st.high, 0.0, 1.0);
     GpuLayer l;
     l.name = fmt::format("svla.L{}", i++);
     l.flops = 2.0 * s.n * double(s.k) * s.m * nonzero;

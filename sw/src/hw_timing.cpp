@@ -37,6 +37,14 @@ double AnalyticHwTiming::svla_seconds(const std::vector<LinearShape>& layers, co
   return cyc / p_.clock_hz + p_.host_link_us * 1e-6;
 }
 
+double AnalyticHwTiming::svla_seconds(const std::vector<LinearShape>& layers,
+                                      const std::vector<BlockStats>& per_layer) const {
+  double cyc = 0;
+  for (size_t i = 0; i < layers.size(); ++i)
+    cyc += layer_cycles(layers[i], i < per_layer.size() ? per_layer[i] : BlockStats{0, 1, 0});
+  return cyc / p_.clock_hz + p_.host_link_us * 1e-6;
+}
+
 double AnalyticHwTiming::state_predict_seconds(int n_objects) const {
   return (p_.sp_fixed_cycles + p_.sp_cycles_per_object * std::max(0, n_objects)) / p_.clock_hz +
          p_.host_link_us * 1e-6;

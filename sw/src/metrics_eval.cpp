@@ -66,7 +66,9 @@ SuiteResult evaluate_suite(const std::string& suite, const EvalSettings& s, cons
       const bool keep = (m == s.timeline_mode && e == 0);
       Timeline tl;
       tl.keep = keep;
-      eps.push_back(run_episode(m, *env, *ps.vla, *ps.svla, sp, pf, s.dp, &tl));
+      Platform pe = pf;
+      pe.svla_stats = ps.svla_stats;
+      eps.push_back(run_episode(m, *env, *ps.vla, *ps.svla, sp, pe, s.dp, &tl));
       if (keep) res.timeline = std::move(tl);
       if (s.progress)
         s.progress(fmt::format("{} {} episode {}/{}: {} in {} actions", suite, mode_name(m), e + 1, s.episodes,

@@ -54,6 +54,10 @@ struct Platform {
   GpuWorkload vla_single;            // one VLA inference predicting 1 action (v1)
   int hidden = 256;                  // sVLA hidden width (see svla_layers)
   bool svla_openvla = false;         // time the sVLA as OpenVLA-7B's decoder (openvla_svla_layers)
+  // Per-layer block statistics of the sVLA's last frame, from the sVLA itself
+  // (called right after expected_action); false = not available (e.g. a dense
+  // refresh frame), then the frame's own statistics are used for every layer.
+  std::function<bool(std::vector<BlockStats>& per_layer)> svla_stats;
   double t_z = 0.2, t_h = 2.0;       // block thresholds (feature units) for the block statistics
 };
 

@@ -74,6 +74,8 @@ struct BlockStats {
   double zero = 0, low = 1, high = 0;  // fractions of blocks
 };
 GpuWorkload svla_on_gpu(const std::vector<LinearShape>& layers, const BlockStats& stats);
+// Same with one BlockStats per layer (layers beyond per_layer.size() are dense).
+GpuWorkload svla_on_gpu(const std::vector<LinearShape>& layers, const std::vector<BlockStats>& per_layer);
 // State prediction / verification as small GPU kernels (distance, reduce, compare).
 GpuWorkload state_predict_on_gpu(int n_objects);
 GpuWorkload verify_on_gpu();

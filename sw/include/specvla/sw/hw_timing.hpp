@@ -17,6 +17,8 @@ class HwTiming {
   // sVLA inference of one frame: the given linear layers with the frame's
   // block statistics (fractions of zero / low / high blocks).
   virtual double svla_seconds(const std::vector<LinearShape>& layers, const BlockStats& stats) const = 0;
+  // Same with one BlockStats per layer (layers beyond per_layer.size() are dense).
+  virtual double svla_seconds(const std::vector<LinearShape>& layers, const std::vector<BlockStats>& per_layer) const = 0;
   virtual double state_predict_seconds(int n_objects) const = 0;
   virtual double verify_seconds() const = 0;
   virtual double busy_power_w() const = 0;
@@ -49,6 +51,7 @@ class AnalyticHwTiming final : public HwTiming {
   explicit AnalyticHwTiming(AnalyticHwParams p = {});
   std::string name() const override { return "analytic stand-in (issue 7)"; }
   double svla_seconds(const std::vector<LinearShape>& layers, const BlockStats& stats) const override;
+  double svla_seconds(const std::vector<LinearShape>& layers, const std::vector<BlockStats>& per_layer) const override;
   double layer_cycles(const LinearShape& s, const BlockStats& stats) const;
   double state_predict_seconds(int n_objects) const override;
   double verify_seconds() const override;

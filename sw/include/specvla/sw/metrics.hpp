@@ -52,6 +52,7 @@ struct PolicyParams {
 struct PolicySet {
   std::unique_ptr<Vla> vla;
   std::unique_ptr<SVla> svla;
+  std::function<bool(std::vector<BlockStats>&)> svla_stats;  // optional, see Platform::svla_stats
 };
 using EnvFactory = std::function<std::unique_ptr<TaskEnv>(const std::string& suite)>;
 using PolicyFactory = std::function<PolicySet(TaskEnv& env, const PolicyParams& p)>;
