@@ -140,6 +140,10 @@ void print_ablation(std::ostream& os, const std::vector<SuiteResult>& r) {
                a["specvla_speedup_vs_dadu_corki"].get<double>());
   }
   fmt::print(os, "(paper: SpecVLA generates an action every ~{:.0f} ms)\n", a["specvla_per_action_ms"].get<double>());
+  fmt::print(os,
+             "(v4/v5 execute an action while verifying it, so each reject costs a reverse motion of one control "
+             "period;\n v3 rejects before moving. v5 vs v4 only differs by where the sVLA runs: see the GPU2 / HW "
+             "busy columns.)\n");
 }
 
 void print_sweep(std::ostream& os, const std::vector<SweepPoint>& pts) {
