@@ -1,0 +1,57 @@
+// Co-simulation runs (docs/cosim.md): a closed-loop v5 episode of the host
+// software with the Verilated RTL as the hardware module (run_live), and the
+// replay of a saved trace without the host software (run_replay). Both return
+// the per-step log of decisions and RTL / modeled cycles; a live run can write
+// its trace (sw/trace.hpp format), and replaying it must give the same log.
+#pragma once
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cosim_engine.hpp"
+#include "specvla/sw/dataflow.hpp"
+
+namespace specvla::cosim {
+
+struct LiveOptions {
+  std::string suite = "libero_spatial";
+  uint64_t seed = 1;
+  int rows = 16, cols = 64, hidden = 64;  // sVLA frame and hidden width (affordable RTL size)
+  int L = 8;
+  double t_s = 5.0, t_d = 0.2, t_z = 0.2, t_h = 2.0;  // paper's thresholds
+  int perturb = 2;          // object perturbations per episode (as specvla_eval's default)
+  std::string noise = "none";
+  int step_cap = 0;         // 0: the suite's default
+  std::string device = "a100_pcie_80gb";
+  std::string workload = "openvla_7b";
+  std::string trace_out;    // write the episode's trace here (empty: none)
+  EngineOptions engine;
+  void validate() const;    // throws std::invalid_argument
+};
+
+struct CosimReport {
+  std::string source;       // "live <suite> seed <n>" or "replay <file>"
+  std::vector<StepLog> steps;
+  int robot_steps = 0;      // live: environment steps incl. rollbacks; replay: trace step records
+  bool success = false;     // live only
+  int verified = 0, accepted = 0, rejected = 0, active = 0, inactive = 0, svla_frames = 0;
+  double wall_episode_s = 0;  // live: the dataflow's episode time with RTL timing
+  double hwm_busy_s = 0;      // live: hardware module busy time in that timeline
+  double host_seconds = 0;    // host time the co-simulation took
+  uint64_t rtl_cycles_simulated = 0;  // clock cycles simulated by all RTL units
+  int64_t rtl_cycles = 0;     // sum of the per-step RTL cycle counts
+  double modeled_cycles = 0;  // same for the analytic stand-in
+  uint64_t digest() const;    // hash of every decision and RTL cycle count of the log
+};
+
+CosimReport run_live(const LiveOptions& o);
+// Throws sw::TraceError on a malformed trace, Mismatch when the RTL disagrees
+// with the golden model or with the decisions recorded in the trace.
+CosimReport run_replay(const std::string& path, const EngineOptions& eo);
+
+void print_report(std::FILE* f, const CosimReport& r, int max_rows);
+// Per-step table: step, decisions, RTL and modeled cycles per unit.
+void write_csv(const std::string& path, const CosimReport& r);
+
+}  // namespace specvla::cosim

@@ -1,0 +1,24 @@
+# RTL co-simulation (docs/cosim.md): live episode with the RTL in the loop,
+# replay of its trace, corrupted / forged traces, injected faults; the command
+# with defaults and with a fault. The long test runs a full-length episode at a
+# larger frame size (DISABLED_ in the quick list, run with the long label).
+add_executable(test_cosim ${CMAKE_CURRENT_SOURCE_DIR}/test_cosim.cpp)
+target_link_libraries(test_cosim PRIVATE specvla_tb_cosim GTest::gtest_main)
+target_compile_options(test_cosim PRIVATE -Wall -Wextra)
+gtest_add_tests(TARGET test_cosim TEST_LIST _cosim_tests)
+set_tests_properties(${_cosim_tests} PROPERTIES LABELS "quick;rtl;cosim" TIMEOUT 900)
+
+add_test(NAME cosim_command_default COMMAND specvla_cosim --rows-shown 4)
+set_tests_properties(cosim_command_default PROPERTIES LABELS "quick;rtl;cosim" TIMEOUT 900
+  PASS_REGULAR_EXPRESSION "0 mismatches.*episode steps/s")
+# An injected fault must end the command with the mismatch report (exit 1).
+add_test(NAME cosim_command_fault COMMAND specvla_cosim --step-cap 40 --fault pe --fault-step 10)
+set_tests_properties(cosim_command_fault PROPERTIES LABELS "quick;rtl;cosim" TIMEOUT 900
+  PASS_REGULAR_EXPRESSION "co-simulation mismatch at step [0-9]+, sVLA layer.*waveform: .*\\.fst")
+add_test(NAME cosim_command_bad_option COMMAND specvla_cosim --cols 40)
+set_tests_properties(cosim_command_bad_option PROPERTIES LABELS "quick;cosim" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "multiples of 32")
+
+add_test(NAME cosim_long_episode COMMAND test_cosim --gtest_also_run_disabled_tests
+  --gtest_filter=CosimLong.DISABLED_FullEpisodeAndReplay)
+set_tests_properties(cosim_long_episode PROPERTIES LABELS "long;rtl;cosim" TIMEOUT 7200)

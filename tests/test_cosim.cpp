@@ -1,0 +1,294 @@
+// RTL co-simulation (docs/cosim.md): a closed-loop episode with the Verilated
+// RTL making every hardware decision, its trace replayed without the host
+// software (same decisions and cycles), corrupted and forged traces rejected,
+// and injected RTL-side faults caught with a report and a waveform.
+//
+// SPECVLA_SEED selects the episode seed (default 1; printed).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cosim_run.hpp"
+#include "specvla/sw/trace.hpp"
+#include "tb_common.hpp"
+
+namespace fs = std::filesystem;
+using namespace specvla::cosim;
+namespace sw = specvla::sw;
+
+namespace {
+
+uint64_t episode_seed() { return specvla::tb::seeds(1, 1).front(); }
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::path(SPECVLA_BUILD_DIR) / "cosim-test";
+  fs::create_directories(d);
+  return d / name;
+}
+
+// Small but complete: 16 x 64 frames, hidden 64, the suite's episode cut at 60 steps.
+LiveOptions small_options(const std::string& trace) {
+  LiveOptions o;
+  o.seed = episode_seed();
+  o.step_cap = 60;
+  o.trace_out = trace;
+  o.engine.wave_prefix = "test_cosim";
+  return o;
+}
+
+std::vector<uint8_t> slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+void spit(const fs::path& p, const std::vector<uint8_t>& b) {
+  std::ofstream f(p, std::ios::binary | std::ios::trunc);
+  f.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+}
+
+void expect_same_log(const CosimReport& a, const CosimReport& b) {
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (size_t i = 0; i < a.steps.size(); ++i) {
+    const StepLog &x = a.steps[i], &y = b.steps[i];
+    SCOPED_TRACE(testing::Message() << "step " << x.step);
+    EXPECT_EQ(x.step, y.step);
+    EXPECT_EQ(x.has_state, y.has_state);
+    EXPECT_EQ(x.active, y.active);
+    EXPECT_EQ(x.objects, y.objects);
+    EXPECT_EQ(x.sp_cycles, y.sp_cycles);
+    EXPECT_EQ(x.verified, y.verified);
+    EXPECT_EQ(x.accept, y.accept);
+    EXPECT_EQ(x.terminate, y.terminate);
+    EXPECT_EQ(x.dist_raw, y.dist_raw);
+    EXPECT_EQ(x.verify_cycles, y.verify_cycles);
+    EXPECT_EQ(x.svla, y.svla);
+    EXPECT_EQ(x.refresh, y.refresh);
+    for (int l = 0; l < 2; ++l) {
+      EXPECT_EQ(x.layer[l].pre_cycles, y.layer[l].pre_cycles) << "layer " << l + 1;
+      EXPECT_EQ(x.layer[l].pe_cycles, y.layer[l].pe_cycles) << "layer " << l + 1;
+      EXPECT_EQ(x.layer[l].zero, y.layer[l].zero);
+      EXPECT_EQ(x.layer[l].low, y.layer[l].low);
+      EXPECT_EQ(x.layer[l].high, y.layer[l].high);
+    }
+  }
+  EXPECT_EQ(a.digest(), b.digest());
+}
+
+// Shared by the tests of one process: the live episode and its trace.
+struct Live {
+  CosimReport rep;
+  fs::path trace;
+};
+const Live& live() {
+  static const Live l = [] {
+    Live x;
+    x.trace = scratch("quick.trace");
+    fmt::print("episode seed {} (SPECVLA_SEED to replay)\n", episode_seed());
+    x.rep = run_live(small_options(x.trace.string()));
+    print_report(stdout, x.rep, 8);
+    return x;
+  }();
+  return l;
+}
+
+// The waveform files named in a mismatch ("a.fst and b.fst (note)").
+std::vector<std::string> wave_files(const std::string& w) {
+  std::string s = w.substr(0, w.find(" ("));
+  std::vector<std::string> out;
+  for (size_t pos = 0;;) {
+    const size_t k = s.find(" and ", pos);
+    out.push_back(s.substr(pos, k == std::string::npos ? std::string::npos : k - pos));
+    if (k == std::string::npos) break;
+    pos = k + 5;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Cosim, LiveEpisodeRunsWithTheRtlInTheLoop) {
+  const CosimReport& r = live().rep;
+  // The RTL made every state prediction and verification of the episode, and
+  // ran both sVLA layers of every verified frame (the engine throws on the
+  // first difference from the golden model, so reaching here means zero).
+  ASSERT_FALSE(r.steps.empty());
+  EXPECT_GT(r.verified, 0);
+  EXPECT_GT(r.active + r.inactive, 0);
+  EXPECT_EQ(r.svla_frames, r.verified);  // one frame per verification in v5
+  for (const StepLog& s : r.steps) {
+    SCOPED_TRACE(testing::Message() << "step " << s.step);
+    EXPECT_TRUE(s.has_state);  // v5 predicts the state before every forward action
+    // docs/arch.md: result 3 cycles after the last beat (header + one beat per object).
+    EXPECT_EQ(s.sp_cycles, s.objects + 4);
+    if (s.verified) {
+      EXPECT_EQ(s.verify_cycles, 4);
+      EXPECT_EQ(s.terminate, s.accept);  // the termination pulse follows every accept
+      EXPECT_TRUE(s.svla);
+    }
+    if (s.svla)
+      for (int l = 0; l < 2; ++l) {
+        EXPECT_TRUE(s.layer[l].ran);
+        EXPECT_GT(s.layer[l].pe_cycles, 0);
+        EXPECT_EQ(s.layer[l].zero + s.layer[l].low + s.layer[l].high, 16 * 2);  // 16 rows x 2 blocks
+      }
+  }
+  EXPECT_GT(r.wall_episode_s, 0);
+  EXPECT_GT(r.hwm_busy_s, 0);
+  EXPECT_GT(r.rtl_cycles_simulated, 0u);
+}
+
+TEST(Cosim, ReplayOfTheTraceGivesTheSameDecisionsAndCycles) {
+  const Live& l = live();
+  const CosimReport r = run_replay(l.trace.string(), EngineOptions{});
+  print_report(stdout, r, 4);
+  expect_same_log(l.rep, r);
+}
+
+TEST(Cosim, TheTraceRecordsTheRtlDecisions) {
+  // The dataflow wrote what the RTL decided (independently of the engine's log).
+  const Live& l = live();
+  const sw::Trace t = sw::read_trace(l.trace.string());
+  size_t j = 0;
+  int verified = 0;
+  for (const sw::TraceStep& ts : t.steps) {
+    if (ts.state == sw::EnvState::Unknown) continue;  // rollback steps
+    while (j < l.rep.steps.size() && l.rep.steps[j].step < ts.step) ++j;
+    ASSERT_LT(j, l.rep.steps.size());
+    const StepLog& s = l.rep.steps[j];
+    ASSERT_EQ(s.step, ts.step);
+    EXPECT_EQ(s.active, ts.state == sw::EnvState::Active) << "step " << ts.step;
+    EXPECT_EQ(s.verified, ts.verify != sw::Verify::None) << "step " << ts.step;
+    if (s.verified) {
+      ++verified;
+      EXPECT_EQ(s.accept, ts.verify == sw::Verify::Accept) << "step " << ts.step;
+      ASSERT_TRUE(ts.l1.has_value());
+      EXPECT_EQ(*ts.l1, std::ldexp(static_cast<double>(s.dist_raw), -26)) << "step " << ts.step;
+    }
+  }
+  EXPECT_EQ(verified, l.rep.verified);
+}
+
+TEST(Cosim, CorruptedTraceIsRejected) {
+  const Live& l = live();
+  const auto good = slurp(l.trace);
+  ASSERT_GT(good.size(), 1000u);
+  const fs::path bad = scratch("corrupt.trace");
+  auto b = good;
+  b[b.size() / 2] ^= 0x10;  // a bit flip inside a record
+  spit(bad, b);
+  try {
+    run_replay(bad.string(), EngineOptions{});
+    ADD_FAILURE() << "bit flip accepted";
+  } catch (const sw::TraceError& e) {
+    EXPECT_NE(std::string(e.what()).find("checksum mismatch"), std::string::npos) << e.what();
+  }
+  spit(bad, std::vector<uint8_t>(good.begin(), good.begin() + static_cast<long>(good.size() - 30)));  // cut
+  try {
+    run_replay(bad.string(), EngineOptions{});
+    ADD_FAILURE() << "truncated trace accepted";
+  } catch (const sw::TraceError& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(run_replay(scratch("does-not-exist.trace").string(), EngineOptions{}), std::runtime_error);
+}
+
+TEST(Cosim, ForgedDecisionInAValidTraceIsRejected) {
+  // A trace with a correct checksum whose recorded decision differs from what
+  // the RTL (and the golden model) decide: the replay stops at that step.
+  const Live& l = live();
+  sw::Trace t = sw::read_trace(l.trace.string());
+  int64_t forged = -1;
+  for (auto& ts : t.steps)
+    if (ts.verify != sw::Verify::None && forged < 0) {
+      ts.verify = ts.verify == sw::Verify::Accept ? sw::Verify::Reject : sw::Verify::Accept;
+      forged = ts.step;
+    }
+  ASSERT_GE(forged, 0);
+  const fs::path p = scratch("forged.trace");
+  {
+    sw::TraceWriter w(p.string(), t.header);
+    for (const auto& tw : t.weights) w.add_weights(tw);
+    for (const auto& ts : t.steps) w.add_step(ts);
+    w.close();
+  }
+  try {
+    run_replay(p.string(), EngineOptions{});
+    ADD_FAILURE() << "forged decision accepted";
+  } catch (const Mismatch& m) {
+    EXPECT_EQ(m.step, forged);
+    EXPECT_EQ(m.unit, "trace decision");
+    EXPECT_NE(std::string(m.what()).find("recorded in the trace"), std::string::npos) << m.what();
+  }
+}
+
+class CosimFault : public testing::TestWithParam<FaultKind> {};
+
+TEST_P(CosimFault, InjectedRtlFaultIsCaughtWithReportAndWaveform) {
+  const Live& l = live();
+  // Inject from the middle of the episode: the first eligible transaction from there on.
+  const int64_t at = l.rep.steps[l.rep.steps.size() / 2].step;
+  EngineOptions eo;
+  eo.fault = Fault{GetParam(), at};
+  eo.wave_prefix = "test_cosim_fault_" + to_string(GetParam());
+  try {
+    run_replay(l.trace.string(), eo);
+    FAIL() << "fault " << to_string(GetParam()) << " not detected";
+  } catch (const Mismatch& m) {
+    fmt::print("{}\n", m.what());
+    EXPECT_GE(m.step, at);
+    const std::string msg = m.what();
+    for (const char* part : {"co-simulation mismatch at step", "expected:", "got:", "waveform:", "injected fault"})
+      EXPECT_NE(msg.find(part), std::string::npos) << part;
+    if (GetParam() == FaultKind::SpThreshold) {
+      EXPECT_EQ(m.unit, "state predictor (verification)");
+    } else {
+      EXPECT_EQ(m.layer > 0, true);
+      EXPECT_NE(m.where.find(GetParam() == FaultKind::PreThreshold ? "condensed stream: row" : "output dY row"),
+                std::string::npos)
+          << m.where;
+    }
+    EXPECT_NE(m.wave.find("same result"), std::string::npos) << m.wave;  // reproduced in the waveform run
+    for (const std::string& f : wave_files(m.wave)) {
+      EXPECT_TRUE(fs::exists(f)) << f;
+      EXPECT_GT(fs::file_size(f), 100u) << f;
+      fs::remove(f);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, CosimFault,
+                         testing::Values(FaultKind::SpThreshold, FaultKind::PreThreshold, FaultKind::PeWeight),
+                         [](const testing::TestParamInfo<FaultKind>& i) { return to_string(i.param); });
+
+TEST(Cosim, BadOptionsAreRejected) {
+  LiveOptions o;
+  o.cols = 48;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  o = LiveOptions{};
+  o.t_z = 3, o.t_h = 2;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  o = LiveOptions{};
+  o.t_s = std::nan("");
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  EXPECT_THROW(parse_fault("bogus"), std::invalid_argument);
+}
+
+// Long: the suite's full-length episode (no step cap) at a larger frame, live and replayed.
+TEST(CosimLong, DISABLED_FullEpisodeAndReplay) {
+  LiveOptions o;
+  o.seed = episode_seed();
+  o.suite = "libero_goal";
+  o.rows = 32;
+  o.cols = 128;
+  o.hidden = 128;
+  o.trace_out = scratch("long.trace").string();
+  const CosimReport a = run_live(o);
+  print_report(stdout, a, 20);
+  EXPECT_GT(a.verified, 0);
+  const CosimReport b = run_replay(o.trace_out, EngineOptions{});
+  expect_same_log(a, b);
+}
