@@ -31,13 +31,13 @@ TEST(Vla, ChunkIsExpertPlanPlusGrowingError) {
   const int L = 8;
   const std::vector<Action> plan = env->expert_plan(env->observe(), L);
   // Without error the chunk is the plan.
-  ChunkVla exact(1, VlaErrorModel{0.0, 0.0});
+  ChunkVla exact(1, VlaErrorModel{0.0, 0.0, 1.0});
   const std::vector<Action> c0 = exact.predict_chunk(*env, L);
   ASSERT_EQ(c0.size(), static_cast<size_t>(L));
   for (int k = 0; k < L; ++k)
     for (int d = 0; d < ACTION_DIMS; ++d) ASSERT_DOUBLE_EQ(c0[k].v[d], plan[k].v[d]);
   // With the error model, the spread of chunk - plan grows as sigma0 (1 + growth k).
-  const VlaErrorModel em{0.05, 0.15};
+  const VlaErrorModel em{0.05, 0.15, 1.0};
   ChunkVla vla(7, em);
   const ActionBounds b = env->bounds();
   std::vector<double> sq(L, 0.0);
@@ -62,7 +62,13 @@ TEST(Vla, ChunkIsExpertPlanPlusGrowingError) {
   ChunkVla a(9), bb(9);
   EXPECT_EQ(a.predict_chunk(*env, 4)[3].v, bb.predict_chunk(*env, 4)[3].v);
   EXPECT_THROW(a.predict_chunk(*env, 0), std::invalid_argument);
-  EXPECT_THROW(ChunkVla(1, VlaErrorModel{std::nan(""), 0}), std::invalid_argument);
+  EXPECT_THROW(ChunkVla(1, VlaErrorModel{std::nan(""), 0, 1}), std::invalid_argument);
+  EXPECT_THROW(ChunkVla(1, VlaErrorModel{0.05, 0.1, -1}), std::invalid_argument);
+  // rot_scale = 0 leaves the rotation dimensions exactly as planned.
+  ChunkVla norot(3, VlaErrorModel{0.05, 0.15, 0.0});
+  const std::vector<Action> nr = norot.predict_chunk(*env, L);
+  for (int k = 0; k < L; ++k)
+    for (int d = 3; d < 6; ++d) EXPECT_EQ(nr[k].v[d], plan[k].v[d]);
 }
 
 TEST(Svla, FitBeatsMeanPredictorAndReportsError) {

@@ -99,6 +99,7 @@ void accumulate_residual(const QuantizedResidual& qr, const SvlaWeightMat& w, do
 void VlaErrorModel::validate() const {
   finite_nonneg(sigma0, "VLA sigma0");
   finite_nonneg(growth, "VLA error growth");
+  finite_nonneg(rot_scale, "VLA rotation error scale");
 }
 
 ChunkVla::ChunkVla(uint64_t seed, const VlaErrorModel& err) : seed_(seed), err_(err) { err_.validate(); }
@@ -111,7 +112,7 @@ std::vector<Action> ChunkVla::predict_chunk(const TaskEnv& env, int L) {
   Rng r(hash_seed(seed_, calls_++, static_cast<uint64_t>(obs.step)));
   for (int k = 0; k < L; ++k) {
     const double s = err_.sigma0 * (1.0 + err_.growth * k);
-    for (int d = 0; d < 6; ++d) plan[k].v[d] += r.normal(0.0, s * half_range(b, d));
+    for (int d = 0; d < 6; ++d) plan[k].v[d] += r.normal(0.0, s * (d >= 3 ? err_.rot_scale : 1.0) * half_range(b, d));
     plan[k] = clamp_to(plan[k], b);
   }
   return plan;

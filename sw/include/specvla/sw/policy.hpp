@@ -40,9 +40,14 @@ namespace specvla::sw {
 // The gripper dimension is taken from the plan unchanged. Both numbers are
 // assumptions (no published per-step error of OpenVLA/RDT chunks exists to copy):
 // 5% of the half range for the first action, growing 15% per chunk index.
+// `rot_scale` multiplies the std of the three rotation dimensions (default 1:
+// the same relative error everywhere). With LIBERO's +-0.5 rad rotation range
+// and an expert that hardly rotates, the rotation noise dominates the weighted
+// L1 of the verification (weights 1/sigma of the expert's actions); see docs/sw.md.
 struct VlaErrorModel {
   double sigma0 = 0.05;
   double growth = 0.15;
+  double rot_scale = 1.0;
   void validate() const;  // finite and >= 0, else std::invalid_argument
 };
 
