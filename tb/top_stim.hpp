@@ -2,6 +2,7 @@
 // redundancy (most blocks change little, some a lot), random weights, random
 // registers within what the RTL accepts.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <random>
 
@@ -28,7 +29,7 @@ inline LayerCase random_case(std::mt19937_64& rng, const TopConfig& c, double p_
   auto ui = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
   LayerCase lc;
   const int rows = ui(1, max_rows);
-  const int kb = ui(1, c.max_k_blocks());
+  const int kb = ui(1, std::min(c.max_k_blocks(), c.lanes * (c.bb_depth / 2)));  // one row must fit
   const int k = kb * param::BLOCK - (ui(0, 3) == 0 ? ui(0, param::BLOCK - 1) : 0);
   lc.cols = ui(1, 3 * c.pe_per_line);
   lc.prev = FeatMat(rows, k);

@@ -165,4 +165,30 @@ TYPED_TEST(Top, RegistersAndBadConfig) {
   EXPECT_FALSE(res.err);
 }
 
+// The small layer of the cycle diagram in docs/arch.md: 2 rows x 2 blocks ->
+// 4 columns, latency 4, ideal memory. PRE and WLOAD lengths derived by hand
+// from the RTL structure (19 and 14 cycles).
+TEST(TopDirected, SmallLayerPhaseCycles) {
+  const TopConfig c = Cfg<Vtop_l2p4>::get();
+  FeatMat cur = FeatMat::Constant(2, 64, 3), prev = FeatMat::Constant(2, 64, 1);
+  pe::WeightMat w = pe::WeightMat::Constant(64, 4, 2);
+  PreprocConfig pp;  // tz 0: no zero blocks; th = max: every block low
+  pp.th = (1u << 22) - 1;
+  pp.qm = 1;  // SH = 0: code = dX = 2
+  LayerRegs r = make_regs(2, 2, 4, pp, 0, false, c);
+  r.tile_outer = false;
+  ASSERT_EQ(r.grp_rows, 2);
+  const YMat yp = YMat::Zero(2, 4);
+  const auto wp = pad_weights(w, 2, 1, c);
+  const auto ref = layer_step(cur, prev, wp, yp, r, c);
+  TopHarness<Vtop_l2p4> h("top_directed_small", c);
+  Memory mem(MemTiming{});
+  const RunResult res = h.run_layer(mem, cur, prev, wp, yp, r);
+  EXPECT_EQ(first_mismatch(res.y, ref.y), "");
+  EXPECT_EQ(res.y(0, 0), 64 * 2 * 2);  // 64 elements x weight 2 x code 2 (independent of the model)
+  EXPECT_EQ(res.cnt[PRE_CYC], 19u);
+  EXPECT_EQ(res.cnt[WLOAD_CYC], 14u);
+  check_perf(res, ref, r, c, MemTiming{}, 0, "directed_small");
+}
+
 }  // namespace
