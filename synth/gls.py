@@ -10,7 +10,10 @@ random inputs (every input port, new value each cycle at the falling edge; an
 asynchronous reset at the start and another in the middle of the run) and
 compares every output bit at the next falling edge. An output bit the RTL
 leaves unknown (an unreset register not yet written) is not compared; a known
-RTL bit must be matched exactly (a gate-level X is a mismatch).
+RTL bit must be matched exactly: a differing known value is always a mismatch,
+a gate-level X is one after the first --warmup cycles (64). Before that, the
+RTL's X-optimism on unreset registers (an `if` on X takes the else branch) can
+give a known RTL output where gates correctly propagate X.
 
 Seeds: SPECVLA_SEED=<s> runs that seed only; SPECVLA_SEEDS=<n> (default 3)
 runs seeds 1..n. Each seed is printed. On a mismatch the first differing
@@ -52,7 +55,7 @@ def netlist_ports(netlist, module):
     return ports
 
 
-def testbench(top, params, ports, clk, rst, cycles):
+def testbench(top, params, ports, clk, rst, cycles, warmup):
     L = ["`timescale 1ns / 1ps", "module gls_tb;"]
     ins = [p for p in ports if p[1] == "input"]
     outs = [p for p in ports if p[1] == "output"]
@@ -66,7 +69,7 @@ def testbench(top, params, ports, clk, rst, cycles):
     conn_g = ", ".join(f".{n}({n})" if d == "input" else f".{n}(gl_{n})" for n, d, _ in ports)
     L.append(f"  {top} {'#(' + pstr + ') ' if pstr else ''}u_rtl ({conn_r});")
     L.append(f"  {top}_gl u_gl ({conn_g});")
-    L.append("  integer seed, seed0, cyc, i, errors, ncyc;")
+    L.append("  integer seed, seed0, cyc, i, errors, ncyc, warmup;")
     L.append("  reg dump;")
     L.append("  task automatic randomize_inputs;")
     L.append("    begin")
@@ -81,7 +84,8 @@ def testbench(top, params, ports, clk, rst, cycles):
     L.append("    begin")
     for n, _d, w in outs:
         L.append(f"      for (i = 0; i < {w}; i = i + 1)")
-        L.append(f"        if (rtl_{n}[i] !== 1'bx && rtl_{n}[i] !== gl_{n}[i]) begin")
+        L.append(f"        if (rtl_{n}[i] !== 1'bx && rtl_{n}[i] !== gl_{n}[i] &&")
+        L.append(f"            (gl_{n}[i] !== 1'bx || cyc >= warmup)) begin")
         L.append("          if (errors == 0)")
         L.append(f"            $display(\"GLS MISMATCH cycle %0d output {n}[%0d]: rtl %b gl %b (rtl %h, gl %h)\","
                  f" cyc, i, rtl_{n}[i], gl_{n}[i], rtl_{n}, gl_{n});")
@@ -93,6 +97,7 @@ def testbench(top, params, ports, clk, rst, cycles):
     L.append("    if (!$value$plusargs(\"seed=%d\", seed)) seed = 1;")
     L.append("    seed0 = seed;")
     L.append(f"    if (!$value$plusargs(\"cycles=%d\", ncyc)) ncyc = {cycles};")
+    L.append(f"    if (!$value$plusargs(\"warmup=%d\", warmup)) warmup = {warmup};")
     L.append("    dump = $test$plusargs(\"dump\");")
     L.append("    if (dump) begin $dumpfile(\"gls.fst\"); $dumpvars(0, gls_tb); end")
     L.append("    errors = 0;")
@@ -147,6 +152,9 @@ def main(argv=None):
     ap.add_argument("--unit", required=True)
     ap.add_argument("--cycles", type=int, default=2000)
     ap.add_argument("--work", default=None)
+    ap.add_argument("--warmup", type=int, default=64,
+                    help="cycles after the first reset during which a gate-level X against a known RTL "
+                         "bit is tolerated (unreset registers: RTL if/case X-optimism)")
     ap.add_argument("--clock", default="clk_i")
     ap.add_argument("--reset", default="rst_ni")
     ap.add_argument("--netlist", default=None, help="override the netlist (for the self-test of this check)")
@@ -169,7 +177,7 @@ def main(argv=None):
         rst = args.reset if args.reset in names else None
         tb = os.path.join(work, "gls_tb.v")
         with open(tb, "w") as f:
-            f.write(testbench(u["top"], u.get("params", {}), ports, clk, rst, args.cycles))
+            f.write(testbench(u["top"], u.get("params", {}), ports, clk, rst, args.cycles, args.warmup))
         sim = os.path.join(work, "gls.vvp")
         rtl = [os.path.join(ROOT, x) for x in u["files"]]
         cmd = ["iverilog", "-g2012", "-o", sim, "-I", os.path.join(ROOT, "rtl"), "-s", "gls_tb",
