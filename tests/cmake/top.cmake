@@ -33,3 +33,7 @@ if(SPECVLA_LONG)
   target_link_libraries(test_top_full PRIVATE specvla_tb_top specvla_vtop_full GTest::gtest_main)
   gtest_discover_tests(test_top_full PROPERTIES LABELS "long;rtl;top" TIMEOUT 7200 DISCOVERY_TIMEOUT 120)
 endif()
+
+add_executable(test_perf_model_sw ${CMAKE_CURRENT_SOURCE_DIR}/test_perf_model_sw.cpp)
+target_link_libraries(test_perf_model_sw PRIVATE specvla_sw GTest::gtest_main)
+gtest_discover_tests(test_perf_model_sw PROPERTIES LABELS "quick;model;top")
