@@ -52,6 +52,8 @@ void run(uint64_t seed, bool noisy) {
   RtlEngine rtl(fmt::format("top_seq_{}_{}", noisy ? "noisy" : "ideal", seed), w.hw.top, mt);
   const wl::Engine e = rtl.engine();
   w.hw.dram.latency = mt.latency;
+  // Wait states as a bandwidth derating: a word per 1 / (1 - p) cycles.
+  w.hw.dram.bytes_per_cycle = 64.0 * (1.0 - std::max(mt.req_stall, mt.rsp_gap));
   const wl::SequenceReport rep = wl::run_sequence(w, net, frames, &e);
   if (!rep.mismatch.empty()) FAIL() << "seed " << seed << ": " << rep.mismatch << "; FST " << rtl.h.dut().keep();
   ASSERT_EQ(rep.steps.size(), frames.size() * net.size());
@@ -63,7 +65,9 @@ void run(uint64_t seed, bool noisy) {
     high += s.high;
     const double err = (static_cast<double>(s.timing.cycles) - s.rtl_cycles) / s.rtl_cycles;
     worst = std::max(worst, std::abs(err));
-    if (!noisy) EXPECT_LE(std::abs(err), 0.05) << "frame " << s.frame << " layer " << s.layer << " seed " << seed;
+    // Ideal memory: the 5 % target. Random wait states: the model only knows
+    // the derated bandwidth; a loose bound catches gross regressions.
+    EXPECT_LE(std::abs(err), noisy ? 0.25 : 0.05) << "frame " << s.frame << " layer " << s.layer << " seed " << seed;
   }
   fmt::print("[seq] seed {} {} memory: {} frames x {} layers bit-exact; blocks zero {} low {} high {}; "
              "max |perf err| {:.2f}%\n", seed, noisy ? "noisy" : "ideal", frames.size(), net.size(), zero, low,
