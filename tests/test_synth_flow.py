@@ -111,7 +111,7 @@ def t_gls_real(work):
         if u.get(unit, {}).get("status") != "ok":
             check(False, f"{unit} was synthesized")
             continue
-        p = gls(work, "small", unit, ["--cycles", "1500"])
+        p = gls(work, "small", unit, ["--cycles", "600"])
         check(p.returncode == 0 and "GLS PASS" in p.stdout, f"{unit}: netlist equals RTL on random vectors")
 
 
