@@ -227,3 +227,40 @@ TEST(Svla, BadInputsRejected) {
   g.rows = 2, g.cols = 32, g.data.assign(64, 0.0);
   EXPECT_THROW(net.forward_quantized(g, env->observe()), std::invalid_argument);
 }
+
+// Closed-loop VLA (one fresh inference per action, what v1 runs): with zero error it
+// is the expert, so it must succeed on every suite within the cap; with the default
+// error model (5 % of the half range per step: 5 mm in ManiSkill) it must still
+// pick the cube. Regression: the expert aborted its grasp on any drift beyond 6 mm
+// (tighter than the world's 12 mm grasp window) and climbed back to the hover
+// height on a 6 mm lateral drift, so with ManiSkill's 5 mm per-step jitter v1
+// never grasped (0/8 pickcube, every episode at the 50-step cap).
+namespace {
+int closed_loop_successes(const std::string& suite, double sigma0, const std::vector<uint64_t>& seeds, int perturb) {
+  EnvOptions o = test::small_opts(8);
+  o.perturb_count = perturb;
+  auto env = make_env(suite, o);
+  int ok = 0;
+  for (uint64_t s : seeds) {
+    env->reset(s);
+    VlaErrorModel em;
+    em.sigma0 = sigma0;
+    ChunkVla vla(s, em);
+    while (!env->done()) env->step(vla.predict_chunk(*env, 1).front());
+    if (env->success()) ++ok;
+    else ADD_FAILURE() << suite << " sigma0 " << sigma0 << " failed, seed " << s << " (SPECVLA_SEED=" << s << ")";
+  }
+  return ok;
+}
+}  // namespace
+
+TEST(Vla, ClosedLoopWithZeroErrorSucceedsOnEverySuite) {
+  const auto seeds = test::seeds(1, 4);
+  for (const std::string& suite : suite_names()) EXPECT_EQ(closed_loop_successes(suite, 0.0, seeds, 2), (int)seeds.size()) << suite;
+}
+
+TEST(Vla, ClosedLoopWithDefaultErrorPicksTheCube) {
+  const auto seeds = test::seeds(1, 8);
+  for (const std::string suite : {"maniskill_pickcube", "libero_spatial", "libero_goal"})
+    EXPECT_EQ(closed_loop_successes(suite, VlaErrorModel{}.sigma0, seeds, 2), (int)seeds.size()) << suite;
+}

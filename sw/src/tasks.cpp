@@ -288,10 +288,13 @@ Action expert(const World& w) {
     const Vec3 tgt = task_target(w, t);
     const Vec3& G = w.grip;
     // Travel: rise first when low and far, then fly at `z_travel`, then descend onto `to`.
-    auto travel = [&](const Vec3& to, double z_travel, double xy_tol) {
+    // A lateral error below `recentre` is corrected at the current height
+    // instead of climbing back to `z_travel` (0 = always climb).
+    auto travel = [&](const Vec3& to, double z_travel, double xy_tol, double recentre = 0.0) {
       const double dxy = dist_xy(G, to);
       if (dxy > xy_tol) {
         if (G[2] < z_travel - 0.03 && dxy > 0.03) goal = {G[0], G[1], z_travel};
+        else if (dxy < recentre) goal = {to[0], to[1], G[2]};
         else goal = {to[0], to[1], z_travel};
         return false;
       }
@@ -329,9 +332,12 @@ Action expert(const World& w) {
       const bool at_grasp = dist3(G, o.pos) < 0.006;
       if (w.held >= 0) {
         g = -1;
+      } else if (w.grip_cmd == 1 && w.aperture < 1.0 && dist_xy(G, o.pos) < 0.012 && std::abs(G[2] - o.pos[2]) < 0.012) {
+        g = 1;  // still closing around the object (inside the world's 12 mm grasp window): keep closing, re-centre
+        goal = o.pos;
       } else if (w.grip_cmd == 1 && !at_grasp) {
-        g = -1;  // closed on nothing: open in place
-      } else if (travel(o.pos, o.pos[2] + p.hover, 0.006)) {
+        g = -1;  // closed on nothing (or drifted out of the grasp window): open in place
+      } else if (travel(o.pos, o.pos[2] + p.hover, 0.006, 0.02)) {
         if (std::abs(wrap(yaw_goal - w.rpy[2])) > 0.05 && G[2] < o.pos[2] + 0.03)
           goal = {o.pos[0], o.pos[1], G[2]};  // finish aligning before going lower
         if (at_grasp && std::abs(wrap(yaw_goal - w.rpy[2])) < 0.05) g = 1;
