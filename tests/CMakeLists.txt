@@ -2,6 +2,7 @@
 # Labels: "quick" runs by default (`make test` = `ctest -LE long`);
 # "long" are the long regressions (`make test-long`).
 include(GoogleTest)
+include(${PROJECT_SOURCE_DIR}/cmake/specvla_gtest.cmake)
 file(GLOB SPECVLA_TEST_FRAGMENTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cmake/*.cmake")
 list(SORT SPECVLA_TEST_FRAGMENTS)
 foreach(_f IN LISTS SPECVLA_TEST_FRAGMENTS)

@@ -4,15 +4,15 @@
 add_executable(test_pe_model ${CMAKE_CURRENT_SOURCE_DIR}/test_pe_model.cpp)
 target_include_directories(test_pe_model PRIVATE "${PROJECT_SOURCE_DIR}/tb" "${VERILATOR_ROOT}/include")
 target_link_libraries(test_pe_model PRIVATE specvla_model GTest::gtest_main)
-gtest_discover_tests(test_pe_model PROPERTIES LABELS "quick;model;pe")
+specvla_gtest(test_pe_model LABELS quick model pe)
 
 add_executable(test_pe_array ${CMAKE_CURRENT_SOURCE_DIR}/test_pe_array.cpp)
 target_link_libraries(test_pe_array PRIVATE vpe_array_l2p4 vpe_array_l3p8 vpe_array_l2p3a32
   specvla_tb_common GTest::gtest_main)
-gtest_discover_tests(test_pe_array PROPERTIES LABELS "quick;rtl;pe" DISCOVERY_TIMEOUT 60)
+specvla_gtest(test_pe_array LABELS quick rtl pe DISCOVERY_TIMEOUT 60)
 
 if(SPECVLA_LONG)
   add_executable(test_pe_array_full ${CMAKE_CURRENT_SOURCE_DIR}/test_pe_array_full.cpp)
   target_link_libraries(test_pe_array_full PRIVATE vpe_array_full specvla_tb_common GTest::gtest_main)
-  gtest_discover_tests(test_pe_array_full PROPERTIES LABELS "long;rtl;pe" DISCOVERY_TIMEOUT 120)
+  specvla_gtest(test_pe_array_full LABELS long rtl pe DISCOVERY_TIMEOUT 120)
 endif()

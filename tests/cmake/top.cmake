@@ -3,17 +3,17 @@
 # model's own tests; the workload command's error handling.
 add_executable(test_top ${CMAKE_CURRENT_SOURCE_DIR}/test_top.cpp)
 target_link_libraries(test_top PRIVATE specvla_tb_top specvla_vtop_l2p4 specvla_vtop_l2p10 GTest::gtest_main)
-gtest_discover_tests(test_top PROPERTIES LABELS "quick;rtl;top" TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+specvla_gtest(test_top LABELS quick rtl top TIMEOUT 900 DISCOVERY_TIMEOUT 60)
 
 add_executable(test_top_sequence ${CMAKE_CURRENT_SOURCE_DIR}/test_top_sequence.cpp)
 target_link_libraries(test_top_sequence PRIVATE specvla_tb_top specvla_vtop_l2p4 GTest::gtest_main)
 target_compile_definitions(test_top_sequence PRIVATE SPECVLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_top_sequence PROPERTIES LABELS "quick;rtl;top" TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+specvla_gtest(test_top_sequence LABELS quick rtl top TIMEOUT 900 DISCOVERY_TIMEOUT 60)
 
 add_executable(test_perf_model ${CMAKE_CURRENT_SOURCE_DIR}/test_perf_model.cpp)
 target_link_libraries(test_perf_model PRIVATE specvla_model GTest::gtest_main)
 target_compile_definitions(test_perf_model PRIVATE SPECVLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_perf_model PROPERTIES LABELS "quick;model;top")
+specvla_gtest(test_perf_model LABELS quick model top)
 
 # The workload command: bad input gives a clear error and a non-zero exit.
 foreach(_case "unknown;no_such_workload" "malformed;${PROJECT_SOURCE_DIR}/tests/data/top_malformed.json"
@@ -31,9 +31,9 @@ set_tests_properties(workload_openvla7b PROPERTIES LABELS "quick;top" PASS_REGUL
 if(SPECVLA_LONG)
   add_executable(test_top_full ${CMAKE_CURRENT_SOURCE_DIR}/test_top_full.cpp)
   target_link_libraries(test_top_full PRIVATE specvla_tb_top specvla_vtop_full GTest::gtest_main)
-  gtest_discover_tests(test_top_full PROPERTIES LABELS "long;rtl;top" TIMEOUT 7200 DISCOVERY_TIMEOUT 120)
+  specvla_gtest(test_top_full LABELS long rtl top TIMEOUT 7200 DISCOVERY_TIMEOUT 120)
 endif()
 
 add_executable(test_perf_model_sw ${CMAKE_CURRENT_SOURCE_DIR}/test_perf_model_sw.cpp)
 target_link_libraries(test_perf_model_sw PRIVATE specvla_sw GTest::gtest_main)
-gtest_discover_tests(test_perf_model_sw PROPERTIES LABELS "quick;model;top")
+specvla_gtest(test_perf_model_sw LABELS quick model top)
