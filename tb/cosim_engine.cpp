@@ -29,18 +29,6 @@ void Setup::check() const {
   check_config(pre, true);
 }
 
-sp::RealConfig real_config(const sw::SpSettings& s) {
-  sp::RealConfig rc;
-  for (int k = 0; k < sp::DIMS; ++k) {
-    rc.a_low[k] = s.bounds.low[k];
-    rc.a_high[k] = s.bounds.high[k];
-    rc.sigma[k] = s.sigma[k];
-  }
-  rc.t_s = s.t_s;
-  rc.t_d = s.t_d;
-  return rc;
-}
-
 sw::AnalyticHwParams modeled_params(double clock_hz) {
   sw::AnalyticHwParams hp;
   hp.clock_hz = clock_hz;
@@ -381,12 +369,18 @@ RtlHwTiming::RtlHwTiming(Engine& e, RtlSVla& svla, const sw::TaskEnv& env)
     : e_(e), svla_(svla), env_(env), model_(modeled_params(e.setup().clock_hz)) {}
 
 double RtlHwTiming::svla_seconds(const std::vector<sw::LinearShape>& layers, const sw::BlockStats& stats) const {
+  return svla_seconds(layers, std::vector<sw::BlockStats>(layers.size(), stats));
+}
+
+double RtlHwTiming::svla_seconds(const std::vector<sw::LinearShape>& layers,
+                                 const std::vector<sw::BlockStats>& per_layer) const {
   svla_.expected_action(env_);  // the frame the dataflow times now (cached for the verification)
   const StepLog& L = e_.last();
   if (!L.svla || L.step != env_.observe_true().step)
     throw std::logic_error("co-simulation timing: no RTL sVLA frame for the current step");
   double cyc = static_cast<double>(L.layer[0].rtl_cycles() + L.layer[1].rtl_cycles());
-  for (size_t i = 2; i < layers.size(); ++i) cyc += model_.layer_cycles(layers[i], stats);  // pooled readout: modeled
+  for (size_t i = 2; i < layers.size(); ++i)  // pooled readout: modeled (dense unless its stats are given)
+    cyc += model_.layer_cycles(layers[i], i < per_layer.size() ? per_layer[i] : sw::BlockStats{0, 0, 1});
   return cyc / model_.params().clock_hz + model_.params().host_link_us * 1e-6;
 }
 

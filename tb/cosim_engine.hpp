@@ -27,8 +27,7 @@ namespace specvla::cosim {
 
 // Everything the hardware needs, from the host software or from a trace header.
 struct Setup {
-  sp::RealConfig sp_real;
-  sp::Config sp_cfg;
+  sp::Config sp_cfg;  // encoded by the host's StatePredictorAdapter
   PreprocConfig pre;
   int rows = 0, cols = 0, hidden = 0;  // layer 1: rows x cols -> hidden; layer 2: rows x hidden -> hidden
   std::array<pe::WeightMat, 2> w;      // cols x hidden, hidden x hidden (s16)
@@ -37,8 +36,6 @@ struct Setup {
   // Throws std::invalid_argument on sizes the layer path cannot run.
   void check() const;
 };
-// sp::Config of the real configuration, and the RealConfig of a controller's settings.
-sp::RealConfig real_config(const sw::SpSettings& s);
 
 // The analytic stand-in configured like the co-simulated RTL (2 lanes, 2 x 4 PEs).
 sw::AnalyticHwParams modeled_params(double clock_hz);
@@ -178,6 +175,8 @@ class RtlHwTiming final : public sw::HwTiming {
   RtlHwTiming(Engine& e, RtlSVla& svla, const sw::TaskEnv& env);
   std::string name() const override { return "Verilated RTL (co-simulation)"; }
   double svla_seconds(const std::vector<sw::LinearShape>& layers, const sw::BlockStats& stats) const override;
+  double svla_seconds(const std::vector<sw::LinearShape>& layers,
+                      const std::vector<sw::BlockStats>& per_layer) const override;
   double state_predict_seconds(int n_objects) const override;
   double verify_seconds() const override;
   double busy_power_w() const override { return model_.busy_power_w(); }

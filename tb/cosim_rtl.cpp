@@ -37,6 +37,17 @@ std::string to_string(FaultKind k) {
   return "?";
 }
 
+// Verilator 5.006 erases a model's scopes through the *thread's* current
+// context (Verilated::threadContextp(), set by the last model constructed),
+// not the model's own one: destroying models in any other order than the
+// reverse of construction makes it lock a freed context (a hang). Every unit
+// therefore points the thread at a context that lives for the whole process,
+// holding no scopes, before its models are destroyed.
+void safe_teardown() {
+  static VerilatedContext* const anchor = new VerilatedContext;  // never destroyed on purpose
+  Verilated::threadContextp(anchor);
+}
+
 // ---- state predictor -------------------------------------------------------------
 
 namespace {
@@ -105,7 +116,10 @@ struct SpUnit::Impl {
 };
 
 SpUnit::SpUnit(const std::string& name, bool trace) : impl_(std::make_unique<Impl>(name, trace)) {}
-SpUnit::~SpUnit() = default;
+SpUnit::~SpUnit() {
+  safe_teardown();
+  impl_.reset();
+}
 std::string SpUnit::keep_wave() { return impl_->dut.keep(); }
 uint64_t SpUnit::sim_cycles() const { return impl_->dut.cycle(); }
 
@@ -161,7 +175,10 @@ struct LayerUnit::Impl {
 };
 
 LayerUnit::LayerUnit(const std::string& name, bool trace) : impl_(std::make_unique<Impl>(name, trace)) {}
-LayerUnit::~LayerUnit() = default;
+LayerUnit::~LayerUnit() {
+  safe_teardown();
+  impl_.reset();
+}
 
 std::string LayerUnit::keep_wave() {
   const std::string a = impl_->pre.dut().keep();

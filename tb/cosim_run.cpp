@@ -109,8 +109,7 @@ CosimReport run_live(const LiveOptions& o) {
   const sw::SpSettings sps{env->bounds(), sigma, o.t_s, o.t_d};
 
   Setup s;
-  s.sp_real = real_config(sps);
-  s.sp_cfg = sp::Config::from_real(s.sp_real);
+  s.sp_cfg = sw::StatePredictorAdapter(sps).config();
   const QuantStep qs = choose_quant_step(sc.quant_step);
   s.pre = PreprocConfig{encode_tz(o.t_z), encode_th(o.t_h), qs.m, qs.sh};
   s.rows = weights->rows, s.cols = weights->cols, s.hidden = weights->hidden;
@@ -227,9 +226,8 @@ CosimReport run_replay(const std::string& path, const EngineOptions& eo) {
       sps.sigma[k] = 1.0 / w;
     }
   }
-  s.sp_real = real_config(sps);
   try {
-    s.sp_cfg = sp::Config::from_real(s.sp_real);
+    s.sp_cfg = sw::StatePredictorAdapter(sps).config();
   } catch (const std::invalid_argument& e) {
     throw bad(fmt::format("state predictor configuration: {}", e.what()));
   }
