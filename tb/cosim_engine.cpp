@@ -379,8 +379,8 @@ double RtlHwTiming::svla_seconds(const std::vector<sw::LinearShape>& layers,
   if (!L.svla || L.step != env_.observe_true().step)
     throw std::logic_error("co-simulation timing: no RTL sVLA frame for the current step");
   double cyc = static_cast<double>(L.layer[0].rtl_cycles() + L.layer[1].rtl_cycles());
-  for (size_t i = 2; i < layers.size(); ++i)  // pooled readout: modeled (dense unless its stats are given)
-    cyc += model_.layer_cycles(layers[i], i < per_layer.size() ? per_layer[i] : sw::BlockStats{0, 0, 1});
+  for (size_t i = 2; i < layers.size(); ++i)  // pooled readout: modeled (all low blocks unless given, as AnalyticHwTiming)
+    cyc += model_.layer_cycles(layers[i], i < per_layer.size() ? per_layer[i] : sw::BlockStats{0, 1, 0});
   return cyc / model_.params().clock_hz + model_.params().host_link_us * 1e-6;
 }
 
