@@ -77,6 +77,9 @@ class Dut {
     keep_ = env_or("SPECVLA_WAVES", "0") == "1";
   }
   ~Dut() {
+    // Verilator 5.006 unregisters a model's scopes through the thread's current
+    // context; make it ours, or destroying Duts out of construction order hangs.
+    Verilated::threadContextp(ctx_.get());
     if (fst_) fst_->close();
     m_->final();
     if (fst_ && !keep_) std::filesystem::remove(path_);
