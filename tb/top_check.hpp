@@ -3,6 +3,7 @@
 #pragma once
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -34,7 +35,12 @@ inline perf::HwConfig hw_of(const TopConfig& c, const MemTiming& mt) {
   perf::HwConfig hw;
   hw.top = c;
   hw.dram.latency = mt.latency;
-  hw.dram.bytes_per_cycle = 64.0;
+  hw.dram.bytes_per_cycle = mt.bytes_per_cycle;
+  hw.dram.req_stall = mt.req_stall;
+  hw.dram.rsp_gap = mt.rsp_gap;
+  hw.dram.wr_stall = mt.wr_stall;
+  hw.dram.name = "testbench";
+  hw.dram.trials = 256;  // Monte-Carlo draws with wait states: standard error of the mean < 0.5 %
   return hw;
 }
 
@@ -53,20 +59,66 @@ inline void check_counters(const RunResult& r, const StepResult& ref, const Laye
 }
 
 // Relative error of the performance model (exact beat counts) vs the RTL's
-// CYCLES counter; asserts |error| <= tol and prints the comparison.
-inline double check_perf(const RunResult& r, const StepResult& ref, const LayerRegs& regs,
-                         const TopConfig& c, const MemTiming& mt, uint64_t seed, const std::string& tag,
-                         int64_t real_cols = -1, double tol = 0.05) {
+// CYCLES counter; asserts |error| <= tol and prints the comparison. With a
+// noisy memory (wait states) both sides are random variables: pass the mean
+// and spread of several RTL runs (rtl_sd > 0) and the model's Monte-Carlo
+// mean is compared with that mean.
+inline double check_perf_cycles(double rtl, double rtl_sd, const StepResult& ref, const LayerRegs& regs,
+                                const TopConfig& c, const MemTiming& mt, uint64_t seed, const std::string& tag,
+                                int64_t real_cols = -1, double tol = 0.05) {
   const perf::HwConfig hw = hw_of(c, mt);
   const perf::BeatCounts bc = perf::beat_counts(ref.streams, ref.qr, c.lanes);
   const perf::LayerTiming lt = perf::layer_timing(regs, real_cols > 0 ? real_cols : regs.tiles * c.pe_per_line, bc, hw);
-  const double rtl = r.cnt[CYCLES];
   const double err = (static_cast<double>(lt.cycles) - rtl) / rtl;
-  fmt::print("[perf] {} seed {}: rtl {} (pre {} wload {} comp {}) model {} (pre {} wload {} comp {}) err {:+.2f}%\n",
-             tag, seed, r.cnt[CYCLES], r.cnt[PRE_CYC], r.cnt[WLOAD_CYC], r.cnt[COMP_CYC], lt.cycles,
-             lt.pre_cycles, lt.wload_cycles, lt.comp_cycles, 100 * err);
+  const std::string spread = hw.dram.stochastic()
+      ? fmt::format(" (means; sd of one run: rtl {:.1f} model {:.1f})", rtl_sd, lt.cycles_sd) : std::string();
+  fmt::print("[perf] {} seed {}: rtl {:.1f} model {} (pre {} wload {} comp {}){} err {:+.2f}%\n", tag, seed, rtl,
+             lt.cycles, lt.pre_cycles, lt.wload_cycles, lt.comp_cycles, spread, 100 * err);
   EXPECT_LE(std::abs(err), tol) << tag << " seed " << seed << ": " << describe(regs);
   return err;
+}
+
+inline double check_perf(const RunResult& r, const StepResult& ref, const LayerRegs& regs,
+                         const TopConfig& c, const MemTiming& mt, uint64_t seed, const std::string& tag,
+                         int64_t real_cols = -1, double tol = 0.05) {
+  fmt::print("[perf] {} seed {}: rtl phases pre {} wload {} comp {}\n", tag, seed, r.cnt[PRE_CYC], r.cnt[WLOAD_CYC],
+             r.cnt[COMP_CYC]);
+  return check_perf_cycles(r.cnt[CYCLES], 0.0, ref, regs, c, mt, seed, tag, real_cols, tol);
+}
+
+// Mean and spread of a sample of cycle counts.
+struct CycleStats {
+  double mean = 0, sd = 0;
+  int runs = 0;
+};
+inline CycleStats stats_of(const std::vector<double>& v);
+
+// Runs run_once() (one RTL run of a layer under a noisy memory, returning its
+// CYCLES) at least min_runs times and until the standard error of the mean is
+// at most rel_se of the mean (or max_runs): the RTL's mean is then known well
+// enough to judge a 5 % model error.
+template <class F>
+CycleStats sample_cycles(F run_once, int min_runs = 8, int max_runs = 96, double rel_se = 0.01) {
+  std::vector<double> v;
+  for (int i = 0; i < max_runs; ++i) {
+    v.push_back(run_once(i));
+    if (static_cast<int>(v.size()) >= min_runs) {
+      const CycleStats s = stats_of(v);
+      if (s.sd / std::sqrt(static_cast<double>(v.size())) <= rel_se * s.mean) break;
+    }
+  }
+  CycleStats s = stats_of(v);
+  s.runs = static_cast<int>(v.size());
+  return s;
+}
+
+inline CycleStats stats_of(const std::vector<double>& v) {
+  CycleStats s;
+  for (double x : v) s.mean += x;
+  s.mean /= static_cast<double>(v.size());
+  for (double x : v) s.sd += (x - s.mean) * (x - s.mean);
+  s.sd = v.size() > 1 ? std::sqrt(s.sd / static_cast<double>(v.size() - 1)) : 0.0;
+  return s;
 }
 
 }  // namespace specvla::top::tb

@@ -158,7 +158,7 @@ class TopHarness {
   void cycle(Memory& mem) {
     auto& m = dut_.m();
     const uint64_t c = dut_.cycle();
-    m.rd_req_ready_i = mem.req_ready();
+    m.rd_req_ready_i = mem.req_ready(c);
     const bool rv = mem.rsp_valid(c);
     m.rd_rsp_valid_i = rv;
     if (rv) set_word(m.rd_rsp_data_i, mem.rsp_data());

@@ -72,7 +72,10 @@ YMat Memory::read_y(uint32_t base, int rows, int tiles, const TopConfig& c) cons
   return y;
 }
 
-bool Memory::req_ready() { return !coin(t_.req_stall); }
+bool Memory::req_ready(uint64_t cycle) {
+  const bool stall = coin(t_.req_stall);  // drawn every cycle, as a free-running wait-state source
+  return !stall && gate_.open(static_cast<int64_t>(cycle));
+}
 bool Memory::wr_ready() { return !coin(t_.wr_stall); }
 bool Memory::rsp_valid(uint64_t cycle) {
   if (pending_.empty() || pending_.front().due > cycle || coin(t_.rsp_gap)) return false;

@@ -1,7 +1,9 @@
 // Memory model that serves the accelerator top's memory port in the tests
 // (docs/arch.md "Accelerator top", memory port protocol): 512-bit words at
-// word addresses, a fixed read latency, random wait states on the request and
-// write channels and random gaps in the response stream. The same object holds
+// word addresses, a fixed read latency, a bandwidth limit on read requests
+// (perf::BandwidthGate, the rule the performance model uses), random wait
+// states on the request and write channels and random gaps in the response
+// stream. The same object holds
 // the layer images (X_t, X_{t-1}, W, Y_{t-1}) and receives Y_t.
 #pragma once
 #include <array>
@@ -11,6 +13,7 @@
 #include <unordered_map>
 
 #include "specvla/pe_array.hpp"
+#include "specvla/perf_model.hpp"
 #include "specvla/preproc.hpp"
 #include "specvla/top.hpp"
 
@@ -20,6 +23,7 @@ using Word = std::array<uint64_t, 8>;  // 512 bits, little-endian 64-bit limbs
 
 struct MemTiming {
   int latency = 4;          // cycles from request handshake to the earliest response
+  double bytes_per_cycle = 64;  // read bandwidth (64: one word per cycle, no limit)
   double req_stall = 0.0;   // probability that rd_req_ready is low in a cycle
   double rsp_gap = 0.0;     // probability that a due response is withheld in a cycle
   double wr_stall = 0.0;    // probability that wr_ready is low in a cycle
@@ -33,7 +37,7 @@ struct Bases {
 
 class Memory {
  public:
-  explicit Memory(const MemTiming& t) : t_(t), rng_(t.seed) {}
+  explicit Memory(const MemTiming& t) : t_(t), rng_(t.seed), gate_(t.bytes_per_cycle) {}
   void reset_port() { pending_.clear(); }  // requests in flight are lost (DUT reset)
 
   // ---- images --------------------------------------------------------------
@@ -51,12 +55,15 @@ class Memory {
 
   // ---- port, one call per cycle ----------------------------------------------
   // Before eval: values to drive this cycle.
-  bool req_ready();
+  bool req_ready(uint64_t cycle);
   bool rsp_valid(uint64_t cycle);  // also latches the head for rsp_data()
   const Word& rsp_data() const { return head_; }
   bool wr_ready();
   // After eval, before the clock edge: the handshakes of this cycle.
-  void on_req(uint32_t addr, uint64_t cycle) { pending_.push_back({addr, cycle + t_.latency}); }
+  void on_req(uint32_t addr, uint64_t cycle) {
+    pending_.push_back({addr, cycle + t_.latency});
+    gate_.take(static_cast<int64_t>(cycle));
+  }
   void on_rsp() { pending_.pop_front(); }
   void on_wr(uint32_t addr, const Word& w) { mem_[addr] = w; ++writes_; }
   uint64_t writes() const { return writes_; }
@@ -69,6 +76,7 @@ class Memory {
   bool coin(double p) { return p > 0 && std::uniform_real_distribution<double>(0, 1)(rng_) < p; }
   MemTiming t_;
   std::mt19937_64 rng_;
+  perf::BandwidthGate gate_;
   std::unordered_map<uint32_t, Word> mem_;
   std::deque<Pending> pending_;
   Word head_{};

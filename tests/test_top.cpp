@@ -44,38 +44,67 @@ class Top : public ::testing::Test {};
 using Configs = ::testing::Types<Vtop_l2p4, Vtop_l2p10>;
 TYPED_TEST_SUITE(Top, Configs);
 
-// Random layers, ideal memory (latency only) and noisy memory (wait states,
-// response gaps, write stalls): Y_t bit-exact; with the ideal memory the
-// performance model's cycles within 5 % of the RTL's.
+// Random layers under three memories: ideal (latency 1..12), bandwidth
+// limited (8..64 bytes per cycle, latency 1..40: the performance model's DRAM
+// model), noisy (random wait states on every channel). Y_t bit-exact in every
+// run; the performance model's cycles within 5 % of the RTL's. Under the
+// noisy memory a layer's cycles are a random variable: the layer runs with
+// different memory seeds until the mean is known to 1 % (sample_cycles) and
+// that mean is compared with the model's Monte-Carlo mean.
+enum class Mem { Ideal, Bandwidth, Noisy };
+
 template <class V>
-void random_layers(uint64_t base, bool noisy) {
+void random_layers(uint64_t base, Mem kind) {
   const TopConfig c = Cfg<V>::get();
+  const char* kname = kind == Mem::Ideal ? "ideal" : (kind == Mem::Bandwidth ? "bw" : "noisy");
   for (uint64_t seed : stb::seeds(base, 12)) {
     std::mt19937_64 rng(seed);
     const LayerCase lc = random_case(rng, c);
     MemTiming mt;
     mt.seed = seed;
     mt.latency = std::uniform_int_distribution<int>(1, 12)(rng);
-    if (noisy) {
+    if (kind == Mem::Bandwidth) {
+      mt.latency = std::uniform_int_distribution<int>(1, 40)(rng);
+      mt.bytes_per_cycle = std::uniform_real_distribution<double>(8, 64)(rng);
+    }
+    if (kind == Mem::Noisy) {
       mt.req_stall = 0.3;
       mt.rsp_gap = 0.3;
       mt.wr_stall = 0.4;
     }
-    const std::string name = fmt::format("{}_{}_{}", Cfg<V>::name, noisy ? "noisy" : "ideal", seed);
+    const std::string name = fmt::format("{}_{}_{}", Cfg<V>::name, kname, seed);
     const auto ref = layer_step(lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, c);
     TopHarness<V> h(name, c);
-    Memory mem(mt);
-    const RunResult r = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs);
-    ASSERT_FALSE(r.err) << "seed " << seed;
-    const std::string diff = first_mismatch(r.y, ref.y);
-    if (!diff.empty()) FAIL() << fmt::format("seed {} ({}): {}; FST {}", seed, describe(lc.regs), diff, h.dut().keep());
-    check_counters(r, ref, lc.regs, c, seed);
-    if (!noisy) check_perf(r, ref, lc.regs, c, mt, seed, name);
+    auto run_once = [&](int run) -> double {
+      MemTiming m = mt;
+      m.seed = seed * 1000 + static_cast<uint64_t>(run);
+      Memory mem(m);
+      const RunResult r = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs);
+      EXPECT_FALSE(r.err) << "seed " << seed;
+      const std::string diff = first_mismatch(r.y, ref.y);
+      if (!diff.empty())
+        ADD_FAILURE() << fmt::format("seed {} run {} ({}): {}; FST {}", seed, run, describe(lc.regs), diff, h.dut().keep());
+      check_counters(r, ref, lc.regs, c, seed);
+      if (kind != Mem::Noisy) {
+        fmt::print("[perf] {} latency {} bandwidth {:.1f} B/cycle\n", name, mt.latency, mt.bytes_per_cycle);
+        check_perf(r, ref, lc.regs, c, mt, seed, name, lc.cols);
+      }
+      return r.cnt[CYCLES];
+    };
+    if (kind != Mem::Noisy) {
+      run_once(0);
+    } else {
+      const CycleStats st = sample_cycles(run_once);
+      fmt::print("[perf] {} seed {}: {} RTL runs with memory seeds {}000..\n", name, seed, st.runs, seed);
+      check_perf_cycles(st.mean, st.sd, ref, lc.regs, c, mt, seed, name, lc.cols);
+    }
+    if (::testing::Test::HasFailure()) return;
   }
 }
 
-TYPED_TEST(Top, RandomLayersIdealMemory) { random_layers<TypeParam>(1000, false); }
-TYPED_TEST(Top, RandomLayersNoisyMemory) { random_layers<TypeParam>(2000, true); }
+TYPED_TEST(Top, RandomLayersIdealMemory) { random_layers<TypeParam>(1000, Mem::Ideal); }
+TYPED_TEST(Top, RandomLayersBandwidthLimited) { random_layers<TypeParam>(4000, Mem::Bandwidth); }
+TYPED_TEST(Top, RandomLayersNoisyMemory) { random_layers<TypeParam>(2000, Mem::Noisy); }
 
 // Reset in the middle of a layer (in every phase), then the same layer again
 // from scratch: the second run must be bit-exact.
@@ -106,10 +135,15 @@ TYPED_TEST(Top, ResetMidLayer) {
     EXPECT_EQ(h.reg_read(reg::ROWS), 0u) << "registers not reset, seed " << seed;
     Bases b2;
     b2.y = 0x0e0000;  // fresh output area: nothing left from the cut run can pass for Y_t
-    const RunResult r = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, b2);
+    // The rerun sees a deterministic memory, so its cycles are checked too.
+    MemTiming ideal;
+    ideal.latency = mt.latency;
+    Memory mem2(ideal);
+    const RunResult r = h.run_layer(mem2, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, b2);
     const std::string diff = first_mismatch(r.y, ref.y);
     if (!diff.empty()) FAIL() << fmt::format("seed {} (reset at {}): {}; FST {}", seed, cut, diff, h.dut().keep());
     check_counters(r, ref, lc.regs, c, seed);  // counters restarted: nothing of the cut run is counted
+    check_perf(r, ref, lc.regs, c, ideal, seed, name, lc.cols);
   }
 }
 

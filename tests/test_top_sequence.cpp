@@ -20,24 +20,50 @@ wl::Workload small_workload() {
   return wl::load_workload("rtl_small", std::string(SPECVLA_SOURCE_DIR) + "/workloads");
 }
 
-// The RTL engine: one harness, one memory, reused for every layer step.
+// The RTL engine: one harness reused for every layer step. With a noisy
+// memory every step runs with several memory seeds (Y_t must be the same
+// each time) until its mean cycles are known to 1 % (sample_cycles): the
+// cycles are a random variable and the performance model predicts the mean.
 struct RtlEngine {
   TopHarness<Vtop_l2p4> h;
-  Memory mem;
-  RtlEngine(const std::string& name, const top::TopConfig& c, const MemTiming& mt) : h(name, c), mem(mt) {}
+  MemTiming mt;
+  bool noisy;
+  uint64_t step = 0;
+  int runs = 0;
+  RtlEngine(const std::string& name, const top::TopConfig& c, const MemTiming& m, bool n)
+      : h(name, c), mt(m), noisy(n) {}
   wl::Engine engine() {
     return [this](const FeatMat& cur, const FeatMat& prev, const pe::WeightMat& wp, const top::YMat& yp,
                   const top::LayerRegs& r, uint64_t* cyc) {
-      const RunResult res = h.run_layer(mem, cur, prev, wp, yp, r);
-      if (res.err) throw std::runtime_error("RTL refused the registers: " + describe(r));
-      *cyc = res.cnt[CYCLES];
-      return res.y;
+      top::YMat y;
+      auto run_once = [&](int i) -> double {
+        MemTiming m = mt;
+        m.seed = mt.seed * 100000 + step * 128 + static_cast<uint64_t>(i);
+        Memory mem(m);
+        const RunResult res = h.run_layer(mem, cur, prev, wp, yp, r);
+        if (res.err) throw std::runtime_error("RTL refused the registers: " + describe(r));
+        if (i > 0 && res.y != y)
+          throw std::runtime_error(fmt::format("Y_t differs between memory seeds (run {}): {}", i, first_mismatch(res.y, y)));
+        y = res.y;
+        return res.cnt[CYCLES];
+      };
+      const CycleStats st = noisy ? sample_cycles(run_once) : CycleStats{run_once(0), 0, 1};
+      runs += st.runs;
+      ++step;
+      *cyc = static_cast<uint64_t>(std::llround(st.mean));
+      return y;
     };
   }
 };
 
-void run(uint64_t seed, bool noisy) {
+// Layer 0 of rtl_small widened to K = 300 (10 blocks): beyond what one row of
+// Vtop_l2p4 holds (weight buffer: 2 x 4 blocks), so the host runs it as two
+// K slices of 5 blocks (160 + 140 channels).
+constexpr int64_t KSPLIT_K = 300;
+
+void run(uint64_t seed, bool noisy, bool ksplit = false) {
   wl::Workload w = small_workload();
+  if (ksplit) w.layers[0].k = KSPLIT_K;
   w.gen.seed = seed;
   const auto net = wl::make_network(w, seed);
   const auto frames = wl::generate_frames(w.gen, w.tokens, w.layers[0].k);
@@ -49,29 +75,28 @@ void run(uint64_t seed, bool noisy) {
     mt.rsp_gap = 0.25;
     mt.wr_stall = 0.25;
   }
-  RtlEngine rtl(fmt::format("top_seq_{}_{}", noisy ? "noisy" : "ideal", seed), w.hw.top, mt);
+  RtlEngine rtl(fmt::format("top_seq_{}{}_{}", ksplit ? "ksplit_" : "", noisy ? "noisy" : "ideal", seed), w.hw.top,
+                mt, noisy);
   const wl::Engine e = rtl.engine();
-  w.hw.dram.latency = mt.latency;
-  // Wait states as a bandwidth derating: a word per 1 / (1 - p) cycles.
-  w.hw.dram.bytes_per_cycle = 64.0 * (1.0 - std::max(mt.req_stall, mt.rsp_gap));
+  w.hw = hw_of(w.hw.top, mt);  // the model sees the testbench memory (noisy: its wait-state probabilities)
   const wl::SequenceReport rep = wl::run_sequence(w, net, frames, &e);
   if (!rep.mismatch.empty()) FAIL() << "seed " << seed << ": " << rep.mismatch << "; FST " << rtl.h.dut().keep();
   ASSERT_EQ(rep.steps.size(), frames.size() * net.size());
   int64_t zero = 0, low = 0, high = 0;
   double worst = 0;
   for (const auto& s : rep.steps) {
+    EXPECT_EQ(s.k_parts, ksplit && s.layer == 0 ? 2 : 1) << "frame " << s.frame << " layer " << s.layer;
     zero += s.zero;
     low += s.low;
     high += s.high;
     const double err = (static_cast<double>(s.timing.cycles) - s.rtl_cycles) / s.rtl_cycles;
     worst = std::max(worst, std::abs(err));
-    // Ideal memory: the 5 % target. Random wait states: the model only knows
-    // the derated bandwidth; a loose bound catches gross regressions.
-    EXPECT_LE(std::abs(err), noisy ? 0.25 : 0.05) << "frame " << s.frame << " layer " << s.layer << " seed " << seed;
+    EXPECT_LE(std::abs(err), 0.05) << "frame " << s.frame << " layer " << s.layer << " seed " << seed
+                                   << ": rtl " << s.rtl_cycles << " model " << s.timing.cycles;
   }
-  fmt::print("[seq] seed {} {} memory: {} frames x {} layers bit-exact; blocks zero {} low {} high {}; "
-             "max |perf err| {:.2f}%\n", seed, noisy ? "noisy" : "ideal", frames.size(), net.size(), zero, low,
-             high, 100 * worst);
+  fmt::print("[seq] seed {} {} memory{}: {} frames x {} layers bit-exact ({} RTL layer runs); blocks zero {} low {} "
+             "high {}; max |perf err| {:.2f}%\n", seed, noisy ? "noisy" : "ideal", ksplit ? ", K split" : "",
+             frames.size(), net.size(), rtl.runs, zero, low, high, 100 * worst);
   EXPECT_GT(zero, 0) << "the workload should exercise zero blocks";
   EXPECT_GT(low, 0);
   EXPECT_GT(high, 0);
@@ -80,6 +105,43 @@ void run(uint64_t seed, bool noisy) {
 TEST(TopSequence, BitExactIdealMemory) {
   for (uint64_t seed : stb::seeds(11, 2)) run(seed, false);
 }
+// The host's K split through the RTL: every pass bit-exact with the model,
+// cycles summed over the passes within 5 % of the model.
+TEST(TopSequence, KSplitBitExact) {
+  for (uint64_t seed : stb::seeds(31, 2)) run(seed, false, true);
+}
+
+// Model only: the split layer gives the same Y_t as the unsplit one on a
+// configuration whose buffers hold the whole row (no saturation in between
+// here), so the split itself adds no error: same drift to the last bit, same
+// block classes.
+TEST(TopSequence, KSplitEqualsUnsplit) {
+  wl::Workload w = small_workload();
+  w.layers[0].k = KSPLIT_K;
+  const auto net = wl::make_network(w, 3);
+  const auto frames = wl::generate_frames(w.gen, w.tokens, w.layers[0].k);
+  const auto split = wl::run_sequence(w, net, frames, nullptr);
+  wl::Workload big = w;
+  big.hw.top.wb_depth = 8;  // 2 lanes x 8 = 16 blocks per row
+  const auto whole = wl::run_sequence(big, net, frames, nullptr);
+  ASSERT_EQ(split.steps.size(), whole.steps.size());
+  int checked = 0;
+  for (size_t i = 0; i < split.steps.size(); ++i) {
+    const auto& a = split.steps[i];
+    const auto& b = whole.steps[i];
+    EXPECT_EQ(b.k_parts, 1);
+    if (a.layer == 0) {
+      EXPECT_EQ(a.k_parts, 2);
+      ++checked;
+    }
+    EXPECT_EQ(a.drift_max, b.drift_max) << "frame " << a.frame << " layer " << a.layer;
+    EXPECT_EQ(a.drift_rms, b.drift_rms) << "frame " << a.frame << " layer " << a.layer;
+    EXPECT_EQ(a.zero + a.low + a.high, b.zero + b.low + b.high);
+    EXPECT_EQ(a.high, b.high);
+  }
+  EXPECT_EQ(checked, static_cast<int>(frames.size()));
+}
+
 TEST(TopSequence, BitExactNoisyMemory) {
   for (uint64_t seed : stb::seeds(21, 2)) run(seed, true);
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <random>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -10,29 +12,79 @@ namespace specvla::perf {
 namespace {
 constexpr int WORD_BYTES = param::MEM_W / 8;
 
-// The per-(group, tile) part of the model, from per-row per-lane beats.
-// beats[r][l], last_high[r]. Returns the COMP cycles and fills `pop` timing.
-int64_t comp_cycles(const std::vector<std::vector<double>>& beats, const top::TopConfig& c,
-                    const DramConfig& d, bool refresh) {
+// Wait states of one Monte-Carlo draw: the number of cycles a ready item
+// waits on a channel that is not ready with probability p in every cycle
+// (geometric). A deterministic DRAM draws nothing.
+class Waits {
+ public:
+  Waits(const DramConfig& d, uint64_t seed) : d_(d), rng_(seed) {}
+  double req() { return draw(d_.req_stall); }
+  double rsp() { return draw(d_.rsp_gap); }
+  double wr() { return draw(d_.wr_stall); }
+
+ private:
+  double draw(double p) {
+    if (p <= 0) return 0;
+    return static_cast<double>(std::geometric_distribution<int64_t>(1.0 - p)(rng_));
+  }
+  const DramConfig& d_;
+  std::mt19937_64 rng_;
+};
+
+// The bandwidth gate with the channel's wait states: the cycle in which a
+// request that is ready from cycle `ready` is accepted.
+double accept(BandwidthGate& g, double ready, Waits& w) {
+  double c = std::max(ready, static_cast<double>(g.earliest()));
+  c += w.req();
+  g.take(static_cast<int64_t>(std::ceil(c)));
+  return c;
+}
+
+// One read stream of n words, requested from cycle 1, at most max_out in
+// flight (a slot frees with its response): the cycle of the last response.
+double stream_end_draw(int64_t n, const DramConfig& d, int max_out, Waits& w) {
+  if (n <= 0) return 0;
+  BandwidthGate gate(d.bytes_per_cycle, WORD_BYTES);
+  std::vector<double> rsp(static_cast<size_t>(max_out), 0.0);  // ring: response of i - max_out
+  double req_prev = 0, rsp_prev = 0;
+  for (int64_t i = 0; i < n; ++i) {
+    double ready = i == 0 ? 1.0 : req_prev + 1;
+    const size_t slot = static_cast<size_t>(i % max_out);
+    if (i >= max_out) ready = std::max(ready, rsp[slot] + 1);
+    req_prev = accept(gate, ready, w);
+    rsp_prev = std::max(req_prev + d.latency, rsp_prev + 1) + w.rsp();
+    rsp[slot] = rsp_prev;
+  }
+  return rsp_prev;
+}
+
+// The per-(group, tile) part of the model, from per-row per-lane beats
+// beats[r][l]. Returns the COMP cycles.
+double comp_cycles(const std::vector<std::vector<double>>& beats, const top::TopConfig& c,
+                   const DramConfig& d, bool refresh, Waits& wt) {
   const int rows = static_cast<int>(beats.size());
   const int lanes = c.lanes, wpt = c.words_per_tile();
-  const int64_t P = c.pe_per_line;
+  const double P = c.pe_per_line;
   // Lane l's last accepted beat so far; the first beat is accepted in cycle 1.
   std::vector<double> t(lanes, 0.0);
   std::vector<double> pop(rows, 0.0), wlast(rows, 0.0);
   // Y_{t-1} words: word i may be requested once the prefetch FIFO has a free
   // slot (a slot is held from the request until the word is written: the
-  // RTL issues while outstanding + FIFO count < yf_depth), at most one per
-  // bandwidth interval; it is usable the cycle after its response.
+  // RTL issues while outstanding + FIFO count < yf_depth), subject to the
+  // bandwidth gate; it is usable the cycle after its response.
   const int yslots = std::min(c.yf_depth, c.max_out);
-  const double bw_iv = std::max(1.0, static_cast<double>(WORD_BYTES) / d.bytes_per_cycle);
-  std::vector<double> yreq, wtime;
-  auto y_avail = [&](int64_t i) -> double {
+  BandwidthGate gate(d.bytes_per_cycle, WORD_BYTES);
+  std::vector<double> wtime;
+  double yreq_prev = 0, yrsp_prev = 0;
+  int64_t yi = 0;
+  auto y_avail = [&]() -> double {
     if (refresh) return 0;
-    double q = i == 0 ? 1.0 : yreq[static_cast<size_t>(i - 1)] + bw_iv;
-    if (i >= yslots) q = std::max(q, wtime[static_cast<size_t>(i - yslots)] + 1);
-    yreq.push_back(q);
-    return q + d.latency + 1;
+    double ready = yi == 0 ? 1.0 : yreq_prev + 1;
+    if (yi >= yslots) ready = std::max(ready, wtime[static_cast<size_t>(yi - yslots)] + 1);
+    ++yi;
+    yreq_prev = accept(gate, ready, wt);
+    yrsp_prev = std::max(yreq_prev + d.latency, yrsp_prev + 1) + wt.rsp();
+    return yrsp_prev + 1;
   };
   double w_prev = 0;
   for (int r = 0; r < rows; ++r) {
@@ -46,40 +98,38 @@ int64_t comp_cycles(const std::vector<std::vector<double>>& beats, const top::To
     // Row leaves the last PE P cycles after its last beat entered, is
     // reduced across lines one cycle later (pe_array.v), and the output
     // register must be free (previous row's last word written).
-    double p = arrive + static_cast<double>(P) + 2;
+    double p = arrive + P + 2;
     if (r > 0) p = std::max(p, std::max(pop[r - 1] + 1, wlast[r - 1]));
     pop[r] = p;
     double w = 0;
     for (int j = 0; j < wpt; ++j) {
-      w = std::max({p + 1 + j, w_prev + 1, y_avail(int64_t{r} * wpt + j)});
+      w = std::max({p + 1 + j, w_prev + 1, y_avail()}) + wt.wr();
       w_prev = w;
       wtime.push_back(w);
     }
     wlast[r] = w;
   }
-  return static_cast<int64_t>(std::ceil(wlast.back())) + 1;
+  return std::ceil(wlast.back()) + 1;
 }
 
-int64_t pre_cycles(int64_t words, double p_last_high, const DramConfig& d, int max_out) {
+double pre_cycles(int64_t words, double p_last_high, const DramConfig& d, int max_out, Waits& w) {
   // Last response at R; the pair enters the preprocessing at R + 1, its last
   // beat leaves 4 (5 for a high block) cycles later, the row count is
   // updated on that edge and PRE ends one cycle after.
-  return stream_end(words, d, max_out) + 7 + static_cast<int64_t>(std::lround(p_last_high));
+  return stream_end_draw(words, d, max_out, w) + 7 + std::round(p_last_high);
 }
 
-int64_t wload_cycles(int64_t words, const DramConfig& d, int max_out) {
-  return stream_end(words, d, max_out) + 2;
+double wload_cycles(int64_t words, const DramConfig& d, int max_out, Waits& w) {
+  return stream_end_draw(words, d, max_out, w) + 2;
 }
 
 struct Plan {
   int64_t groups, tiles, grp_rows, kb;
   bool tile_outer;
-  top::LayerRegs regs;
 };
 
 Plan plan_of(const top::LayerRegs& r) {
   Plan p;
-  p.regs = r;
   p.kb = r.k_blocks;
   p.tiles = r.tiles;
   p.grp_rows = r.grp_rows;
@@ -88,24 +138,94 @@ Plan plan_of(const top::LayerRegs& r) {
   return p;
 }
 
-// Sums the phases in the RTL's loop order. comp(g) gives COMP cycles of
-// group g (identical for every tile of the group: the same beats replay).
-template <class Comp, class Pre>
-void sum_phases(const Plan& p, const top::TopConfig& c, const DramConfig& d, LayerTiming& lt,
-                Comp comp, Pre pre) {
-  const int64_t wl = wload_cycles(p.kb * c.pe_per_line, d, c.max_out);
-  for (int64_t g = 0; g < p.groups; ++g) {
-    const int64_t cg = comp(g);
-    lt.comp_cycles += cg * p.tiles;
+struct PhaseSums {
+  double pre = 0, wload = 0, comp = 0;
+  double total() const { return pre + wload + comp; }
+};
+
+// Sums the phases in the RTL's loop order (docs/arch.md):
+//   group outer: for g { PRE(g); for t { WLOAD (not again if one tile); COMP(g) } }
+//   tile outer:  for t { WLOAD; for g { PRE(g) (not again if one group); COMP(g) } }
+// pre(g, w), comp(g, w), wl(w) give one phase's cycles. With a deterministic
+// DRAM a phase's length depends only on its key (key(g) for PRE and COMP:
+// equal keys have equal timing), so each distinct one is evaluated once.
+template <class Key, class Pre, class Comp, class Wl>
+PhaseSums sum_phases(const Plan& p, bool stochastic, Waits& w, Key key, Pre pre, Comp comp, Wl wl) {
+  std::map<int64_t, double> pre_memo, comp_memo;
+  double wl_memo = -1;
+  auto memo = [&](std::map<int64_t, double>& m, int64_t g, auto f) {
+    if (stochastic) return f(g, w);
+    const int64_t k = key(g);
+    auto it = m.find(k);
+    if (it != m.end()) return it->second;
+    return m[k] = f(g, w);
+  };
+  auto wload = [&]() {
+    if (stochastic) return wl(w);
+    if (wl_memo < 0) wl_memo = wl(w);
+    return wl_memo;
+  };
+  PhaseSums s;
+  if (!stochastic) {
+    // Same loops, counted: every tile replays the same groups.
+    double pre_sum = 0, comp_sum = 0;
+    for (int64_t g = 0; g < p.groups; ++g) {
+      pre_sum += memo(pre_memo, g, pre);
+      comp_sum += memo(comp_memo, g, comp);
+    }
+    const double t = static_cast<double>(p.tiles);
+    s.comp = t * comp_sum;
     if (p.tile_outer) {
-      lt.pre_cycles += pre(g) * (p.groups == 1 ? 1 : p.tiles);
+      s.wload = t * wload();
+      s.pre = (p.groups > 1 ? t : 1.0) * pre_sum;
     } else {
-      lt.pre_cycles += pre(g);
-      lt.wload_cycles += (p.tiles == 1 && g > 0) ? 0 : wl * p.tiles;
+      s.wload = (p.tiles > 1 ? t * static_cast<double>(p.groups) : 1.0) * wload();
+      s.pre = pre_sum;
+    }
+    return s;
+  }
+  if (p.tile_outer) {
+    for (int64_t t = 0; t < p.tiles; ++t) {
+      s.wload += wload();
+      for (int64_t g = 0; g < p.groups; ++g) {
+        if (t == 0 || p.groups > 1) s.pre += memo(pre_memo, g, pre);
+        s.comp += memo(comp_memo, g, comp);
+      }
+    }
+  } else {
+    for (int64_t g = 0; g < p.groups; ++g) {
+      s.pre += memo(pre_memo, g, pre);
+      for (int64_t t = 0; t < p.tiles; ++t) {
+        if (g == 0 || p.tiles > 1) s.wload += wload();
+        s.comp += memo(comp_memo, g, comp);
+      }
     }
   }
-  if (p.tile_outer) lt.wload_cycles = wl * p.tiles;
+  return s;
+}
+
+// Evaluates `draw(w)` (one PhaseSums) once for a deterministic DRAM, or
+// `trials` times with independent wait states, into lt's cycle fields.
+template <class Draw>
+void evaluate(const DramConfig& d, LayerTiming& lt, Draw draw) {
+  const int n = d.stochastic() ? d.trials : 1;
+  double sum = 0, sum2 = 0;
+  PhaseSums acc;
+  for (int i = 0; i < n; ++i) {
+    Waits w(d, d.seed + static_cast<uint64_t>(i));
+    const PhaseSums s = draw(w);
+    acc.pre += s.pre;
+    acc.wload += s.wload;
+    acc.comp += s.comp;
+    sum += s.total();
+    sum2 += s.total() * s.total();
+  }
+  lt.pre_cycles = std::llround(acc.pre / n);
+  lt.wload_cycles = std::llround(acc.wload / n);
+  lt.comp_cycles = std::llround(acc.comp / n);
   lt.cycles = lt.pre_cycles + lt.wload_cycles + lt.comp_cycles;
+  const double mean = sum / n;
+  lt.cycles_sd = n > 1 ? std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1))) : 0.0;
 }
 
 void finish(LayerTiming& lt, const top::LayerRegs& r, const top::TopConfig& c, int64_t real_cols,
@@ -127,9 +247,22 @@ void finish(LayerTiming& lt, const top::LayerRegs& r, const top::TopConfig& c, i
 
 }  // namespace
 
+BandwidthGate::BandwidthGate(double bytes_per_cycle, int word_bytes)
+    : iv_(std::max(1.0, static_cast<double>(word_bytes) / bytes_per_cycle)) {}
+int64_t BandwidthGate::earliest() const { return static_cast<int64_t>(std::ceil(next_ - 1e-9)); }
+void BandwidthGate::take(int64_t cycle) {
+  // Unused time is kept only below one cycle (the 1e-6 stops an integer
+  // interval from granting a word early after an idle gap).
+  next_ = std::max(next_, static_cast<double>(cycle) - 1 + 1e-6) + iv_;
+}
+
 void DramConfig::check() const {
   if (!(bytes_per_cycle > 0) || latency < 1 || burst_bytes < 1)
     throw std::invalid_argument(fmt::format("dram '{}': bandwidth, latency and burst must be positive", name));
+  for (double p : {req_stall, rsp_gap, wr_stall})
+    if (!(p >= 0 && p < 1))
+      throw std::invalid_argument(fmt::format("dram '{}': wait-state probabilities must lie in [0, 1)", name));
+  if (trials < 1) throw std::invalid_argument(fmt::format("dram '{}': trials must be >= 1", name));
 }
 
 void BlockMix::check() const {
@@ -174,15 +307,10 @@ DramConfig dram_preset(const std::string& name, double f) {
 }
 
 int64_t stream_end(int64_t n, const DramConfig& d, int max_out) {
-  if (n <= 0) return 0;
-  const double bw_iv = std::max(1.0, static_cast<double>(WORD_BYTES) / d.bytes_per_cycle);
-  const double os_iv = static_cast<double>(d.latency + 1) / max_out;
-  if (os_iv > bw_iv) {
-    // Outstanding-limited: bursts of max_out requests, one per latency + 1.
-    const int64_t last_req = 1 + ((n - 1) / max_out) * (d.latency + 1) + (n - 1) % max_out;
-    return last_req + d.latency;
-  }
-  return 1 + static_cast<int64_t>(std::ceil(static_cast<double>(n - 1) * bw_iv)) + d.latency;
+  DramConfig det = d;
+  det.req_stall = det.rsp_gap = det.wr_stall = 0;
+  Waits none(det, 0);
+  return std::llround(stream_end_draw(n, det, max_out, none));
 }
 
 namespace {
@@ -206,32 +334,16 @@ LayerTiming layer_timing_one(const LayerShape& s, const BlockMix& mix, const HwC
     lane_beats[l] = nb > 0 ? nb * per_block + mix.zero : 0;  // + marker when the last block is zero
   }
   const int wpb = refresh ? 1 : 2;
-  auto comp = [&](int64_t g) {
-    const int64_t gn = std::min<int64_t>(p.grp_rows, s.rows - g * p.grp_rows);
-    std::vector<std::vector<double>> b(static_cast<size_t>(gn), lane_beats);
-    return comp_cycles(b, c, hw.dram, refresh);
+  auto rows_of = [&](int64_t g) { return std::min<int64_t>(p.grp_rows, s.rows - g * p.grp_rows); };
+  auto comp = [&](int64_t g, Waits& w) {
+    std::vector<std::vector<double>> b(static_cast<size_t>(rows_of(g)), lane_beats);
+    return comp_cycles(b, c, hw.dram, refresh, w);
   };
-  auto pre = [&](int64_t g) {
-    const int64_t gn = std::min<int64_t>(p.grp_rows, s.rows - g * p.grp_rows);
-    return pre_cycles(gn * kb * wpb, mix.high, hw.dram, c.max_out);
-  };
-  // Groups of equal size have equal timing: evaluate a full one and the last one only.
-  const int64_t full = s.rows / p.grp_rows, rest = s.rows % p.grp_rows;
+  auto pre = [&](int64_t g, Waits& w) { return pre_cycles(rows_of(g) * kb * wpb, mix.high, hw.dram, c.max_out, w); };
+  auto wl = [&](Waits& w) { return wload_cycles(int64_t{kb} * c.pe_per_line, hw.dram, c.max_out, w); };
   LayerTiming total;
-  if (p.tile_outer) {
-    // Tile outer: per tile WLOAD + for each group PRE (unless one group) + COMP.
-    const int64_t wl = wload_cycles(int64_t{kb} * c.pe_per_line, hw.dram, c.max_out);
-    total.wload_cycles = wl * p.tiles;
-    const int64_t pre_reps = p.groups == 1 ? 1 : p.tiles;
-    total.pre_cycles = (full * pre(0) + (rest ? pre(full) : 0)) * pre_reps;
-    total.comp_cycles = (full * comp(0) + (rest ? comp(full) : 0)) * p.tiles;
-  } else {
-    const int64_t wl = wload_cycles(int64_t{kb} * c.pe_per_line, hw.dram, c.max_out);
-    total.pre_cycles = full * pre(0) + (rest ? pre(full) : 0);
-    total.comp_cycles = (full * comp(0) + (rest ? comp(full) : 0)) * p.tiles;
-    total.wload_cycles = (p.tiles == 1) ? wl : wl * p.tiles * p.groups;
-  }
-  total.cycles = total.pre_cycles + total.wload_cycles + total.comp_cycles;
+  // Groups of equal size have equal timing (key = rows of the group).
+  evaluate(hw.dram, total, [&](Waits& w) { return sum_phases(p, hw.dram.stochastic(), w, rows_of, pre, comp, wl); });
   double lanes_sum = 0;
   for (double v : lane_beats) lanes_sum += v;
   total.pe_beats = lanes_sum * static_cast<double>(s.rows);
@@ -246,27 +358,20 @@ LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfi
   mix.check();
   hw.top.check();
   if (s.rows <= 0 || s.k <= 0 || s.m <= 0) throw std::invalid_argument("layer_timing: empty shape");
-  const int64_t kb = (s.k + param::BLOCK - 1) / param::BLOCK;
-  if (top::max_group_rows(static_cast<int>(std::min<int64_t>(kb, 1 << 20)), hw.top) > 0 || kb > hw.top.max_k_blocks())
-    return layer_timing_one(s, mix, hw, refresh);
-  // K split (host): the block buffer cannot hold one worst-case row, so the
-  // host runs the layer as `parts` passes over K slices; each pass adds its
-  // dY to Y (pass 0 may be a refresh; later passes read the partial Y back,
-  // with X_{t-1} pointed at a zero buffer in a refresh frame).
-  const int64_t kb_max = static_cast<int64_t>(hw.top.lanes) * (hw.top.bb_depth / 2);
-  if (kb_max < 1) throw std::invalid_argument("layer_timing: the block buffer cannot hold one block per lane");
-  const int64_t parts = (kb + kb_max - 1) / kb_max;
+  // K split (host, top::k_slices): each pass adds its dY to Y (pass 0 may be
+  // a refresh; later passes read the partial Y back, with X_{t-1} pointed at
+  // a zero buffer in a refresh frame).
+  const std::vector<top::KSlice> sl = top::k_slices(s.k, hw.top);
+  if (sl.size() == 1) return layer_timing_one(s, mix, hw, refresh);
   LayerTiming t;
-  int64_t k_left = s.k;
-  for (int64_t i = 0; i < parts; ++i) {
-    const int64_t kbi = kb / parts + (i < kb % parts ? 1 : 0);
-    const int64_t ki = std::min(k_left, kbi * param::BLOCK);
-    k_left -= ki;
-    const LayerTiming p = layer_timing_one({s.rows, ki, s.m}, mix, hw, refresh && i == 0);
+  double var = 0;
+  for (size_t i = 0; i < sl.size(); ++i) {
+    const LayerTiming p = layer_timing_one({s.rows, sl[i].k, s.m}, mix, hw, refresh && i == 0);
     t.cycles += p.cycles;
     t.pre_cycles += p.pre_cycles;
     t.wload_cycles += p.wload_cycles;
     t.comp_cycles += p.comp_cycles;
+    var += p.cycles_sd * p.cycles_sd;
     t.dram_read_bytes += p.dram_read_bytes;
     t.dram_write_bytes += p.dram_write_bytes;
     t.pe_beats += p.pe_beats;
@@ -278,7 +383,8 @@ LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfi
     t.grp_rows = p.grp_rows;
     t.tile_outer = p.tile_outer;
   }
-  t.k_parts = parts;
+  t.cycles_sd = std::sqrt(var);
+  t.k_parts = static_cast<int64_t>(sl.size());
   const double mults = static_cast<double>(hw.top.lanes) * hw.top.pe_per_line * param::PE_G;
   t.pe_util = t.useful_macs / (mults * static_cast<double>(t.cycles));
   t.seconds = static_cast<double>(t.cycles) / hw.freq_hz;
@@ -326,18 +432,21 @@ LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatC
     const int64_t g0 = g * p.grp_rows;
     return std::make_pair(g0, std::min<int64_t>(p.grp_rows, r.rows - g0));
   };
-  auto comp = [&](int64_t g) {
+  auto comp = [&](int64_t g, Waits& w) {
     const auto [g0, gn] = rows_of(g);
     std::vector<std::vector<double>> b(static_cast<size_t>(gn), std::vector<double>(c.lanes));
     for (int64_t n = 0; n < gn; ++n)
       for (int l = 0; l < c.lanes; ++l) b[n][l] = static_cast<double>(bc.at(static_cast<int>(g0 + n), l));
-    return comp_cycles(b, c, hw.dram, r.refresh);
+    return comp_cycles(b, c, hw.dram, r.refresh, w);
   };
-  auto pre = [&](int64_t g) {
+  auto pre = [&](int64_t g, Waits& w) {
     const auto [g0, gn] = rows_of(g);
-    return pre_cycles(gn * p.kb * wpb, bc.last_high[static_cast<size_t>(g0 + gn - 1)], hw.dram, c.max_out);
+    return pre_cycles(gn * p.kb * wpb, bc.last_high[static_cast<size_t>(g0 + gn - 1)], hw.dram, c.max_out, w);
   };
-  sum_phases(p, c, hw.dram, lt, comp, pre);
+  auto wl = [&](Waits& w) { return wload_cycles(p.kb * c.pe_per_line, hw.dram, c.max_out, w); };
+  evaluate(hw.dram, lt, [&](Waits& w) {
+    return sum_phases(p, hw.dram.stochastic(), w, [](int64_t g) { return g; }, pre, comp, wl);
+  });
   for (int64_t v : bc.beats) lt.pe_beats += static_cast<double>(v);
   finish(lt, r, c, real_cols, static_cast<double>(bc.low + bc.high), static_cast<double>(bc.payload), hw.freq_hz);
   lt.flops_full = 2.0 * r.rows * static_cast<double>(real_cols) * p.kb * param::BLOCK;

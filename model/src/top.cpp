@@ -40,6 +40,28 @@ int max_group_rows(int k_blocks, const TopConfig& c) {
   return bpl > 0 ? c.bb_depth / (2 * bpl) : 0;
 }
 
+int max_row_blocks(const TopConfig& c) { return std::min(c.lanes * (c.bb_depth / 2), c.max_k_blocks()); }
+
+std::vector<KSlice> k_slices(int64_t k, const TopConfig& c) {
+  if (k < 1 || k > K_MAX)
+    throw std::invalid_argument(fmt::format("K = {} outside 1..{} (PE accumulator bound, numerics §7)", k, K_MAX));
+  const int kb = static_cast<int>((k + param::BLOCK - 1) / param::BLOCK);
+  const int kb_max = max_row_blocks(c);
+  if (kb_max < 1) throw std::invalid_argument("k_slices: the configuration holds no block per row");
+  const int parts = (kb + kb_max - 1) / kb_max;
+  std::vector<KSlice> v;
+  int b0 = 0;
+  for (int i = 0; i < parts; ++i) {
+    KSlice s;
+    s.k_blocks = kb / parts + (i < kb % parts ? 1 : 0);
+    s.k0 = b0 * param::BLOCK;
+    s.k = static_cast<int>(std::min<int64_t>(k - s.k0, int64_t{s.k_blocks} * param::BLOCK));
+    b0 += s.k_blocks;
+    v.push_back(s);
+  }
+  return v;
+}
+
 LayerRegs make_regs(int rows, int k_blocks, int cols, const PreprocConfig& pp, int dy_shift,
                     bool refresh, const TopConfig& c) {
   LayerRegs r;

@@ -155,9 +155,9 @@ Workload parse_workload(const std::string& text, const std::string& origin) {
     }
   }
   for (const auto& l : w.layers)
-    if ((l.k + param::BLOCK - 1) / param::BLOCK > w.hw.top.max_k_blocks())
-      fail(origin, fmt::format("layer '{}': k = {} exceeds the weight buffer ({} channels)", l.name, l.k,
-                               w.hw.top.max_k_blocks() * param::BLOCK));
+    if (l.k > top::K_MAX)
+      fail(origin, fmt::format("layer '{}': k = {} exceeds {} channels (PE accumulator bound, numerics §7)", l.name,
+                               l.k, top::K_MAX));
   return w;
 }
 
@@ -274,6 +274,23 @@ top::LayerRegs refresh_regs(const NetLayer& l, int64_t rows, double xmax, const 
                                        top::MAX_DY_SHIFT, xmax));
 }
 
+namespace {
+// One K slice of a layer, as the host hands it to the accelerator.
+struct Pass {
+  top::KSlice sl;
+  pe::WeightMat wp;  // rows sl.k0 .. sl.k0 + sl.k of W, padded
+};
+std::vector<Pass> passes_of(const NetLayer& l, const top::TopConfig& c) {
+  std::vector<Pass> v;
+  const int tiles = top::tiles_for(static_cast<int>(l.spec.m), c);
+  for (const top::KSlice& sl : top::k_slices(l.spec.k, c)) {
+    const pe::WeightMat w = l.w.middleRows(sl.k0, sl.k);
+    v.push_back({sl, top::pad_weights(w, sl.k_blocks, tiles, c)});
+  }
+  return v;
+}
+}  // namespace
+
 SequenceReport run_sequence(const Workload& w, const std::vector<NetLayer>& net, const Frames& frames,
                             const Engine* rtl) {
   if (!w.chain) throw std::invalid_argument("run_sequence: the workload is not a chain of layers");
@@ -282,47 +299,84 @@ SequenceReport run_sequence(const Workload& w, const std::vector<NetLayer>& net,
   SequenceReport rep;
   std::vector<FeatMat> prev_in(L);
   std::vector<top::YMat> prev_y(L);
-  std::vector<NetLayer> wl = net;
-  for (auto& l : wl) l.wp = top::pad_weights(l.w, l.k_blocks, top::tiles_for(static_cast<int>(l.spec.m), c), c);
+  std::vector<std::vector<Pass>> passes;
+  for (const auto& l : net) passes.push_back(passes_of(l, c));
   for (size_t t = 0; t < frames.size(); ++t) {
     const bool refresh = t == 0 || (w.refresh_period > 0 && t % static_cast<size_t>(w.refresh_period) == 0);
     RealMat xf = frames[t];
     FeatMat x = to_fixed(xf);
     for (size_t li = 0; li < L; ++li) {
-      const NetLayer& l = wl[li];
+      const NetLayer& l = net[li];
       const double xmax = x.size() ? static_cast<double>(x.cast<int>().cwiseAbs().maxCoeff()) / 256.0 : 0.0;
-      const top::LayerRegs r = refresh ? refresh_regs(l, w.tokens, xmax, c) : normal_regs(l, w.tokens, c);
-      const FeatMat& prev = refresh ? x : prev_in[li];
-      const top::YMat& yp = refresh ? top::YMat() : prev_y[li];
-      top::StepResult s = top::layer_step(x, prev, l.wp, yp, r, c);
+      const top::LayerRegs r0 = refresh ? refresh_regs(l, w.tokens, xmax, c) : normal_regs(l, w.tokens, c);
       StepReport sr;
       sr.frame = static_cast<int>(t);
       sr.layer = static_cast<int>(li);
       sr.refresh = refresh;
-      const perf::BeatCounts bc = perf::beat_counts(s.streams, s.qr, c.lanes);
-      sr.zero = bc.zero;
-      sr.low = bc.low;
-      sr.high = bc.high;
-      sr.timing = perf::layer_timing(r, l.spec.m, bc, w.hw);
-      if (rtl) {
-        uint64_t cyc = 0;
-        const top::YMat yr = (*rtl)(x, prev, l.wp, yp, r, &cyc);
-        sr.rtl_cycles = cyc;
-        for (int n = 0; n < s.y.rows() && rep.mismatch.empty(); ++n)
-          for (int m = 0; m < s.y.cols(); ++m)
-            if (yr.rows() != s.y.rows() || yr(n, m) != s.y(n, m)) {
-              rep.mismatch = fmt::format("frame {} layer {} ('{}'): first mismatch Y[{}][{}] rtl {} model {}", t,
-                                         li, l.spec.name, n, m, yr.rows() == s.y.rows() ? yr(n, m) : 0, s.y(n, m));
-              break;
-            }
+      sr.k_parts = static_cast<int>(passes[li].size());
+      // The layer as the host runs it: one pass per K slice, each adding into
+      // Y (numerics §10.3). In a refresh frame only pass 0 is a refresh; the
+      // later ones read the partial Y back with X_{t-1} = 0 (a zero buffer).
+      top::YMat y = refresh ? top::YMat() : prev_y[li];
+      top::YMat y_rtl = y;
+      double var = 0;
+      for (size_t pi = 0; pi < passes[li].size() && rep.mismatch.empty(); ++pi) {
+        const Pass& ps = passes[li][pi];
+        top::LayerRegs r = top::make_regs(static_cast<int>(w.tokens), ps.sl.k_blocks, static_cast<int>(l.spec.m),
+                                          r0.pp, r0.dy_shift, refresh && pi == 0, c);
+        const FeatMat xs = x.middleCols(ps.sl.k0, ps.sl.k);
+        const FeatMat ps_prev = refresh ? FeatMat(FeatMat::Zero(xs.rows(), xs.cols()))
+                                        : FeatMat(prev_in[li].middleCols(ps.sl.k0, ps.sl.k));
+        const FeatMat& prev = r.refresh ? xs : ps_prev;
+        top::StepResult s = top::layer_step(xs, prev, ps.wp, y, r, c);
+        const perf::BeatCounts bc = perf::beat_counts(s.streams, s.qr, c.lanes);
+        sr.zero += bc.zero;
+        sr.low += bc.low;
+        sr.high += bc.high;
+        const perf::LayerTiming lt = perf::layer_timing(r, l.spec.m, bc, w.hw);
+        if (pi == 0) {
+          sr.timing = lt;
+        } else {
+          sr.timing.cycles += lt.cycles;
+          sr.timing.pre_cycles += lt.pre_cycles;
+          sr.timing.wload_cycles += lt.wload_cycles;
+          sr.timing.comp_cycles += lt.comp_cycles;
+          sr.timing.dram_read_bytes += lt.dram_read_bytes;
+          sr.timing.dram_write_bytes += lt.dram_write_bytes;
+          sr.timing.pe_beats += lt.pe_beats;
+          sr.timing.useful_macs += lt.useful_macs;
+          sr.timing.flops_full += lt.flops_full;
+          sr.timing.flops_svla += lt.flops_svla;
+          sr.timing.seconds += lt.seconds;
+        }
+        var += lt.cycles_sd * lt.cycles_sd;
+        if (rtl) {
+          uint64_t cyc = 0;
+          const top::YMat yr = (*rtl)(xs, prev, ps.wp, y_rtl, r, &cyc);
+          sr.rtl_cycles += cyc;
+          for (int n = 0; n < s.y.rows() && rep.mismatch.empty(); ++n)
+            for (int m = 0; m < s.y.cols(); ++m)
+              if (yr.rows() != s.y.rows() || yr.cols() != s.y.cols() || yr(n, m) != s.y(n, m)) {
+                rep.mismatch = fmt::format("frame {} layer {} ('{}') pass {}/{}: first mismatch Y[{}][{}] rtl {} model {}",
+                                           t, li, l.spec.name, pi + 1, passes[li].size(), n, m,
+                                           yr.rows() == s.y.rows() && yr.cols() == s.y.cols() ? yr(n, m) : 0, s.y(n, m));
+                break;
+              }
+          y_rtl = yr;
+        }
+        y = s.y;
       }
+      sr.timing.cycles_sd = std::sqrt(var);
+      sr.timing.k_parts = sr.k_parts;
+      const double mults = static_cast<double>(c.lanes) * c.pe_per_line * param::PE_G;
+      sr.timing.pe_util = sr.timing.cycles > 0 ? sr.timing.useful_macs / (mults * static_cast<double>(sr.timing.cycles)) : 0;
       // Float reference of this layer on the float input chain.
       const RealMat wr = l.w.cast<double>() * l.w_step;
       const RealMat yf = xf * wr;
       double se = 0, sr2 = 0, mx = 0;
       for (int n = 0; n < yf.rows(); ++n)
         for (int m = 0; m < yf.cols(); ++m) {
-          const double e = static_cast<double>(s.y(n, m)) * l.y_step() - yf(n, m);
+          const double e = static_cast<double>(y(n, m)) * l.y_step() - yf(n, m);
           se += e * e;
           sr2 += yf(n, m) * yf(n, m);
           mx = std::max(mx, std::abs(e));
@@ -334,9 +388,9 @@ SequenceReport run_sequence(const Workload& w, const std::vector<NetLayer>& net,
       rep.steps.push_back(sr);
       if (!rep.mismatch.empty()) return rep;
       prev_in[li] = x;
-      prev_y[li] = s.y;
+      prev_y[li] = y;
       // Host: next layer's input.
-      x = top::requantize(s.y, static_cast<int>(l.spec.m), l.y_step(), l.spec.relu);
+      x = top::requantize(y, static_cast<int>(l.spec.m), l.y_step(), l.spec.relu);
       xf = l.spec.relu ? RealMat(yf.cwiseMax(0.0)) : yf;
     }
   }

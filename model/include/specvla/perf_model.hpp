@@ -9,7 +9,8 @@
 //    model), used to validate the model against the RTL's cycle counter.
 // Both follow the RTL's phase structure (PRE / WLOAD / COMP, no overlap) with
 // a DRAM stream model (latency, bandwidth, burst = one 64-byte word,
-// outstanding-request limit).
+// outstanding-request limit) and, optionally, random wait states on the
+// memory port's channels, evaluated by Monte Carlo (docs/perf_model.md).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -28,12 +29,41 @@ struct DramConfig {
   int latency = 4;                // cycles from request handshake to its response
   int burst_bytes = 64;           // bytes per request (one memory word)
   std::string source = "testbench memory (tb/top_mem.hpp)";
-  void check() const;             // throws std::invalid_argument on a non-positive field
+  // Random wait states, i.i.d. per cycle (the testbench's noisy memory,
+  // tb/top_mem.hpp): probability that the request channel is not ready, that
+  // a due response is withheld, that the write channel is not ready. With any
+  // of them > 0 the model is a random variable: layer_timing returns the mean
+  // over `trials` Monte-Carlo draws (seeds seed, seed+1, ...) and its spread.
+  double req_stall = 0.0, rsp_gap = 0.0, wr_stall = 0.0;
+  int trials = 64;
+  uint64_t seed = 1;
+  bool stochastic() const { return req_stall > 0 || rsp_gap > 0 || wr_stall > 0; }
+  // Throws std::invalid_argument on a non-positive bandwidth, latency or
+  // burst, a probability outside [0, 1), or trials < 1.
+  void check() const;
 };
 // Presets at freq_hz: "ideal" (the testbench: 1 word/cycle, latency 4),
 // "ddr4-3200", "lpddr4-4266", "lpddr5-6400". Throws on an unknown name.
 DramConfig dram_preset(const std::string& name, double freq_hz = 500e6);
 std::vector<std::string> dram_presets();
+
+// The memory's bandwidth limit, one rule for the model and the testbench
+// memory (tb/top_mem.hpp): a request is accepted in cycle c only if c >=
+// earliest(); an accepted one moves earliest() 64 / B cycles on, keeping
+// less than one cycle of unused time: a stream issuing back to back gets
+// exactly one word per 64 / B cycles on average, and none goes early after an
+// idle gap. B >= 64 bytes per cycle never blocks.
+class BandwidthGate {
+ public:
+  explicit BandwidthGate(double bytes_per_cycle, int word_bytes = 64);
+  int64_t earliest() const;
+  bool open(int64_t cycle) const { return cycle >= earliest(); }
+  void take(int64_t cycle);
+
+ private:
+  double iv_;
+  double next_ = -1e18;
+};
 
 struct HwConfig {
   top::TopConfig top;     // buffers, lanes, PEs (the RTL parameters)
@@ -52,7 +82,9 @@ struct BlockMix {
 };
 
 struct LayerTiming {
-  int64_t cycles = 0;                       // whole layer (RTL counter CYCLES)
+  int64_t cycles = 0;                       // whole layer (RTL counter CYCLES); the mean
+                                            // over the trials with random wait states
+  double cycles_sd = 0;                     // spread of one draw (0 for a deterministic DRAM)
   int64_t pre_cycles = 0, wload_cycles = 0, comp_cycles = 0;
   int64_t groups = 0, tiles = 0, grp_rows = 0;
   int64_t k_parts = 1;                      // host K split (block buffer too small for one row)
@@ -67,10 +99,10 @@ struct LayerTiming {
 };
 
 // Analytic model from block statistics; `refresh` models a refresh frame
-// (X_{t-1} and Y_{t-1} not read). A row that does not fit the block buffer in
-// the worst case is run as K slices (k_parts passes, docs/perf_model.md).
-// Throws std::invalid_argument on a shape the configuration cannot run (K
-// beyond the weight buffer, empty shape).
+// (X_{t-1} and Y_{t-1} not read). A K that does not fit one row of the block
+// buffer (worst case) or the weight buffer is run as the host's K slices
+// (top::k_slices; k_parts passes, docs/perf_model.md). Throws
+// std::invalid_argument on an empty shape or K > top::K_MAX.
 LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfig& hw,
                          bool refresh = false);
 
@@ -87,7 +119,8 @@ LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatC
                          const HwConfig& hw);
 
 // Cycle of the last response of a stream of n words that starts issuing at
-// cycle 1 of a phase (docs/perf_model.md, "DRAM streams").
+// cycle 1 of a phase (docs/perf_model.md, "DRAM streams"); deterministic
+// (wait-state probabilities ignored).
 int64_t stream_end(int64_t n, const DramConfig& d, int max_out);
 
 }  // namespace specvla::perf

@@ -6,6 +6,7 @@
 // nonlinearity).
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -72,6 +73,22 @@ struct Traffic {
 Traffic traffic(const LayerRegs& r, const TopConfig& c);
 // The RTL's start check (STATUS.ERR): false when the RTL refuses to run.
 bool regs_valid(const LayerRegs& r, const TopConfig& c);
+
+// Host K split (docs/numerics.md §10.3): a layer whose K needs more blocks
+// than one row can have (the block buffer's worst case, lanes x
+// floor(bb_depth / 2), or the weight buffer, lanes x wb_depth) runs as passes
+// over K slices of whole blocks, as equal as possible; each pass adds its dY
+// into Y. One slice when K fits.
+struct KSlice {
+  int k0 = 0;        // first input channel
+  int k = 0;         // channels in the slice (the last may end in a partial block)
+  int k_blocks = 0;  // KBLK of the pass
+};
+int max_row_blocks(const TopConfig& c);
+// Throws std::invalid_argument if k < 1 or k > K_MAX (the PE accumulator's
+// exactness bound, numerics §7).
+inline constexpr int64_t K_MAX = 131040;
+std::vector<KSlice> k_slices(int64_t k, const TopConfig& c);
 
 // Y_t values: rows x (tiles * pe_per_line), Y_W-bit signed.
 using YMat = Eigen::Matrix<int64_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;

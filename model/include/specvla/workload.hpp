@@ -80,6 +80,7 @@ using Engine = std::function<top::YMat(const FeatMat& cur, const FeatMat& prev, 
 struct StepReport {
   int frame = 0, layer = 0;
   bool refresh = false;
+  int k_parts = 1;                      // passes of the host's K split (top::k_slices)
   int64_t zero = 0, low = 0, high = 0;  // block classes
   perf::LayerTiming timing;             // perf model (exact beat counts)
   uint64_t rtl_cycles = 0;              // if an RTL engine ran
@@ -92,7 +93,9 @@ struct SequenceReport {
 };
 // Runs every frame through every layer with the golden model and, if rtl is
 // set, the RTL engine too (compared bit for bit; the first difference stops
-// the run and is reported). Requires w.chain.
+// the run and is reported). A layer whose K does not fit the buffers runs as
+// the host's K split (top::k_slices), each pass through the engine. Requires
+// w.chain.
 SequenceReport run_sequence(const Workload& w, const std::vector<NetLayer>& net, const Frames& frames,
                             const Engine* rtl);
 
