@@ -22,6 +22,7 @@ namespace {
 struct Row {
   std::string name;
   int64_t k = 0, m = 0;
+  int64_t passes = 1;                  // host K split (top::k_slices)
   double zero = 0, low = 0, high = 0;  // block counts (summed over the frames averaged)
   double cycles = 0, util = 0, bytes = 0, flops_full = 0, flops_svla = 0, rtl = 0;
   int n = 0;
@@ -29,15 +30,15 @@ struct Row {
 
 void print_table(const std::vector<Row>& rows, const perf::HwConfig& hw, bool rtl, const std::string& what) {
   fmt::print("{}\n", what);
-  fmt::print("{:<16} {:>6} {:>6} {:>6} {:>6} {:>6} {:>12} {:>7} {:>10} {:>10} {:>7}{}\n", "layer", "K", "M",
-             "zero%", "low%", "high%", "cycles", "PEutil", "DRAM MB", "time us", "FLOPs%",
+  fmt::print("{:<16} {:>6} {:>6} {:>4} {:>6} {:>6} {:>6} {:>12} {:>7} {:>10} {:>10} {:>7}{}\n", "layer", "K", "M",
+             "pass", "zero%", "low%", "high%", "cycles", "PEutil", "DRAM MB", "time us", "FLOPs%",
              rtl ? "   rtl cycles   err%" : "");
   double cyc = 0, bytes = 0, ff = 0, fs = 0, rc = 0, mac_util = 0;
   for (const Row& r : rows) {
     const double nb = r.zero + r.low + r.high;
     const double c = r.cycles / r.n;
-    fmt::print("{:<16} {:>6} {:>6} {:>6.1f} {:>6.1f} {:>6.1f} {:>12.0f} {:>6.1f}% {:>10.3f} {:>10.2f} {:>6.1f}%", r.name,
-               r.k, r.m, 100 * r.zero / nb, 100 * r.low / nb, 100 * r.high / nb, c, 100 * r.util / r.n,
+    fmt::print("{:<16} {:>6} {:>6} {:>4} {:>6.1f} {:>6.1f} {:>6.1f} {:>12.0f} {:>6.1f}% {:>10.3f} {:>10.2f} {:>6.1f}%", r.name,
+               r.k, r.m, r.passes, 100 * r.zero / nb, 100 * r.low / nb, 100 * r.high / nb, c, 100 * r.util / r.n,
                r.bytes / r.n / 1e6, c / hw.freq_hz * 1e6, 100 * r.flops_svla / r.flops_full);
     if (rtl) fmt::print(" {:>12.0f} {:>+6.2f}", r.rtl / r.n, 100 * (r.cycles - r.rtl) / r.rtl);
     fmt::print("\n");
@@ -48,8 +49,8 @@ void print_table(const std::vector<Row>& rows, const perf::HwConfig& hw, bool rt
     rc += r.rtl / std::max(1, r.n);
     mac_util += r.util / r.n * c;
   }
-  fmt::print("{:<16} {:>6} {:>6} {:>6} {:>6} {:>6} {:>12.0f} {:>6.1f}% {:>10.3f} {:>10.2f} {:>6.1f}%", "TOTAL", "", "",
-             "", "", "", cyc, 100 * mac_util / cyc, bytes / 1e6, cyc / hw.freq_hz * 1e6, 100 * fs / ff);
+  fmt::print("{:<16} {:>6} {:>6} {:>4} {:>6} {:>6} {:>6} {:>12.0f} {:>6.1f}% {:>10.3f} {:>10.2f} {:>6.1f}%", "TOTAL", "", "",
+             "", "", "", "", cyc, 100 * mac_util / cyc, bytes / 1e6, cyc / hw.freq_hz * 1e6, 100 * fs / ff);
   if (rtl) fmt::print(" {:>12.0f} {:>+6.2f}", rc, 100 * (cyc - rc) / rc);
   fmt::print("\n  time at {:.0f} MHz: {:.3f} ms per frame; sVLA {:.3g} GFLOP vs full-precision {:.3g} GFLOP\n",
              hw.freq_hz / 1e6, cyc / hw.freq_hz * 1e3, fs / 1e9, ff / 1e9);
@@ -127,6 +128,7 @@ int run(int argc, char** argv) {
     for (const auto& s : rep.steps) {
       Row& r = s.refresh ? refresh[static_cast<size_t>(s.layer)] : rows[static_cast<size_t>(s.layer)];
       r.zero += s.zero; r.low += s.low; r.high += s.high;
+      r.passes = s.k_parts;
       r.cycles += static_cast<double>(s.timing.cycles);
       r.util += s.timing.pe_util;
       r.bytes += static_cast<double>(s.timing.dram_read_bytes + s.timing.dram_write_bytes);
@@ -185,6 +187,7 @@ int run(int argc, char** argv) {
     const double nb = static_cast<double>(w.tokens) * ((l.k + param::BLOCK - 1) / param::BLOCK);
     Row& r = rows[i];
     r.zero = mix.zero * nb; r.low = mix.low * nb; r.high = mix.high * nb;
+    r.passes = t.k_parts;
     r.cycles = static_cast<double>(t.cycles);
     r.util = t.pe_util;
     r.bytes = static_cast<double>(t.dram_read_bytes + t.dram_write_bytes);

@@ -1,36 +1,103 @@
 // Long regression: the paper's configuration of the accelerator top (8 lanes x
 // 32 PEs x 32 multipliers, 56-entry block buffer lanes = 8 KB, 43-entry weight
-// banks = 688 KiB), random layers bit-exact vs the golden model and cycles vs
-// the performance model. Built only with -DSPECVLA_LONG=ON (make test-long).
+// banks = 688 KiB): random layers bit-exact vs the golden model and cycles vs
+// the performance model under three memories (latency 30; a DDR4-3200-like
+// bandwidth limit; random wait states), and a down_proj-shaped layer
+// (K = 11008) that the host must split in K. Built only with -DSPECVLA_LONG=ON
+// (make test-long).
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "Vtop_full.h"
+#include "specvla/workload.hpp"
 #include "top_check.hpp"
+#include "top_engine.hpp"
 
 using namespace specvla;
 using namespace specvla::top;
 using namespace specvla::top::tb;
 namespace stb = specvla::tb;
 
-TEST(TopFull, RandomLayers) {
+namespace {
+
+enum class Mem { Latency, Ddr4, Noisy };
+
+void random_layers(uint64_t base, int count, Mem kind) {
   const TopConfig c;  // defaults = rtl/specvla_params.vh and specvla_top.v defaults
-  for (uint64_t seed : stb::seeds(9000, 6)) {
+  const char* kname = kind == Mem::Latency ? "lat" : (kind == Mem::Ddr4 ? "ddr4" : "noisy");
+  for (uint64_t seed : stb::seeds(base, count)) {
     std::mt19937_64 rng(seed);
     const LayerCase lc = random_case(rng, c, 0.2, 4);
     MemTiming mt;
     mt.seed = seed;
-    mt.latency = 30;
+    mt.latency = 30;  // 60 ns at 500 MHz (the ddr4-3200 preset's assumed latency)
+    if (kind == Mem::Ddr4) mt.bytes_per_cycle = perf::dram_preset("ddr4-3200").bytes_per_cycle;
+    if (kind == Mem::Noisy) {
+      mt.req_stall = 0.2;
+      mt.rsp_gap = 0.2;
+      mt.wr_stall = 0.3;
+    }
     const auto ref = layer_step(lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, c);
-    const std::string name = fmt::format("top_full_{}", seed);
+    const std::string name = fmt::format("top_full_{}_{}", kname, seed);
     TopHarness<Vtop_full> h(name, c, false);
-    Memory mem(mt);
-    const RunResult r = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs);
-    ASSERT_FALSE(r.err) << describe(lc.regs);
-    const std::string diff = first_mismatch(r.y, ref.y);
-    if (!diff.empty()) FAIL() << fmt::format("seed {} ({}): {} (replay with SPECVLA_SEED={} and a traced build)", seed, describe(lc.regs), diff, seed);
-    check_counters(r, ref, lc.regs, c, seed);
-    check_perf(r, ref, lc.regs, c, mt, seed, name, lc.cols);
+    auto run_once = [&](int run) -> double {
+      MemTiming m = mt;
+      m.seed = seed * 1000 + static_cast<uint64_t>(run);
+      Memory mem(m);
+      const RunResult r = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs);
+      EXPECT_FALSE(r.err) << describe(lc.regs);
+      const std::string diff = first_mismatch(r.y, ref.y);
+      if (!diff.empty())
+        ADD_FAILURE() << fmt::format("seed {} run {} ({}): {} (replay with SPECVLA_SEED={} and a traced build)", seed,
+                                     run, describe(lc.regs), diff, seed);
+      check_counters(r, ref, lc.regs, c, seed);
+      if (kind != Mem::Noisy) check_perf(r, ref, lc.regs, c, mt, seed, name, lc.cols);
+      return r.cnt[CYCLES];
+    };
+    if (kind == Mem::Noisy) {
+      const CycleStats st = sample_cycles(run_once);
+      fmt::print("[perf] {} seed {}: {} RTL runs\n", name, seed, st.runs);
+      check_perf_cycles(st.mean, st.sd, ref, lc.regs, c, mt, seed, name, lc.cols);
+    } else {
+      run_once(0);
+    }
+    if (::testing::Test::HasFailure()) return;
+  }
+}
+
+}  // namespace
+
+TEST(TopFull, RandomLayers) { random_layers(9000, 6, Mem::Latency); }
+TEST(TopFull, RandomLayersDdr4Bandwidth) { random_layers(9100, 4, Mem::Ddr4); }
+TEST(TopFull, RandomLayersNoisyMemory) { random_layers(9200, 3, Mem::Noisy); }
+
+// OpenVLA's down_proj shape in K (11008 = 344 blocks) on 2 tokens -> 64
+// outputs: one row needs more than the 8 KB block buffer holds in the worst
+// case (8 x 28 = 224 blocks), so the host runs two K slices of 172 blocks.
+// Three frames (a refresh, then two steady ones), every pass bit-exact, the
+// summed cycles within 5 % of the model.
+TEST(TopFull, DownProjKSplit) {
+  wl::Workload w = wl::parse_workload(
+      R"({"name": "downproj_slice", "tokens": 2, "layers": [{"name": "down_proj", "k": 11008, "m": 64}],
+          "frames": {"generator": {"count": 3, "seed": 5, "drift": 0.01, "sparse": 0.1, "jump": 0.6}},
+          "hw": {"dram": "ideal"}})",
+      "TopFull.DownProjKSplit");
+  MemTiming mt;
+  mt.latency = 30;
+  w.hw = hw_of(w.hw.top, mt);
+  const auto net = wl::make_network(w, 5);
+  const auto frames = wl::generate_frames(w.gen, w.tokens, w.layers[0].k);
+  TopEngine<Vtop_full> rtl("top_full_ksplit", w.hw.top, mt, false, false);
+  const wl::Engine e = rtl.engine();
+  const wl::SequenceReport rep = wl::run_sequence(w, net, frames, &e);
+  ASSERT_TRUE(rep.mismatch.empty()) << rep.mismatch;
+  ASSERT_EQ(rep.steps.size(), frames.size());
+  for (const auto& s : rep.steps) {
+    EXPECT_EQ(s.k_parts, 2);
+    const double err = (static_cast<double>(s.timing.cycles) - s.rtl_cycles) / s.rtl_cycles;
+    fmt::print("[perf] down_proj K split frame {}{}: rtl {} model {} err {:+.2f}%; blocks zero {} low {} high {}\n",
+               s.frame, s.refresh ? " (refresh)" : "", s.rtl_cycles, s.timing.cycles, 100 * err, s.zero, s.low, s.high);
+    EXPECT_LE(std::abs(err), 0.05) << "frame " << s.frame;
   }
 }

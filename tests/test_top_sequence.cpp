@@ -9,6 +9,7 @@
 #include "Vtop_l2p4.h"
 #include "specvla/workload.hpp"
 #include "top_check.hpp"
+#include "top_engine.hpp"
 
 using namespace specvla;
 using namespace specvla::top::tb;
@@ -19,42 +20,6 @@ namespace {
 wl::Workload small_workload() {
   return wl::load_workload("rtl_small", std::string(SPECVLA_SOURCE_DIR) + "/workloads");
 }
-
-// The RTL engine: one harness reused for every layer step. With a noisy
-// memory every step runs with several memory seeds (Y_t must be the same
-// each time) until its mean cycles are known to 1 % (sample_cycles): the
-// cycles are a random variable and the performance model predicts the mean.
-struct RtlEngine {
-  TopHarness<Vtop_l2p4> h;
-  MemTiming mt;
-  bool noisy;
-  uint64_t step = 0;
-  int runs = 0;
-  RtlEngine(const std::string& name, const top::TopConfig& c, const MemTiming& m, bool n)
-      : h(name, c), mt(m), noisy(n) {}
-  wl::Engine engine() {
-    return [this](const FeatMat& cur, const FeatMat& prev, const pe::WeightMat& wp, const top::YMat& yp,
-                  const top::LayerRegs& r, uint64_t* cyc) {
-      top::YMat y;
-      auto run_once = [&](int i) -> double {
-        MemTiming m = mt;
-        m.seed = mt.seed * 100000 + step * 128 + static_cast<uint64_t>(i);
-        Memory mem(m);
-        const RunResult res = h.run_layer(mem, cur, prev, wp, yp, r);
-        if (res.err) throw std::runtime_error("RTL refused the registers: " + describe(r));
-        if (i > 0 && res.y != y)
-          throw std::runtime_error(fmt::format("Y_t differs between memory seeds (run {}): {}", i, first_mismatch(res.y, y)));
-        y = res.y;
-        return res.cnt[CYCLES];
-      };
-      const CycleStats st = noisy ? sample_cycles(run_once) : CycleStats{run_once(0), 0, 1};
-      runs += st.runs;
-      ++step;
-      *cyc = static_cast<uint64_t>(std::llround(st.mean));
-      return y;
-    };
-  }
-};
 
 // Layer 0 of rtl_small widened to K = 300 (10 blocks): beyond what one row of
 // Vtop_l2p4 holds (weight buffer: 2 x 4 blocks), so the host runs it as two
@@ -75,7 +40,7 @@ void run(uint64_t seed, bool noisy, bool ksplit = false) {
     mt.rsp_gap = 0.25;
     mt.wr_stall = 0.25;
   }
-  RtlEngine rtl(fmt::format("top_seq_{}{}_{}", ksplit ? "ksplit_" : "", noisy ? "noisy" : "ideal", seed), w.hw.top,
+  TopEngine<Vtop_l2p4> rtl(fmt::format("top_seq_{}{}_{}", ksplit ? "ksplit_" : "", noisy ? "noisy" : "ideal", seed), w.hw.top,
                 mt, noisy);
   const wl::Engine e = rtl.engine();
   w.hw = hw_of(w.hw.top, mt);  // the model sees the testbench memory (noisy: its wait-state probabilities)

@@ -80,8 +80,8 @@ Workload parse_workload(const std::string& text, const std::string& origin) {
     s.k = get<int64_t>(l, "k", 0, origin);
     s.m = get<int64_t>(l, "m", 0, origin);
     s.relu = get<bool>(l, "relu", false, origin);
-    if (s.k < 1 || s.k > 131072 || s.m < 1 || s.m > 1 << 20)
-      fail(origin, fmt::format("layer '{}': k = {}, m = {} out of range (1..131072, 1..2^20)", s.name, s.k, s.m));
+    if (s.k < 1 || s.k > top::K_MAX || s.m < 1 || s.m > 1 << 20)
+      fail(origin, fmt::format("layer '{}': k = {}, m = {} out of range (1..{}, 1..2^20)", s.name, s.k, s.m, top::K_MAX));
     one.push_back(s);
   }
   for (int64_t r = 0; r < repeat; ++r)
@@ -154,10 +154,6 @@ Workload parse_workload(const std::string& text, const std::string& origin) {
       fail(origin, e.what());
     }
   }
-  for (const auto& l : w.layers)
-    if (l.k > top::K_MAX)
-      fail(origin, fmt::format("layer '{}': k = {} exceeds {} channels (PE accumulator bound, numerics §7)", l.name,
-                               l.k, top::K_MAX));
   return w;
 }
 

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "specvla/params.hpp"
+#include "specvla/top.hpp"
 #include "specvla/sw/rng.hpp"
 
 namespace specvla::sw {
@@ -33,9 +34,10 @@ constexpr double GRIP_Z_SCALE = 0.5;  // gripper brightness falls with height ov
 
 void FeatureConfig::validate() const {
   if (rows <= 0 || rows > 4096) throw std::invalid_argument(fmt::format("feature rows {} not in 1..4096", rows));
-  if (cols <= 0 || cols % param::BLOCK != 0 || cols > 131072)
-    throw std::invalid_argument(
-        fmt::format("feature cols {} must be a positive multiple of {} and at most 131072", cols, param::BLOCK));
+  // The features are a PE layer's K: the accumulator bound (numerics §7).
+  if (cols <= 0 || cols % param::BLOCK != 0 || cols > top::K_MAX)
+    throw std::invalid_argument(fmt::format("feature cols {} must be a positive multiple of {} and at most {}", cols,
+                                            param::BLOCK, top::K_MAX));
   if (patch_px <= 0 || patch_px > 64) throw std::invalid_argument(fmt::format("patch_px {} not in 1..64", patch_px));
   if (!(extent > 0) || !std::isfinite(extent)) throw std::invalid_argument("feature extent must be positive");
   if (!(embed_gain > 0) || !std::isfinite(embed_gain)) throw std::invalid_argument("embed_gain must be positive");
