@@ -4,6 +4,8 @@
 // per-layer table. Perf-only workloads ("chain": false, a fixed "mix", or
 // shapes beyond --max-macs) take their block statistics from the fixed mix or
 // from the frame generator at each layer's width.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -144,7 +146,17 @@ int run(int argc, char** argv) {
     for (const auto& s : rep.steps)
       if (s.layer + 1 == static_cast<int>(w.layers.size())) fmt::print(" {:.4f}{}", s.drift_rms / s.ref_rms, s.refresh ? "R" : "");
     fmt::print("\n");
-    if (rtl) fmt::print("RTL: every Y_t of {} layer steps bit-exact with the golden model\n", rep.steps.size());
+    if (rtl) {
+      fmt::print("RTL: every Y_t of {} layer steps bit-exact with the golden model\n", rep.steps.size());
+      double worst = 0;
+      for (const auto& s : rep.steps)
+        worst = std::max(worst, std::abs(static_cast<double>(s.timing.cycles) - static_cast<double>(s.rtl_cycles)) /
+                                    static_cast<double>(s.rtl_cycles));
+      const bool ok = worst <= 0.05;
+      fmt::print("performance model vs RTL cycles: max |error| {:.2f} % over {} layer steps ({})\n", 100 * worst,
+                 rep.steps.size(), ok ? "within 5 %" : "EXCEEDS the 5 % target");
+      if (!ok) return 4;
+    }
     return 0;
   }
   // Perf only: block statistics from the fixed mix or from the generator (two

@@ -192,11 +192,17 @@ TYPED_TEST(Top, RegistersAndBadConfig) {
     EXPECT_EQ(res.cnt[CYCLES], 0u) << b.what;
     EXPECT_EQ(mem.writes(), 0u) << b.what;
   }
-  // A good configuration after a bad one clears ERR.
+  // A good configuration after a bad one clears ERR and runs (on the empty
+  // memory: all-zero features, weights and Y_{t-1}; cycles checked too).
   h.program(ok, Bases{});
   RunResult res;
   ASSERT_TRUE(h.start_and_run(mem, res, 100000));
   EXPECT_FALSE(res.err);
+  const FeatMat zx = FeatMat::Zero(ok.rows, ok.k_blocks * param::BLOCK);
+  const auto zref = layer_step(zx, zx, pe::WeightMat::Zero(ok.k_blocks * param::BLOCK, ok.tiles * c.pe_per_line),
+                               YMat::Zero(ok.rows, ok.tiles * c.pe_per_line), ok, c);
+  check_counters(res, zref, ok, c, 0);
+  check_perf(res, zref, ok, c, MemTiming{}, 0, std::string(Cfg<V>::name) + "_after_bad");
 }
 
 // The small layer of the cycle diagram in docs/arch.md: 2 rows x 2 blocks ->

@@ -24,9 +24,9 @@ foreach(_case "unknown;no_such_workload" "malformed;${PROJECT_SOURCE_DIR}/tests/
   set_tests_properties(workload_bad_${_n} PROPERTIES WILL_FAIL TRUE LABELS "quick;top")
 endforeach()
 add_test(NAME workload_rtl_small COMMAND specvla_workload rtl_small --rtl)
-set_tests_properties(workload_rtl_small PROPERTIES LABELS "quick;rtl;top" PASS_REGULAR_EXPRESSION "bit-exact with the golden model")
+set_tests_properties(workload_rtl_small PROPERTIES LABELS "quick;rtl;top" PASS_REGULAR_EXPRESSION "bit-exact with the golden model.*within 5 %")
 add_test(NAME workload_rtl_ksplit COMMAND specvla_workload rtl_ksplit --rtl)
-set_tests_properties(workload_rtl_ksplit PROPERTIES LABELS "quick;rtl;top" PASS_REGULAR_EXPRESSION "fc1 +300 +12 +2 .*bit-exact with the golden model")
+set_tests_properties(workload_rtl_ksplit PROPERTIES LABELS "quick;rtl;top" PASS_REGULAR_EXPRESSION "fc1 +300 +12 +2 .*bit-exact with the golden model.*within 5 %")
 add_test(NAME workload_openvla7b COMMAND specvla_workload openvla7b)
 set_tests_properties(workload_openvla7b PROPERTIES LABELS "quick;top" PASS_REGULAR_EXPRESSION "TOTAL")
 
