@@ -51,6 +51,7 @@ expect_fail "unknown decoding" --decoding beam
 expect_fail "noise" --noise rain
 expect_fail "unknown svla_timing" --svla-timing huge
 expect_fail "hw_dram_gbps must be positive" --hw-dram-gbps 0
+expect_fail "unknown hw_model .bogus." --hw-model bogus
 expect_fail "not expected|--bogus" --bogus
 expect_fail "Could not convert|--L" --L abc
 expect_fail "cannot read config file" --config "$TMP/missing.json"

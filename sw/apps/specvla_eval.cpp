@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
@@ -17,6 +18,7 @@
 
 #include "specvla/sw/config.hpp"
 #include "specvla/sw/env.hpp"
+#include "specvla/sw/hw_perf_model.hpp"
 #include "specvla/sw/policy.hpp"
 #include "specvla/sw/report.hpp"
 #include "specvla/sw/trace.hpp"
@@ -225,6 +227,9 @@ int main(int argc, char** argv) {
                  "time the sVLA as 'policy' (the small network that runs) or 'openvla' (paper scale: "
                  "OpenVLA-7B's decoder layers with the frame's block statistics)");
   app.add_option("--hw-dram-gbps", cfg.hw_dram_gbps, "hardware module DRAM bandwidth, GB/s (assumption 25.6)");
+  app.add_option("--hw-model", cfg.hw_model,
+                 "hardware timing: 'analytic' (stand-in) or 'perf' (the accelerator top's cycle-level model, "
+                 "validated against the RTL; docs/perf_model.md)");
   app.add_option("--out", cfg.out_dir, "write results.json, CSV files and PNG plots into this directory");
   int trace_rows = 0, trace_cols = 0;
   app.add_option("--trace", cfg.trace_file,
@@ -261,6 +266,7 @@ int main(int argc, char** argv) {
       if (given("--decoding")) merged.decoding = cfg.decoding;
       if (given("--svla-timing")) merged.svla_timing = cfg.svla_timing;
       if (given("--hw-dram-gbps")) merged.hw_dram_gbps = cfg.hw_dram_gbps;
+      if (given("--hw-model")) merged.hw_model = cfg.hw_model;
       merged.out_dir = cfg.out_dir;
       merged.trace_file = cfg.trace_file;
       merged.sweep = cfg.sweep;
@@ -287,9 +293,18 @@ int main(int argc, char** argv) {
     if (!cfg.out_dir.empty()) check_out_dir(cfg.out_dir);
 
     const GpuModel gpu(device_profile(cfg.device));
-    AnalyticHwParams hp;
-    hp.dram_gbps = cfg.hw_dram_gbps;
-    const AnalyticHwTiming hw(hp);
+    std::unique_ptr<HwTiming> hw_ptr;
+    if (cfg.hw_model == "perf") {
+      PerfHwParams pp;
+      pp.dram_gbps = cfg.hw_dram_gbps;
+      hw_ptr = std::make_unique<PerfModelHwTiming>(pp);
+    } else {
+      AnalyticHwParams hp;
+      hp.dram_gbps = cfg.hw_dram_gbps;
+      hw_ptr = std::make_unique<AnalyticHwTiming>(hp);
+    }
+    const HwTiming& hw = *hw_ptr;
+    fmt::print("hardware timing: {}\n", hw.name());
     const auto cal = calibration(gpu.assumptions());
     print_calibration(std::cout, cal);
     if (list) return 0;

@@ -75,6 +75,7 @@ void load_config_file(const std::string& path, EvalConfig& cfg) {
     else if (k == "svla_hidden") cfg.svla_hidden = get<int>(v, k, path);
     else if (k == "svla_timing") cfg.svla_timing = get<std::string>(v, k, path);
     else if (k == "hw_dram_gbps") cfg.hw_dram_gbps = get<double>(v, k, path);
+    else if (k == "hw_model") cfg.hw_model = get<std::string>(v, k, path);
     else if (k == "sigma_floor") cfg.sigma_floor = get<double>(v, k, path);
     else if (k == "sigma_episodes") cfg.sigma_episodes = get<int>(v, k, path);
     else if (k == "corki_angle_deg") cfg.corki_angle_deg = get<double>(v, k, path);
@@ -124,6 +125,8 @@ void validate(const EvalConfig& cfg) {
     throw ConfigError(fmt::format("unknown workload '{}' (known: auto, {})", cfg.workload, join(wls)));
   if (cfg.decoding != "autoregressive" && cfg.decoding != "parallel")
     throw ConfigError(fmt::format("unknown decoding '{}' (known: autoregressive, parallel)", cfg.decoding));
+  if (cfg.hw_model != "analytic" && cfg.hw_model != "perf")
+    throw ConfigError(fmt::format("unknown hw_model '{}' (known: analytic, perf)", cfg.hw_model));
   if (cfg.svla_timing != "policy" && cfg.svla_timing != "openvla")
     throw ConfigError(fmt::format("unknown svla_timing '{}' (known: policy, openvla)", cfg.svla_timing));
   if (cfg.modes.empty()) throw ConfigError("no mode given");

@@ -2,10 +2,18 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 namespace specvla::sw {
 
 PerfModelHwTiming::PerfModelHwTiming(PerfHwParams p) : p_(std::move(p)) {
   p_.hw.dram = perf::dram_preset(p_.dram, p_.hw.freq_hz);
+  if (p_.dram_gbps > 0) p_.hw.dram.bytes_per_cycle = p_.dram_gbps * 1e9 * 0.70 / p_.hw.freq_hz;  // preset efficiency (assumption)
+}
+
+std::string PerfModelHwTiming::name() const {
+  return fmt::format("cycle-level performance model of the accelerator top (docs/perf_model.md; {} timing, {:.1f} B/cycle)",
+                     p_.dram, p_.hw.dram.bytes_per_cycle);
 }
 
 perf::LayerTiming PerfModelHwTiming::layer(const LinearShape& s, const BlockStats& st) const {

@@ -194,7 +194,7 @@ json results_json(const EvalConfig& cfg, const std::vector<CalibrationPoint>& ca
   j["config"] = {{"suites", cfg.suites}, {"device", cfg.device}, {"workload", cfg.workload}, {"modes", cfg.modes},
                  {"episodes", cfg.episodes}, {"seed", cfg.seed}, {"L", cfg.L}, {"ts", cfg.ts}, {"td", cfg.td},
                  {"tz", cfg.tz}, {"th", cfg.th}, {"period_s", cfg.period_s}, {"decoding", cfg.decoding},
-                 {"rdt_steps", cfg.rdt_steps}, {"svla_hidden", cfg.svla_hidden}, {"svla_timing", cfg.svla_timing}, {"hw_dram_gbps", cfg.hw_dram_gbps},
+                 {"rdt_steps", cfg.rdt_steps}, {"svla_hidden", cfg.svla_hidden}, {"svla_timing", cfg.svla_timing}, {"hw_dram_gbps", cfg.hw_dram_gbps}, {"hw_model", cfg.hw_model},
                  {"sigma_floor", cfg.sigma_floor}, {"sigma_episodes", cfg.sigma_episodes},
                  {"corki_angle_deg", cfg.corki_angle_deg}, {"noise", cfg.noise}, {"perturb", cfg.perturb},
                  {"step_cap", cfg.step_cap}};

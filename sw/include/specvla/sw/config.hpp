@@ -29,7 +29,8 @@ struct EvalConfig {
   int rdt_steps = 5;               // RDT-1B denoising steps (RDT paper: DPM-Solver++, 5 steps)
   int svla_hidden = 256;           // assumption (sVLA layer shapes, docs/sw.md)
   std::string svla_timing = "policy";  // sVLA timed as: policy (the network that runs) | openvla (paper scale)
-  double hw_dram_gbps = 25.6;      // assumption (analytic HW timing)
+  double hw_dram_gbps = 25.6;      // assumption (HW module DRAM peak; JEDEC DDR4-3200 x64)
+  std::string hw_model = "perf";   // HW timing: perf (the top's RTL-validated model) | analytic (stand-in)
   double sigma_floor = 0.05;       // assumption (verification weights)
   int sigma_episodes = 4;          // expert episodes used to measure sigma
   double corki_angle_deg = 30.0;   // assumption (waypoint detection)

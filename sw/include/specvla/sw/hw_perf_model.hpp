@@ -15,6 +15,7 @@ namespace specvla::sw {
 struct PerfHwParams {
   perf::HwConfig hw;              // default: the paper's configuration (8 x 32 x 32, 8 KB, 500 MHz)
   std::string dram = "ddr4-3200"; // perf::dram_preset name (overrides hw.dram)
+  double dram_gbps = 0;           // > 0: peak GB/s replacing the preset's, with the presets' assumed 70 % efficiency
   int regs_per_layer = 15;        // register writes to program one layer (arch.md register map)
   double reg_write_ns = 100.0;    // ASSUMPTION: one posted register write over the host link
   double host_link_us = 2.0;      // ASSUMPTION (as AnalyticHwParams): doorbell + result read per call
@@ -25,7 +26,7 @@ struct PerfHwParams {
 class PerfModelHwTiming final : public HwTiming {
  public:
   explicit PerfModelHwTiming(PerfHwParams p = {});
-  std::string name() const override { return "cycle-level perf model (issue 5, " + p_.dram + ")"; }
+  std::string name() const override;
   double svla_seconds(const std::vector<LinearShape>& layers, const BlockStats& stats) const override;
   double svla_seconds(const std::vector<LinearShape>& layers, const std::vector<BlockStats>& per_layer) const override;
   perf::LayerTiming layer(const LinearShape& s, const BlockStats& stats) const;
