@@ -37,6 +37,87 @@ TEST(PerfModel, StreamEndHandDerived) {
   EXPECT_EQ(stream_end(10, d, 16), 1 + 18 + 4);
 }
 
+// The bandwidth rule shared with the testbench memory: integer intervals are
+// exact, fractional ones average out to 64 / B, and no word goes early after
+// an idle gap.
+TEST(PerfModel, BandwidthGate) {
+  auto back_to_back = [](BandwidthGate g, int n, int64_t start) {
+    std::vector<int64_t> t;
+    for (int64_t c = start; static_cast<int>(t.size()) < n; ++c)
+      if (g.open(c)) {
+        g.take(c);
+        t.push_back(c);
+      }
+    return t;
+  };
+  EXPECT_EQ(back_to_back(BandwidthGate(32.0), 5, 1), (std::vector<int64_t>{1, 3, 5, 7, 9}));
+  EXPECT_EQ(back_to_back(BandwidthGate(64.0), 4, 7), (std::vector<int64_t>{7, 8, 9, 10}));
+  EXPECT_EQ(back_to_back(BandwidthGate(1000.0), 3, 1), (std::vector<int64_t>{1, 2, 3}));  // never more than one per cycle
+  // 64 / 42.6667 = 1.5 cycles per word: 1001 words span 1500 +- 1 cycles.
+  const auto f = back_to_back(BandwidthGate(64.0 / 1.5), 1001, 1);
+  EXPECT_NEAR(static_cast<double>(f.back() - f.front()), 1500.0, 1.0);
+  for (size_t i = 1; i < f.size(); ++i) EXPECT_GE(f[i] - f[i - 1], 1);
+  // Idle gap: after a word at 1 (interval 2) nothing is requested until 20;
+  // the word at 20 goes at once, the next one 2 cycles later, not earlier.
+  BandwidthGate g(32.0);
+  g.take(1);
+  EXPECT_TRUE(g.open(20));
+  g.take(20);
+  EXPECT_FALSE(g.open(21));
+  EXPECT_TRUE(g.open(22));
+}
+
+// With wait states the model is the mean of seeded draws: zero probabilities
+// give the deterministic figure, more stalls never make a layer faster, and
+// the same seed gives the same answer.
+TEST(PerfModel, WaitStatesMonteCarlo) {
+  HwConfig hw;
+  hw.top = small();
+  const LayerShape s{5, 192, 9};
+  const BlockMix mix{0.2, 0.6, 0.2};
+  const LayerTiming det = layer_timing(s, mix, hw);
+  EXPECT_EQ(det.cycles_sd, 0.0);
+  double prev = static_cast<double>(det.cycles);
+  for (double p : {0.1, 0.3, 0.5}) {
+    HwConfig n = hw;
+    n.dram.req_stall = n.dram.rsp_gap = n.dram.wr_stall = p;
+    n.dram.trials = 200;
+    const LayerTiming t = layer_timing(s, mix, n);
+    EXPECT_GT(static_cast<double>(t.cycles), prev) << "p " << p;
+    EXPECT_GT(t.cycles_sd, 0.0);
+    EXPECT_EQ(layer_timing(s, mix, n).cycles, t.cycles) << "seeded: reproducible";
+    prev = static_cast<double>(t.cycles);
+  }
+  HwConfig bad = hw;
+  bad.dram.rsp_gap = 1.0;  // a channel that is never ready
+  EXPECT_THROW(layer_timing(s, mix, bad), std::invalid_argument);
+  bad.dram.rsp_gap = 0.1;
+  bad.dram.trials = 0;
+  EXPECT_THROW(layer_timing(s, mix, bad), std::invalid_argument);
+}
+
+TEST(PerfModel, KSlices) {
+  top::TopConfig c = small();  // 2 lanes, bb 16 (8 blocks per lane), wb 4: 8 blocks per row
+  EXPECT_EQ(top::max_row_blocks(c), 8);
+  auto v = top::k_slices(300, c);  // 10 blocks -> 5 + 5
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0].k0, 0);
+  EXPECT_EQ(v[0].k, 160);
+  EXPECT_EQ(v[1].k0, 160);
+  EXPECT_EQ(v[1].k, 140);
+  EXPECT_EQ(v[1].k_blocks, 5);
+  EXPECT_EQ(top::k_slices(256, c).size(), 1u);
+  EXPECT_EQ(top::k_slices(257, c).size(), 2u);
+  const top::TopConfig paper;  // OpenVLA down_proj: 344 blocks, 224 fit -> 172 + 172
+  v = top::k_slices(11008, paper);
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0].k_blocks, 172);
+  EXPECT_THROW(top::k_slices(0, c), std::invalid_argument);
+  EXPECT_THROW(top::k_slices(top::K_MAX + 1, paper), std::invalid_argument);
+  HwConfig hw;
+  EXPECT_EQ(layer_timing({4, 11008, 64}, BlockMix{}, hw).k_parts, 2);
+}
+
 TEST(PerfModel, TrafficIsTheRtlAddressStreams) {
   const top::TopConfig c = small();
   // 5 rows, 6 blocks (3 per lane: 2 rows per group -> 3 groups), 9 columns (3 tiles).
