@@ -90,15 +90,16 @@ inline double check_perf(const RunResult& r, const StepResult& ref, const LayerR
 struct CycleStats {
   double mean = 0, sd = 0;
   int runs = 0;
+  double se = 0;  // standard error of the mean
 };
 inline CycleStats stats_of(const std::vector<double>& v);
 
 // Runs run_once() (one RTL run of a layer under a noisy memory, returning its
 // CYCLES) at least min_runs times and until the standard error of the mean is
-// at most rel_se of the mean (or max_runs): the RTL's mean is then known well
-// enough to judge a 5 % model error.
+// at most rel_se of the mean (or max_runs, with a warning): the RTL's mean is
+// then known well enough to judge a 5 % model error.
 template <class F>
-CycleStats sample_cycles(F run_once, int min_runs = 8, int max_runs = 96, double rel_se = 0.01) {
+CycleStats sample_cycles(F run_once, int min_runs = 16, int max_runs = 128, double rel_se = 0.01) {
   std::vector<double> v;
   for (int i = 0; i < max_runs; ++i) {
     v.push_back(run_once(i));
@@ -109,6 +110,10 @@ CycleStats sample_cycles(F run_once, int min_runs = 8, int max_runs = 96, double
   }
   CycleStats s = stats_of(v);
   s.runs = static_cast<int>(v.size());
+  s.se = s.sd / std::sqrt(static_cast<double>(s.runs));
+  if (s.se > rel_se * s.mean)
+    fmt::print("[perf] WARNING: after {} runs the RTL mean {:.1f} has a standard error of {:.1f} (> {:.0f} %)\n",
+               s.runs, s.mean, s.se, 100 * rel_se);
   return s;
 }
 

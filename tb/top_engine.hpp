@@ -39,7 +39,7 @@ struct TopEngine {
         y = res.y;
         return res.cnt[CYCLES];
       };
-      const CycleStats st = noisy ? sample_cycles(run_once) : CycleStats{run_once(0), 0, 1};
+      const CycleStats st = noisy ? sample_cycles(run_once) : CycleStats{run_once(0), 0, 1, 0};
       runs += st.runs;
       ++step;
       *cyc = static_cast<uint64_t>(std::llround(st.mean));

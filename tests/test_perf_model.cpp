@@ -37,9 +37,9 @@ TEST(PerfModel, StreamEndHandDerived) {
   EXPECT_EQ(stream_end(10, d, 16), 1 + 18 + 4);
 }
 
-// The bandwidth rule shared with the testbench memory: integer intervals are
-// exact, fractional ones average out to 64 / B, and no word goes early after
-// an idle gap.
+// The bandwidth rule shared with the testbench memory: back-to-back word i
+// at start + ceil(i 64 / B), and no word early after an idle gap, for integer
+// and fractional intervals.
 TEST(PerfModel, BandwidthGate) {
   auto back_to_back = [](BandwidthGate g, int n, int64_t start) {
     std::vector<int64_t> t;
@@ -53,18 +53,31 @@ TEST(PerfModel, BandwidthGate) {
   EXPECT_EQ(back_to_back(BandwidthGate(32.0), 5, 1), (std::vector<int64_t>{1, 3, 5, 7, 9}));
   EXPECT_EQ(back_to_back(BandwidthGate(64.0), 4, 7), (std::vector<int64_t>{7, 8, 9, 10}));
   EXPECT_EQ(back_to_back(BandwidthGate(1000.0), 3, 1), (std::vector<int64_t>{1, 2, 3}));  // never more than one per cycle
-  // 64 / 42.6667 = 1.5 cycles per word: 1001 words span 1500 +- 1 cycles.
+  // 64 / 42.6667 = 1.5 cycles per word: 1 + ceil(1.5 i).
+  EXPECT_EQ(back_to_back(BandwidthGate(64.0 / 1.5), 6, 1), (std::vector<int64_t>{1, 3, 4, 6, 7, 9}));
   const auto f = back_to_back(BandwidthGate(64.0 / 1.5), 1001, 1);
-  EXPECT_NEAR(static_cast<double>(f.back() - f.front()), 1500.0, 1.0);
-  for (size_t i = 1; i < f.size(); ++i) EXPECT_GE(f[i] - f[i - 1], 1);
-  // Idle gap: after a word at 1 (interval 2) nothing is requested until 20;
-  // the word at 20 goes at once, the next one 2 cycles later, not earlier.
-  BandwidthGate g(32.0);
-  g.take(1);
-  EXPECT_TRUE(g.open(20));
-  g.take(20);
-  EXPECT_FALSE(g.open(21));
-  EXPECT_TRUE(g.open(22));
+  EXPECT_EQ(f.back() - f.front(), 1500);
+  // ddr4-3200 at 500 MHz: 64 / 35.84 = 1.7857 cycles per word.
+  const double ddr = dram_preset("ddr4-3200").bytes_per_cycle;
+  const auto g4 = back_to_back(BandwidthGate(ddr), 11, 1);
+  EXPECT_EQ(g4.back() - g4.front(), static_cast<int64_t>(std::ceil(10 * 64.0 / ddr)));
+  // Idle gap: after a word at 1 nothing is requested until 20; the word at 20
+  // goes at once, the next one a full interval later, not earlier.
+  for (double bpc : {32.0, 64.0 / 1.5, ddr}) {
+    BandwidthGate g(bpc);
+    g.take(1);
+    EXPECT_TRUE(g.open(20));
+    g.take(20);
+    const int64_t next = 20 + static_cast<int64_t>(std::ceil(64.0 / bpc - 1e-9));
+    EXPECT_FALSE(g.open(next - 1)) << bpc;
+    EXPECT_TRUE(g.open(next)) << bpc;
+  }
+  EXPECT_THROW(BandwidthGate(0.0), std::invalid_argument);
+  EXPECT_THROW(BandwidthGate(std::nan("")), std::invalid_argument);
+  EXPECT_THROW(stream_end(4, DramConfig{}, 0), std::invalid_argument);
+  // The closed forms of docs/perf_model.md at a fractional interval.
+  DramConfig d = dram_preset("ddr4-3200");
+  EXPECT_EQ(stream_end(10, d, 64), 1 + static_cast<int64_t>(std::ceil(9 * 64.0 / d.bytes_per_cycle)) + d.latency);
 }
 
 // With wait states the model is the mean of seeded draws: zero probabilities
@@ -76,7 +89,20 @@ TEST(PerfModel, WaitStatesMonteCarlo) {
   const LayerShape s{5, 192, 9};
   const BlockMix mix{0.2, 0.6, 0.2};
   const LayerTiming det = layer_timing(s, mix, hw);
-  EXPECT_EQ(det.cycles_sd, 0.0);
+  // The explicit per-occurrence loop (used with wait states) gives the
+  // counted shortcut's figure when the waits are (almost surely) zero, in both
+  // loop orders.
+  for (const LayerShape& sh : {s, LayerShape{3, 64, 40}, LayerShape{9, 256, 4}, LayerShape{7, 128, 17}}) {
+    for (bool refresh : {false, true}) {
+      HwConfig z = hw;
+      z.dram.req_stall = 1e-15;
+      z.dram.trials = 1;
+      const LayerTiming a = layer_timing(sh, mix, hw, refresh), b = layer_timing(sh, mix, z, refresh);
+      EXPECT_EQ(a.cycles, b.cycles) << sh.rows << "x" << sh.k << "x" << sh.m << " tile_outer " << a.tile_outer;
+      EXPECT_EQ(a.pre_cycles, b.pre_cycles);
+      EXPECT_EQ(a.wload_cycles, b.wload_cycles);
+    }
+  }
   double prev = static_cast<double>(det.cycles);
   for (double p : {0.1, 0.3, 0.5}) {
     HwConfig n = hw;

@@ -102,6 +102,43 @@ void random_layers(uint64_t base, Mem kind) {
   }
 }
 
+// The model predicts the distribution, not only the mean: one small layer
+// (the noisiest relative spread seen, top_l2p4 seed 2032) run 200 times under
+// the noisy memory; the spread of one run agrees with the model's within
+// 25 % (the sampling error of either estimate is about 5 %) and the means
+// within 3 %.
+TEST(TopDirected, NoisyMemoryDistribution) {
+  const TopConfig c = Cfg<Vtop_l2p4>::get();
+  const uint64_t seed = 2032;
+  std::mt19937_64 rng(seed);
+  const LayerCase lc = random_case(rng, c);
+  MemTiming mt;
+  mt.seed = seed;
+  mt.latency = std::uniform_int_distribution<int>(1, 12)(rng);
+  mt.req_stall = 0.3;
+  mt.rsp_gap = 0.3;
+  mt.wr_stall = 0.4;
+  const auto ref = layer_step(lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, c);
+  TopHarness<Vtop_l2p4> h("top_l2p4_distribution", c);
+  std::vector<double> cyc;
+  for (int run = 0; run < 200; ++run) {
+    MemTiming m = mt;
+    m.seed = 777000 + static_cast<uint64_t>(run);
+    Memory mem(m);
+    const RunResult r = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs);
+    ASSERT_EQ(first_mismatch(r.y, ref.y), "") << "run " << run;
+    cyc.push_back(r.cnt[CYCLES]);
+  }
+  const CycleStats st = stats_of(cyc);
+  perf::HwConfig hw = hw_of(c, mt);
+  hw.dram.trials = 2000;
+  const perf::LayerTiming lt = perf::layer_timing(lc.regs, lc.cols, perf::beat_counts(ref.streams, ref.qr, c.lanes), hw);
+  fmt::print("[perf] distribution over 200 RTL runs: mean {:.1f} sd {:.2f}; model (2000 draws) mean {} sd {:.2f}\n",
+             st.mean, st.sd, lt.cycles, lt.cycles_sd);
+  EXPECT_NEAR(lt.cycles_sd / st.sd, 1.0, 0.25);
+  EXPECT_NEAR(static_cast<double>(lt.cycles) / st.mean, 1.0, 0.03);
+}
+
 TYPED_TEST(Top, RandomLayersIdealMemory) { random_layers<TypeParam>(1000, Mem::Ideal); }
 TYPED_TEST(Top, RandomLayersBandwidthLimited) { random_layers<TypeParam>(4000, Mem::Bandwidth); }
 TYPED_TEST(Top, RandomLayersNoisyMemory) { random_layers<TypeParam>(2000, Mem::Noisy); }
@@ -135,15 +172,20 @@ TYPED_TEST(Top, ResetMidLayer) {
     EXPECT_EQ(h.reg_read(reg::ROWS), 0u) << "registers not reset, seed " << seed;
     Bases b2;
     b2.y = 0x0e0000;  // fresh output area: nothing left from the cut run can pass for Y_t
-    // The rerun sees a deterministic memory, so its cycles are checked too.
-    MemTiming ideal;
-    ideal.latency = mt.latency;
-    Memory mem2(ideal);
-    const RunResult r = h.run_layer(mem2, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, b2);
+    const RunResult r = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, b2);
     const std::string diff = first_mismatch(r.y, ref.y);
     if (!diff.empty()) FAIL() << fmt::format("seed {} (reset at {}): {}; FST {}", seed, cut, diff, h.dut().keep());
     check_counters(r, ref, lc.regs, c, seed);  // counters restarted: nothing of the cut run is counted
-    check_perf(r, ref, lc.regs, c, ideal, seed, name, lc.cols);
+    // Once more on a deterministic memory, so that the cycles after a reset
+    // are checked against the model too.
+    MemTiming ideal;
+    ideal.latency = mt.latency;
+    Memory mem2(ideal);
+    Bases b3;
+    b3.y = 0x100000;
+    const RunResult r3 = h.run_layer(mem2, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, b3);
+    EXPECT_EQ(first_mismatch(r3.y, ref.y), "") << "seed " << seed;
+    check_perf(r3, ref, lc.regs, c, ideal, seed, name, lc.cols);
   }
 }
 
@@ -201,6 +243,7 @@ TYPED_TEST(Top, RegistersAndBadConfig) {
   const FeatMat zx = FeatMat::Zero(ok.rows, ok.k_blocks * param::BLOCK);
   const auto zref = layer_step(zx, zx, pe::WeightMat::Zero(ok.k_blocks * param::BLOCK, ok.tiles * c.pe_per_line),
                                YMat::Zero(ok.rows, ok.tiles * c.pe_per_line), ok, c);
+  EXPECT_EQ(first_mismatch(mem.read_y(Bases{}.y, ok.rows, ok.tiles, c), zref.y), "");
   check_counters(res, zref, ok, c, 0);
   check_perf(res, zref, ok, c, MemTiming{}, 0, std::string(Cfg<V>::name) + "_after_bad");
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <stdexcept>
@@ -45,7 +46,7 @@ double accept(BandwidthGate& g, double ready, Waits& w) {
 double stream_end_draw(int64_t n, const DramConfig& d, int max_out, Waits& w) {
   if (n <= 0) return 0;
   BandwidthGate gate(d.bytes_per_cycle, WORD_BYTES);
-  std::vector<double> rsp(static_cast<size_t>(max_out), 0.0);  // ring: response of i - max_out
+  std::vector<double> rsp(static_cast<size_t>(std::min<int64_t>(max_out, n)), 0.0);  // ring: response of i - max_out
   double req_prev = 0, rsp_prev = 0;
   for (int64_t i = 0; i < n; ++i) {
     double ready = i == 0 ? 1.0 : req_prev + 1;
@@ -209,7 +210,7 @@ PhaseSums sum_phases(const Plan& p, bool stochastic, Waits& w, Key key, Pre pre,
 template <class Draw>
 void evaluate(const DramConfig& d, LayerTiming& lt, Draw draw) {
   const int n = d.stochastic() ? d.trials : 1;
-  double sum = 0, sum2 = 0;
+  std::vector<double> totals;
   PhaseSums acc;
   for (int i = 0; i < n; ++i) {
     Waits w(d, d.seed + static_cast<uint64_t>(i));
@@ -217,15 +218,18 @@ void evaluate(const DramConfig& d, LayerTiming& lt, Draw draw) {
     acc.pre += s.pre;
     acc.wload += s.wload;
     acc.comp += s.comp;
-    sum += s.total();
-    sum2 += s.total() * s.total();
+    totals.push_back(s.total());
   }
+  // Phase means rounded one by one; `cycles` is their sum (within 1.5 cycles
+  // of the mean total) so that it splits into the phases as the RTL's does.
   lt.pre_cycles = std::llround(acc.pre / n);
   lt.wload_cycles = std::llround(acc.wload / n);
   lt.comp_cycles = std::llround(acc.comp / n);
   lt.cycles = lt.pre_cycles + lt.wload_cycles + lt.comp_cycles;
-  const double mean = sum / n;
-  lt.cycles_sd = n > 1 ? std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1))) : 0.0;
+  const double mean = (acc.pre + acc.wload + acc.comp) / n;
+  double ss = 0;
+  for (double t : totals) ss += (t - mean) * (t - mean);
+  lt.cycles_sd = n > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
 }
 
 void finish(LayerTiming& lt, const top::LayerRegs& r, const top::TopConfig& c, int64_t real_cols,
@@ -247,13 +251,25 @@ void finish(LayerTiming& lt, const top::LayerRegs& r, const top::TopConfig& c, i
 
 }  // namespace
 
-BandwidthGate::BandwidthGate(double bytes_per_cycle, int word_bytes)
-    : iv_(std::max(1.0, static_cast<double>(word_bytes) / bytes_per_cycle)) {}
-int64_t BandwidthGate::earliest() const { return static_cast<int64_t>(std::ceil(next_ - 1e-9)); }
+namespace {
+constexpr double GATE_EPS = 1e-6;  // float slack in the gate's comparisons
+}
+BandwidthGate::BandwidthGate(double bytes_per_cycle, int word_bytes) {
+  if (!std::isfinite(bytes_per_cycle) || !(bytes_per_cycle > 0) || word_bytes < 1)
+    throw std::invalid_argument(fmt::format("bandwidth gate: {} bytes per cycle must be a positive number", bytes_per_cycle));
+  iv_ = std::max(1.0, static_cast<double>(word_bytes) / bytes_per_cycle);
+}
+int64_t BandwidthGate::earliest() const {
+  return started_ ? static_cast<int64_t>(std::ceil(next_ - GATE_EPS)) : std::numeric_limits<int64_t>::min();
+}
 void BandwidthGate::take(int64_t cycle) {
-  // Unused time is kept only below one cycle (the 1e-6 stops an integer
-  // interval from granting a word early after an idle gap).
-  next_ = std::max(next_, static_cast<double>(cycle) - 1 + 1e-6) + iv_;
+  // A word taken as soon as the gate allowed it (less than a cycle after
+  // next) keeps the fraction: back-to-back words average 64 / B cycles. A
+  // word after a longer gap restarts the schedule: the next one waits a full
+  // interval, none goes early.
+  const double c = static_cast<double>(cycle);
+  next_ = (started_ && c - next_ < 1.0 - GATE_EPS ? next_ : c) + iv_;
+  started_ = true;
 }
 
 void DramConfig::check() const {
@@ -307,6 +323,8 @@ DramConfig dram_preset(const std::string& name, double f) {
 }
 
 int64_t stream_end(int64_t n, const DramConfig& d, int max_out) {
+  d.check();
+  if (max_out < 1) throw std::invalid_argument("stream_end: max_out must be >= 1");
   DramConfig det = d;
   det.req_stall = det.rsp_gap = det.wr_stall = 0;
   Waits none(det, 0);
@@ -379,9 +397,11 @@ LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfi
     t.flops_full += p.flops_full;
     t.flops_svla += p.flops_svla;
     t.groups += p.groups;
-    t.tiles = p.tiles;
-    t.grp_rows = p.grp_rows;
-    t.tile_outer = p.tile_outer;
+    if (i == 0) {  // per-pass shape fields: pass 0's (as wl::run_sequence reports)
+      t.tiles = p.tiles;
+      t.grp_rows = p.grp_rows;
+      t.tile_outer = p.tile_outer;
+    }
   }
   t.cycles_sd = std::sqrt(var);
   t.k_parts = static_cast<int64_t>(sl.size());

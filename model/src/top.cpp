@@ -1,6 +1,7 @@
 #include "specvla/top.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -40,7 +41,10 @@ int max_group_rows(int k_blocks, const TopConfig& c) {
   return bpl > 0 ? c.bb_depth / (2 * bpl) : 0;
 }
 
-int max_row_blocks(const TopConfig& c) { return std::min(c.lanes * (c.bb_depth / 2), c.max_k_blocks()); }
+int max_row_blocks(const TopConfig& c) {
+  const int64_t bb = int64_t{c.lanes} * (c.bb_depth / 2), wb = int64_t{c.lanes} * c.wb_depth;
+  return static_cast<int>(std::min<int64_t>({bb, wb, std::numeric_limits<int>::max()}));
+}
 
 std::vector<KSlice> k_slices(int64_t k, const TopConfig& c) {
   if (k < 1 || k > K_MAX)

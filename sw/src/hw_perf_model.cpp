@@ -12,8 +12,8 @@ PerfModelHwTiming::PerfModelHwTiming(PerfHwParams p) : p_(std::move(p)) {
 }
 
 std::string PerfModelHwTiming::name() const {
-  return fmt::format("cycle-level performance model of the accelerator top (docs/perf_model.md; {} timing, {:.1f} B/cycle)",
-                     p_.dram, p_.hw.dram.bytes_per_cycle);
+  return fmt::format("cycle-level performance model of the accelerator top (docs/perf_model.md; {} latency {} cycles, {:.1f} B/cycle)",
+                     p_.dram, p_.hw.dram.latency, p_.hw.dram.bytes_per_cycle);
 }
 
 perf::LayerTiming PerfModelHwTiming::layer(const LinearShape& s, const BlockStats& st) const {

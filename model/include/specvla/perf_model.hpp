@@ -48,11 +48,13 @@ DramConfig dram_preset(const std::string& name, double freq_hz = 500e6);
 std::vector<std::string> dram_presets();
 
 // The memory's bandwidth limit, one rule for the model and the testbench
-// memory (tb/top_mem.hpp): a request is accepted in cycle c only if c >=
-// earliest(); an accepted one moves earliest() 64 / B cycles on, keeping
-// less than one cycle of unused time: a stream issuing back to back gets
-// exactly one word per 64 / B cycles on average, and none goes early after an
-// idle gap. B >= 64 bytes per cycle never blocks.
+// memory (tb/top_mem.hpp), with iv = max(1, 64 / B): a request is accepted in
+// cycle c only if c >= earliest() = ceil(next). Taking a word at c sets next
+// += iv if c < next + 1 (the word came as soon as allowed: the fraction is
+// kept, so back-to-back words get exactly one per iv cycles on average, word
+// i at 1 + ceil(i iv)), else next = c + iv (after a gap no word goes early).
+// B >= 64 bytes per cycle never blocks. Throws std::invalid_argument unless
+// B is a positive finite number.
 class BandwidthGate {
  public:
   explicit BandwidthGate(double bytes_per_cycle, int word_bytes = 64);
@@ -61,8 +63,9 @@ class BandwidthGate {
   void take(int64_t cycle);
 
  private:
-  double iv_;
-  double next_ = -1e18;
+  double iv_ = 1.0;
+  double next_ = 0.0;
+  bool started_ = false;
 };
 
 struct HwConfig {
@@ -82,8 +85,9 @@ struct BlockMix {
 };
 
 struct LayerTiming {
-  int64_t cycles = 0;                       // whole layer (RTL counter CYCLES); the mean
-                                            // over the trials with random wait states
+  int64_t cycles = 0;                       // whole layer (RTL counter CYCLES) = the sum of the
+                                            // phases; with wait states the sum of the rounded
+                                            // phase means over the trials
   double cycles_sd = 0;                     // spread of one draw (0 for a deterministic DRAM)
   int64_t pre_cycles = 0, wload_cycles = 0, comp_cycles = 0;
   int64_t groups = 0, tiles = 0, grp_rows = 0;
@@ -120,7 +124,8 @@ LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatC
 
 // Cycle of the last response of a stream of n words that starts issuing at
 // cycle 1 of a phase (docs/perf_model.md, "DRAM streams"); deterministic
-// (wait-state probabilities ignored).
+// (wait-state probabilities ignored). Throws std::invalid_argument on a bad
+// DramConfig or max_out < 1.
 int64_t stream_end(int64_t n, const DramConfig& d, int max_out);
 
 }  // namespace specvla::perf
