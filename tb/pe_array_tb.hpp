@@ -14,13 +14,12 @@
 #include <vector>
 
 #include "specvla/pe_array.hpp"
-#include "preproc_harness.hpp"
 #include "tb_common.hpp"
 
 namespace specvla::pe::tb {
 
-// Port bit access: specvla::tb::set_bits / get_bits / set16 of
-// preproc_harness.hpp (generic over plain integers and VlWide).
+// Port bit access: specvla::tb::set_bits / get_bits / set16 (tb_bits.hpp,
+// generic over plain integers and VlWide).
 using specvla::tb::get_bits;
 using specvla::tb::set16;
 using specvla::tb::set_bits;

@@ -1,5 +1,5 @@
-// Shared pieces of every Verilator harness: replayable seeds, FST waveforms that
-// are kept only when a test fails, and a clock/reset driver.
+// Shared pieces of every Verilator harness: replayable seeds (tb_seeds.hpp),
+// port bit access (tb_bits.hpp), FST waveforms that are kept only when a test fails, and a clock/reset driver.
 //
 //   SPECVLA_SEED=<n>   run exactly this seed (printed by every randomized test)
 //   SPECVLA_SEEDS=<k>  number of seeds for multi-seed tests (default per test)
@@ -17,33 +17,10 @@
 #include <verilated.h>
 #include <verilated_fst_c.h>
 
+#include "tb_bits.hpp"
+#include "tb_seeds.hpp"
+
 namespace specvla::tb {
-
-inline std::string env_or(const char* name, const std::string& dflt) {
-  const char* v = std::getenv(name);
-  return (v && *v) ? std::string(v) : dflt;
-}
-
-inline uint64_t parse_u64(const std::string& s, const char* what) {
-  try {
-    size_t pos = 0;
-    const uint64_t v = std::stoull(s, &pos, 0);
-    if (pos != s.size()) throw std::invalid_argument("trailing characters");
-    return v;
-  } catch (const std::exception&) {
-    throw std::invalid_argument(fmt::format("{}='{}' is not an unsigned integer", what, s));
-  }
-}
-
-// The seeds a multi-seed test runs: SPECVLA_SEED alone if set, else
-// `count` seeds (or SPECVLA_SEEDS) starting at `base`.
-inline std::vector<uint64_t> seeds(uint64_t base, uint64_t count) {
-  if (const char* s = std::getenv("SPECVLA_SEED"); s && *s) return {parse_u64(s, "SPECVLA_SEED")};
-  if (const char* c = std::getenv("SPECVLA_SEEDS"); c && *c) count = parse_u64(c, "SPECVLA_SEEDS");
-  std::vector<uint64_t> out;
-  for (uint64_t i = 0; i < count; ++i) out.push_back(base + i);
-  return out;
-}
 
 inline std::filesystem::path wave_dir() {
 #ifdef SPECVLA_BUILD_DIR

@@ -1,6 +1,6 @@
 // Small test doubles for the dataflow / controller tests: a reversible 3-D
 // point-robot world, a VLA whose chunks go stale and a configurable sVLA.
-// Also the replayable seed list (SPECVLA_SEED / SPECVLA_SEEDS, as tb_common.hpp).
+// Also the replayable seed list (SPECVLA_SEED / SPECVLA_SEEDS, tb/tb_seeds.hpp).
 #pragma once
 #include <cmath>
 #include <cstdlib>
@@ -9,16 +9,11 @@
 #include <vector>
 
 #include "specvla/sw/interfaces.hpp"
+#include "tb_seeds.hpp"
 
 namespace specvla::sw::testing {
 
-inline std::vector<uint64_t> test_seeds(uint64_t base, uint64_t count) {
-  if (const char* s = std::getenv("SPECVLA_SEED"); s && *s) return {std::stoull(s)};
-  if (const char* c = std::getenv("SPECVLA_SEEDS"); c && *c) count = std::stoull(c);
-  std::vector<uint64_t> v;
-  for (uint64_t i = 0; i < count; ++i) v.push_back(base + i);
-  return v;
-}
+inline std::vector<uint64_t> test_seeds(uint64_t base, uint64_t count) { return specvla::tb::seeds(base, count); }
 
 // The gripper moves by the clamped action (exactly reversible); the task is to
 // reach the object (within 1 mm) and close the gripper there. An optional

@@ -10,7 +10,7 @@
 #include "pe_stream.hpp"
 #include "specvla/pe_array.hpp"
 #include "specvla/preproc.hpp"
-#include "tb_common.hpp"
+#include "tb_seeds.hpp"
 
 using namespace specvla;
 using namespace specvla::pe;

@@ -12,7 +12,7 @@
 #include "preproc_stim.hpp"
 #include "specvla/fixed.hpp"
 #include "specvla/preproc.hpp"
-#include "tb_common.hpp"
+#include "tb_seeds.hpp"
 
 using namespace specvla;
 

@@ -10,7 +10,7 @@
 
 #include "specvla/state_predictor.hpp"
 #include "state_predictor_configs.hpp"
-#include "tb_common.hpp"
+#include "tb_seeds.hpp"
 
 namespace sp = specvla::sp;
 

@@ -2,8 +2,7 @@
 # full paper configuration (8 x 32 x 32) as a "long" test (configure with
 # -DSPECVLA_LONG=ON, i.e. `make test-long`).
 add_executable(test_pe_model ${CMAKE_CURRENT_SOURCE_DIR}/test_pe_model.cpp)
-target_include_directories(test_pe_model PRIVATE "${PROJECT_SOURCE_DIR}/tb" "${VERILATOR_ROOT}/include")
-target_link_libraries(test_pe_model PRIVATE specvla_model GTest::gtest_main)
+target_link_libraries(test_pe_model PRIVATE specvla_tb_seeds specvla_model GTest::gtest_main)
 specvla_gtest(test_pe_model LABELS quick model pe)
 
 add_executable(test_pe_array ${CMAKE_CURRENT_SOURCE_DIR}/test_pe_array.cpp)

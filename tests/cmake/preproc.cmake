@@ -2,8 +2,7 @@
 
 
 add_executable(test_preproc ${CMAKE_CURRENT_SOURCE_DIR}/test_preproc.cpp)
-# specvla_vpreproc_l2 only for the Verilator include path of tb_common.hpp (seeds())
-target_link_libraries(test_preproc PRIVATE specvla_tb_preproc specvla_vpreproc_l2 GTest::gtest_main)
+target_link_libraries(test_preproc PRIVATE specvla_tb_preproc GTest::gtest_main)
 specvla_gtest(test_preproc LABELS quick model preproc)
 
 add_executable(test_preproc_rtl ${CMAKE_CURRENT_SOURCE_DIR}/test_preproc_rtl.cpp)

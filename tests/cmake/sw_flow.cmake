@@ -2,7 +2,7 @@
 # stand-in, SpecVLA decisions, discrete-event simulation, and the CLI.
 foreach(_t test_gpu_model test_controller test_dataflow)
   add_executable(${_t} ${CMAKE_CURRENT_SOURCE_DIR}/${_t}.cpp)
-  target_link_libraries(${_t} PRIVATE specvla_sw GTest::gtest_main)
+  target_link_libraries(${_t} PRIVATE specvla_sw specvla_tb_seeds GTest::gtest_main)
   # gtest_discover_tests flattens a list-valued LABELS property ("quick;sw"
   # becomes LABELS=quick plus a bogus property "sw"), so the labels are set by a
   # small include file that runs after the discovered test list is loaded.

@@ -2,7 +2,7 @@
 # task environment and scene features, VLA/sVLA models, traces.
 foreach(_t test_env test_policy test_trace)
   add_executable(${_t} ${CMAKE_CURRENT_SOURCE_DIR}/${_t}.cpp)
-  target_link_libraries(${_t} PRIVATE specvla_sw GTest::gtest_main)
+  target_link_libraries(${_t} PRIVATE specvla_sw specvla_tb_seeds GTest::gtest_main)
   # gtest_discover_tests flattens a list-valued LABELS property, so the labels
   # are set by an include file that runs after the discovered list is loaded.
   gtest_discover_tests(${_t} TEST_LIST ${_t}_TESTS PROPERTIES LABELS quick DISCOVERY_TIMEOUT 60)
