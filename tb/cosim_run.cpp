@@ -152,20 +152,7 @@ CosimReport run_live(const LiveOptions& o) {
   }
   const sw::StepHook hook = [&](const sw::StepEvent& e) {
     if (!tw) return;
-    sw::TraceStep ts;
-    ts.step = e.observed.step;
-    ts.observed = e.observed;
-    ts.truth = e.truth;
-    ts.predicted = e.predicted;
-    ts.expected = e.expected;
-    ts.executed = e.executed;
-    ts.state = e.has_state ? (e.active ? sw::EnvState::Active : sw::EnvState::Inactive) : sw::EnvState::Unknown;
-    ts.verify = e.verified ? (e.accept ? sw::Verify::Accept : sw::Verify::Reject) : sw::Verify::None;
-    ts.rollback = e.rollback;
-    if (e.verified) ts.l1 = e.l1;
-    ts.refresh = e.refresh;
-    if (e.features) ts.set_features(*e.features);
-    tw->add_step(ts);
+    tw->add_step(sw::trace_step_of(e));
   };
   sw::Timeline tl;
   sw::EpisodeStats st;

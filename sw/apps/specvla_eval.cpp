@@ -161,20 +161,7 @@ void write_trace(const EvalConfig& cfg, const std::string& suite, const GpuModel
     TraceWriter w(tmp, h);
     for (const auto& tw : trace_weights(*pol.weights(suite, pp))) w.add_weights(tw);
     const StepHook hook = [&](const StepEvent& e) {
-      TraceStep s;
-      s.step = e.observed.step;
-      s.observed = e.observed;
-      s.truth = e.truth;
-      s.predicted = e.predicted;
-      s.expected = e.expected;
-      s.executed = e.executed;
-      s.state = e.has_state ? (e.active ? EnvState::Active : EnvState::Inactive) : EnvState::Unknown;
-      s.verify = e.verified ? (e.accept ? Verify::Accept : Verify::Reject) : Verify::None;
-      s.rollback = e.rollback;
-      if (e.verified) s.l1 = e.l1;
-      s.refresh = e.refresh;
-      if (e.features) s.set_features(*e.features, h.feature_rows, h.feature_cols);
-      w.add_step(s);
+      w.add_step(trace_step_of(e, h.feature_rows, h.feature_cols));
     };
     const auto st = run_episode(Mode::V5, *env, *ps.vla, *ps.svla, sp, pf, es.dp, nullptr, hook);
     w.close();

@@ -1,6 +1,8 @@
 // Trace writer and reader (trace.hpp, docs/trace_format.md).
 #include "specvla/sw/trace.hpp"
 
+#include "specvla/sw/dataflow.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -569,6 +571,23 @@ Trace parse_trace(const std::vector<uint8_t>& bytes, const std::string& name) {
                      fmt::format("truncated: no end record after {} records (file cut short or writer not closed)",
                                  records));
   return t;
+}
+
+TraceStep trace_step_of(const StepEvent& e, int rows, int cols) {
+  TraceStep s;
+  s.step = e.observed.step;
+  s.observed = e.observed;
+  s.truth = e.truth;
+  s.predicted = e.predicted;
+  s.expected = e.expected;
+  s.executed = e.executed;
+  s.state = e.has_state ? (e.active ? EnvState::Active : EnvState::Inactive) : EnvState::Unknown;
+  s.verify = e.verified ? (e.accept ? Verify::Accept : Verify::Reject) : Verify::None;
+  s.rollback = e.rollback;
+  if (e.verified) s.l1 = e.l1;
+  s.refresh = e.refresh;
+  if (e.features) s.set_features(*e.features, rows, cols);
+  return s;
 }
 
 }  // namespace specvla::sw

@@ -84,6 +84,11 @@ struct TraceStep {
   void set_features(const FeatureFrame& f, int rows = 0, int cols = 0);
 };
 
+struct StepEvent;  // dataflow.hpp
+// The trace record of one robot step as the dataflow reports it (the hook
+// of run_episode); features converted as set_features(f, rows, cols).
+TraceStep trace_step_of(const StepEvent& e, int rows = 0, int cols = 0);
+
 struct TraceWeights {
   int layer = 0;
   int rows = 0, cols = 0;
