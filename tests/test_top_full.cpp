@@ -56,7 +56,9 @@ void random_layers(uint64_t base, int count, Mem kind) {
       return r.cnt[CYCLES];
     };
     if (kind == Mem::Noisy) {
-      const CycleStats st = sample_cycles(run_once);
+      // Layers here are long: one run's spread is about 0.3 % of the mean, so 8
+      // runs already give a standard error far below 1 %.
+      const CycleStats st = sample_cycles(run_once, 8);
       fmt::print("[perf] {} seed {}: {} RTL runs\n", name, seed, st.runs);
       check_perf_cycles(st.mean, st.sd, ref, lc.regs, c, mt, seed, name, lc.cols);
     } else {
