@@ -15,7 +15,7 @@
 
 #include "Vtop_l2p4.h"
 #include "specvla/workload.hpp"
-#include "top_harness.hpp"
+#include "top_engine.hpp"
 
 using namespace specvla;
 
@@ -98,8 +98,7 @@ int run(int argc, char** argv) {
     const auto net = wl::make_network(w, w.gen.seed);
     const wl::Frames fr = w.frames_file.empty() ? wl::generate_frames(w.gen, w.tokens, w.layers[0].k)
                                                 : wl::load_frames(w.frames_file, w.tokens, w.layers[0].k);
-    std::unique_ptr<top::tb::TopHarness<Vtop_l2p4>> h;
-    std::unique_ptr<top::tb::Memory> mem;
+    std::unique_ptr<top::tb::TopEngine<Vtop_l2p4>> rtl_engine;
     wl::Engine eng;
     if (rtl) {
       top::TopConfig rc;
@@ -108,17 +107,10 @@ int run(int argc, char** argv) {
           c.wb_depth != rc.wb_depth || c.max_out != rc.max_out || c.yf_depth != rc.yf_depth)
         throw std::runtime_error("--rtl: the workload's hw must be lanes 2, pe_per_line 4, bb_depth 16, wb_depth 4, max_out 8, yf_depth 4 (the Verilated configuration)");
       if (w.hw.dram.name != "ideal") throw std::runtime_error("--rtl: use the 'ideal' DRAM (the testbench memory)");
-      h = std::make_unique<top::tb::TopHarness<Vtop_l2p4>>("workload_" + w.name, rc, false);
       top::tb::MemTiming mt;
       mt.latency = w.hw.dram.latency;
-      mem = std::make_unique<top::tb::Memory>(mt);
-      eng = [&](const FeatMat& cur, const FeatMat& prev, const pe::WeightMat& wp, const top::YMat& yp,
-                const top::LayerRegs& r, uint64_t* cyc) {
-        const auto res = h->run_layer(*mem, cur, prev, wp, yp, r);
-        if (res.err) throw std::runtime_error("RTL refused the registers");
-        *cyc = res.cnt[top::tb::CYCLES];
-        return res.y;
-      };
+      rtl_engine = std::make_unique<top::tb::TopEngine<Vtop_l2p4>>("workload_" + w.name, rc, mt, false, false);
+      eng = rtl_engine->engine();
     }
     const wl::SequenceReport rep = wl::run_sequence(w, net, fr, rtl ? &eng : nullptr);
     if (!rep.mismatch.empty()) {

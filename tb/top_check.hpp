@@ -1,5 +1,6 @@
-// Checks shared by the accelerator top tests: first mismatch of Y_t, counters
-// vs the golden model, RTL cycles vs the performance model.
+// Checks shared by the accelerator top tests (GoogleTest): counters vs the
+// golden model, RTL cycles vs the performance model, one random layer case
+// end to end. Helpers without GoogleTest are in top_util.hpp.
 #pragma once
 #include <cmath>
 #include <string>
@@ -12,37 +13,9 @@
 #include "specvla/top.hpp"
 #include "top_harness.hpp"
 #include "top_stim.hpp"
+#include "top_util.hpp"
 
 namespace specvla::top::tb {
-
-inline std::string first_mismatch(const YMat& got, const YMat& want) {
-  if (got.rows() != want.rows() || got.cols() != want.cols())
-    return fmt::format("shape {}x{} != {}x{}", got.rows(), got.cols(), want.rows(), want.cols());
-  for (int n = 0; n < got.rows(); ++n)
-    for (int m = 0; m < got.cols(); ++m)
-      if (got(n, m) != want(n, m))
-        return fmt::format("first mismatch Y[{}][{}]: rtl {} model {}", n, m, got(n, m), want(n, m));
-  return {};
-}
-
-inline std::string describe(const LayerRegs& r) {
-  return fmt::format("rows {} kblk {} tiles {} grp {} tz {} th {} qm {} qsh {} shift {} refresh {} tile_outer {}",
-                     r.rows, r.k_blocks, r.tiles, r.grp_rows, r.pp.tz, r.pp.th, r.pp.qm, r.pp.qsh,
-                     r.dy_shift, r.refresh, r.tile_outer);
-}
-
-inline perf::HwConfig hw_of(const TopConfig& c, const MemTiming& mt) {
-  perf::HwConfig hw;
-  hw.top = c;
-  hw.dram.latency = mt.latency;
-  hw.dram.bytes_per_cycle = mt.bytes_per_cycle;
-  hw.dram.req_stall = mt.req_stall;
-  hw.dram.rsp_gap = mt.rsp_gap;
-  hw.dram.wr_stall = mt.wr_stall;
-  hw.dram.name = "testbench";
-  hw.dram.trials = 256;  // Monte-Carlo draws with wait states: standard error of the mean < 0.5 %
-  return hw;
-}
 
 // Block and beat counters against the golden model's residual and streams.
 inline void check_counters(const RunResult& r, const StepResult& ref, const LayerRegs& regs,
@@ -86,44 +59,38 @@ inline double check_perf(const RunResult& r, const StepResult& ref, const LayerR
   return check_perf_cycles(r.cnt[CYCLES], 0.0, ref, regs, c, mt, seed, tag, real_cols, tol);
 }
 
-// Mean and spread of a sample of cycle counts.
-struct CycleStats {
-  double mean = 0, sd = 0;
-  int runs = 0;
-  double se = 0;  // standard error of the mean
-};
-inline CycleStats stats_of(const std::vector<double>& v);
-
-// Runs run_once() (one RTL run of a layer under a noisy memory, returning its
-// CYCLES) at least min_runs times and until the standard error of the mean is
-// at most rel_se of the mean (or max_runs, with a warning): the RTL's mean is
-// then known well enough to judge a 5 % model error.
-template <class F>
-CycleStats sample_cycles(F run_once, int min_runs = 16, int max_runs = 128, double rel_se = 0.01) {
-  std::vector<double> v;
-  for (int i = 0; i < max_runs; ++i) {
-    v.push_back(run_once(i));
-    if (static_cast<int>(v.size()) >= min_runs) {
-      const CycleStats s = stats_of(v);
-      if (s.sd / std::sqrt(static_cast<double>(v.size())) <= rel_se * s.mean) break;
+// One random layer case on the RTL, checked completely: Y_t bit-exact and the
+// counters in every run, cycles within 5 % of the performance model. With a
+// deterministic memory one run; with wait states (mt.stochastic) runs with
+// memory seeds seed*1000 + i until sample_cycles is satisfied, comparing means.
+template <class V>
+void check_layer_case(TopHarness<V>& h, const LayerCase& lc, const StepResult& ref, const TopConfig& c,
+                      const MemTiming& mt, uint64_t seed, const std::string& name, int min_runs = 16) {
+  const bool noisy = mt.req_stall > 0 || mt.rsp_gap > 0 || mt.wr_stall > 0;
+  auto run_once = [&](int run) -> double {
+    MemTiming m = mt;
+    m.seed = seed * 1000 + static_cast<uint64_t>(run);
+    Memory mem(m);
+    const RunResult r = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs);
+    EXPECT_FALSE(r.err) << "seed " << seed << ": " << describe(lc.regs);
+    const std::string diff = first_mismatch(r.y, ref.y);
+    if (!diff.empty())
+      ADD_FAILURE() << fmt::format("seed {} run {} ({}): {}; FST {} (replay with SPECVLA_SEED={})", seed, run,
+                                   describe(lc.regs), diff, h.dut().keep(), seed);
+    check_counters(r, ref, lc.regs, c, seed);
+    if (!noisy) {
+      fmt::print("[perf] {} latency {} bandwidth {:.1f} B/cycle\n", name, mt.latency, mt.bytes_per_cycle);
+      check_perf(r, ref, lc.regs, c, mt, seed, name, lc.cols);
     }
+    return r.cnt[CYCLES];
+  };
+  if (!noisy) {
+    run_once(0);
+    return;
   }
-  CycleStats s = stats_of(v);
-  s.runs = static_cast<int>(v.size());
-  s.se = s.sd / std::sqrt(static_cast<double>(s.runs));
-  if (s.se > rel_se * s.mean)
-    fmt::print("[perf] WARNING: after {} runs the RTL mean {:.1f} has a standard error of {:.1f} (> {:.0f} %)\n",
-               s.runs, s.mean, s.se, 100 * rel_se);
-  return s;
-}
-
-inline CycleStats stats_of(const std::vector<double>& v) {
-  CycleStats s;
-  for (double x : v) s.mean += x;
-  s.mean /= static_cast<double>(v.size());
-  for (double x : v) s.sd += (x - s.mean) * (x - s.mean);
-  s.sd = v.size() > 1 ? std::sqrt(s.sd / static_cast<double>(v.size() - 1)) : 0.0;
-  return s;
+  const CycleStats st = sample_cycles(run_once, min_runs);
+  fmt::print("[perf] {} seed {}: {} RTL runs with memory seeds {}000..\n", name, seed, st.runs, seed);
+  check_perf_cycles(st.mean, st.sd, ref, lc.regs, c, mt, seed, name, lc.cols);
 }
 
 }  // namespace specvla::top::tb

@@ -11,7 +11,8 @@
 #include <fmt/format.h>
 
 #include "specvla/workload.hpp"
-#include "top_check.hpp"
+#include "top_harness.hpp"
+#include "top_util.hpp"
 
 namespace specvla::top::tb {
 

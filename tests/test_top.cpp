@@ -75,29 +75,7 @@ void random_layers(uint64_t base, Mem kind) {
     const std::string name = fmt::format("{}_{}_{}", Cfg<V>::name, kname, seed);
     const auto ref = layer_step(lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, c);
     TopHarness<V> h(name, c);
-    auto run_once = [&](int run) -> double {
-      MemTiming m = mt;
-      m.seed = seed * 1000 + static_cast<uint64_t>(run);
-      Memory mem(m);
-      const RunResult r = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs);
-      EXPECT_FALSE(r.err) << "seed " << seed;
-      const std::string diff = first_mismatch(r.y, ref.y);
-      if (!diff.empty())
-        ADD_FAILURE() << fmt::format("seed {} run {} ({}): {}; FST {}", seed, run, describe(lc.regs), diff, h.dut().keep());
-      check_counters(r, ref, lc.regs, c, seed);
-      if (kind != Mem::Noisy) {
-        fmt::print("[perf] {} latency {} bandwidth {:.1f} B/cycle\n", name, mt.latency, mt.bytes_per_cycle);
-        check_perf(r, ref, lc.regs, c, mt, seed, name, lc.cols);
-      }
-      return r.cnt[CYCLES];
-    };
-    if (kind != Mem::Noisy) {
-      run_once(0);
-    } else {
-      const CycleStats st = sample_cycles(run_once);
-      fmt::print("[perf] {} seed {}: {} RTL runs with memory seeds {}000..\n", name, seed, st.runs, seed);
-      check_perf_cycles(st.mean, st.sd, ref, lc.regs, c, mt, seed, name, lc.cols);
-    }
+    check_layer_case(h, lc, ref, c, mt, seed, name);
     if (::testing::Test::HasFailure()) return;
   }
 }

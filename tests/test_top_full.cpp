@@ -41,29 +41,9 @@ void random_layers(uint64_t base, int count, Mem kind) {
     const auto ref = layer_step(lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, c);
     const std::string name = fmt::format("top_full_{}_{}", kname, seed);
     TopHarness<Vtop_full> h(name, c, false);
-    auto run_once = [&](int run) -> double {
-      MemTiming m = mt;
-      m.seed = seed * 1000 + static_cast<uint64_t>(run);
-      Memory mem(m);
-      const RunResult r = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs);
-      EXPECT_FALSE(r.err) << describe(lc.regs);
-      const std::string diff = first_mismatch(r.y, ref.y);
-      if (!diff.empty())
-        ADD_FAILURE() << fmt::format("seed {} run {} ({}): {} (replay with SPECVLA_SEED={} and a traced build)", seed,
-                                     run, describe(lc.regs), diff, seed);
-      check_counters(r, ref, lc.regs, c, seed);
-      if (kind != Mem::Noisy) check_perf(r, ref, lc.regs, c, mt, seed, name, lc.cols);
-      return r.cnt[CYCLES];
-    };
-    if (kind == Mem::Noisy) {
-      // Layers here are long: one run's spread is about 0.3 % of the mean, so 8
-      // runs already give a standard error far below 1 %.
-      const CycleStats st = sample_cycles(run_once, 8);
-      fmt::print("[perf] {} seed {}: {} RTL runs\n", name, seed, st.runs);
-      check_perf_cycles(st.mean, st.sd, ref, lc.regs, c, mt, seed, name, lc.cols);
-    } else {
-      run_once(0);
-    }
+    // Layers here are long: one run's spread is about 0.3 % of the mean, so 8
+    // runs already give a standard error far below 1 %.
+    check_layer_case(h, lc, ref, c, mt, seed, name, 8);
     if (::testing::Test::HasFailure()) return;
   }
 }
