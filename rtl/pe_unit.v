@@ -18,6 +18,11 @@
 // The FIFO is popped by the line for all its PEs at once. The line admits a
 // row's last beat only while fewer than ResDepth rows are admitted and not yet
 // popped, so a push never meets a full FIFO (asserted under SPECVLA_ASSERT).
+//
+// ResDepth = 0 is a synthesis variant only (the paper-equivalent PE of
+// docs/synth.md: multipliers, adder tree and accumulator, no result FIFO): the
+// row sum is on res_data_o in the cycle res_valid_o pulses, res_pop_i is
+// ignored. pe_line needs ResDepth >= 1.
 `include "specvla_params.vh"
 
 module pe_unit #(
@@ -27,7 +32,7 @@ module pe_unit #(
   parameter integer AccW     = `SPECVLA_ACC_W,     // accumulator width (signed)
   parameter integer LabelW   = `SPECVLA_LABEL_W,
   parameter integer AddrW    = `SPECVLA_BIDX_W + 12,  // weight address {tile, bidx}
-  parameter integer ResDepth = 16                  // result FIFO entries (rows)
+  parameter integer ResDepth = 16                  // result FIFO entries (rows); 0: none
 ) (
   input  wire                clk_i,
   input  wire                rst_ni,
@@ -56,7 +61,7 @@ module pe_unit #(
   localparam integer LogG  = $clog2(G);
   localparam integer PsW   = ProdW + LogG;              // block partial sum
   localparam integer PtrW  = (ResDepth > 1) ? $clog2(ResDepth) : 1;
-  localparam integer CntW  = $clog2(ResDepth + 1);
+  localparam integer CntW  = (ResDepth > 0) ? $clog2(ResDepth + 1) : 1;
   localparam [LabelW-1:0] LabelHiLo = 1;
   localparam [LabelW-1:0] LabelHiHi = 2;
   localparam [LabelW-1:0] LabelMark = 3;
@@ -146,49 +151,59 @@ module pe_unit #(
     else if (ps_add_q) acc_q <= acc_sum;
   end
 
-  reg [AccW-1:0] mem_q [0:ResDepth-1];
-  reg [PtrW-1:0] wptr_q;
-  reg [PtrW-1:0] rptr_q;
-  reg [CntW-1:0] cnt_q;
-  wire           push = ps_last_q;
-  wire           pop  = res_pop_i & (cnt_q != {CntW{1'b0}});
+  wire push = ps_last_q;
 
   function automatic [PtrW-1:0] ptr_inc(input [PtrW-1:0] p);
     ptr_inc = (p == ResDepth[PtrW-1:0] - 1'b1) ? {PtrW{1'b0}} : p + 1'b1;
   endfunction
 
-  always @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      wptr_q <= {PtrW{1'b0}};
-      rptr_q <= {PtrW{1'b0}};
-      cnt_q  <= {CntW{1'b0}};
-    end else begin
-      if (push) wptr_q <= ptr_inc(wptr_q);
-      if (pop) rptr_q <= ptr_inc(rptr_q);
-      if (push && !pop) cnt_q <= cnt_q + 1'b1;
-      else if (pop && !push) cnt_q <= cnt_q - 1'b1;
+  if (ResDepth == 0) begin : g_no_fifo
+    assign res_valid_o = push;
+    assign res_data_o  = acc_sum;
+    wire unused_pop = res_pop_i;
+  end else begin : g_fifo
+    reg [AccW-1:0] mem_q [0:ResDepth-1];
+    reg [PtrW-1:0] wptr_q;
+    reg [PtrW-1:0] rptr_q;
+    reg [CntW-1:0] cnt_q;
+    wire           pop  = res_pop_i & (cnt_q != {CntW{1'b0}});
+
+    always @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) begin
+        wptr_q <= {PtrW{1'b0}};
+        rptr_q <= {PtrW{1'b0}};
+        cnt_q  <= {CntW{1'b0}};
+      end else begin
+        if (push) wptr_q <= ptr_inc(wptr_q);
+        if (pop) rptr_q <= ptr_inc(rptr_q);
+        if (push && !pop) cnt_q <= cnt_q + 1'b1;
+        else if (pop && !push) cnt_q <= cnt_q - 1'b1;
+      end
     end
-  end
 
-  // Storage without reset (data only; the pointers qualify it).
-  always @(posedge clk_i) begin
-    if (push) mem_q[wptr_q] <= acc_sum;
-  end
+    // Storage without reset (data only; the pointers qualify it).
+    always @(posedge clk_i) begin
+      if (push) mem_q[wptr_q] <= acc_sum;
+    end
 
-  assign res_valid_o = cnt_q != {CntW{1'b0}};
-  assign res_data_o  = mem_q[rptr_q];
+    assign res_valid_o = cnt_q != {CntW{1'b0}};
+    assign res_data_o  = mem_q[rptr_q];
+
+`ifdef SPECVLA_ASSERT
+    always @(posedge clk_i) begin
+      if (push && !pop && cnt_q == ResDepth[CntW-1:0])
+        $error("pe_unit: result FIFO overflow (line admission broken)");
+      if (res_pop_i && cnt_q == {CntW{1'b0}})
+        $error("pe_unit: pop of an empty result FIFO");
+    end
+`endif
+  end
 
 `ifdef SPECVLA_ASSERT
   initial begin
     if (G < 2 || (G & (G - 1)) != 0) $error("pe_unit: G must be a power of two >= 2");
     if (AccW < PsW + LpW) $error("pe_unit: AccW too small for one shifted partial sum");
-    if (ResDepth < 1) $error("pe_unit: ResDepth must be >= 1");
-  end
-  always @(posedge clk_i) begin
-    if (push && !pop && cnt_q == ResDepth[CntW-1:0])
-      $error("pe_unit: result FIFO overflow (line admission broken)");
-    if (res_pop_i && cnt_q == {CntW{1'b0}})
-      $error("pe_unit: pop of an empty result FIFO");
+    if (ResDepth < 0) $error("pe_unit: ResDepth must be >= 0");
   end
 `endif
 endmodule
