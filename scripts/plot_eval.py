@@ -4,10 +4,12 @@
 Usage: /usr/bin/python3 scripts/plot_eval.py OUT_DIR
 
 Writes into OUT_DIR:
-  timeline.png      Gantt chart of GPU1 / GPU2 / HW module / robot for the first
-                    episode of the timeline configuration (v5 by default),
-                    the first few seconds
+  timeline.png      lanes VLA / sVLA / state predictor / robot of the first
+                    episode of the timeline configuration (v5 by default), whole
+                    episode and a zoom on the first rollback; accepts, rejects
+                    and rollbacks marked
   ablation.png      per-action latency and success rate of v1-v5 and corki per suite
+  blocks.png        zero / low / high block mix per suite and configuration
   sweep_<p>.png     success rate and speedup (v1 / v5 latency) for each sweep
 The paper's figures are drawn as references where it states them, never fitted.
 """
@@ -30,70 +32,182 @@ def save(fig, path):
     print("wrote", path)
 
 
-def plot_timeline(out, horizon_s=3.0):
+# Lanes of the timeline (docs/sw.md "Demo report"): which lane an interval of
+# timeline.csv belongs to, from its resource and the leading word of `what`.
+LANES = ["VLA", "sVLA", "state predictor", "robot"]
+
+
+def lane_of(row):
+    what = row["what"]
+    if row["resource"] == "robot":
+        return "robot"
+    if what.startswith("sVLA"):
+        return "sVLA"
+    if what.startswith("state") or what.startswith("verify"):
+        return "state predictor"
+    if row["resource"] == "GPU1" or what.startswith("VLA"):
+        return "VLA"
+    return None
+
+
+def read_timeline(out):
+    """Rows of OUT/timeline.csv as dicts with float times, [] if absent or empty."""
     path = os.path.join(out, "timeline.csv")
     if not os.path.exists(path):
-        return
-    rows = list(csv.DictReader(open(path)))
+        return []
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        r["t0"], r["t1"] = float(r["t0_s"]), float(r["t1_s"])
+        r["lane"] = lane_of(r)
+    return [r for r in rows if r["lane"]]
+
+
+def timeline_events(rows):
+    """Accepts, rejects (from the verify intervals) and rollbacks (robot), as times."""
+    acc = [r["t1"] for r in rows if r["what"].startswith("verify") and "accept" in r["what"]]
+    rej = [r["t1"] for r in rows if r["what"].startswith("verify") and "reject" in r["what"]]
+    rb = [r["t0"] for r in rows if r["lane"] == "robot" and r["what"].startswith("rollback")]
+    return acc, rej, rb
+
+
+COLORS = {"VLA": "tab:blue", "sVLA": "tab:orange", "state": "tab:purple", "verify": "tab:red",
+          "act": "tab:green", "rollback": "tab:brown"}
+
+
+def draw_lanes(ax, rows, t_lo, t_hi):
+    span = t_hi - t_lo
+    for r in rows:
+        if r["t1"] < t_lo or r["t0"] > t_hi:
+            continue
+        i = LANES.index(r["lane"])
+        what = r["what"]
+        key = next((k for k in ["sVLA", "VLA", "verify", "state", "rollback", "act"] if what.startswith(k)), "act")
+        wasted = r["wasted"] == "1"
+        if r["t1"] - r["t0"] < span / 1500:  # too short to see (the HW module's microseconds): a tick
+            ax.vlines(r["t0"], i - 0.35, i + 0.35, colors="grey" if wasted else COLORS[key], linewidth=0.7)
+            continue
+        ax.broken_barh([(max(r["t0"], t_lo), min(r["t1"], t_hi) - max(r["t0"], t_lo))], (i - 0.35, 0.7),
+                       facecolors="lightgrey" if wasted else COLORS[key],
+                       edgecolor="black" if wasted else "white", hatch="//" if wasted else None, linewidth=0.4)
+    acc, rej, rb = timeline_events(rows)
+    sp = LANES.index("state predictor")
+    rob = LANES.index("robot")
+    inwin = lambda ts: [t for t in ts if t_lo <= t <= t_hi]  # noqa: E731
+    ax.plot(inwin(acc), [sp - 0.5] * len(inwin(acc)), "^", color="tab:green", ms=5, label="accept")
+    ax.plot(inwin(rej), [sp - 0.5] * len(inwin(rej)), "X", color="tab:red", ms=6, label="reject")
+    ax.plot(inwin(rb), [rob - 0.5] * len(inwin(rb)), "v", color="tab:brown", ms=6, label="rollback")
+    ax.set_yticks(range(len(LANES)))
+    ax.set_yticklabels(LANES)
+    ax.set_ylim(len(LANES) - 0.4, -0.8)
+    ax.set_xlim(t_lo, t_hi)
+
+
+def zoom_window(rows, width_s=0.6):
+    """A window around the first rollback (else the first reject, else the start)."""
+    acc, rej, rb = timeline_events(rows)
+    t = rb[0] if rb else rej[0] if rej else 0.0
+    lo = max(0.0, t - width_s / 3)
+    return lo, lo + width_s
+
+
+def plot_timeline(out, title="Timeline of the first v5 episode"):
+    rows = read_timeline(out)
     if not rows:
-        return
-    order = ["GPU1", "GPU2", "HW module", "robot"]
-    present = [r for r in order if any(x["resource"] == r for x in rows)]
-    colors = {"VLA": "tab:blue", "sVLA": "tab:orange", "verify": "tab:red", "state": "tab:purple",
-              "act": "tab:green", "rollback": "tab:brown"}
-    fig, ax = plt.subplots(figsize=(12, 1.0 + 0.6 * len(present)))
-    for i, res in enumerate(present):
-        for x in rows:
-            if x["resource"] != res:
-                continue
-            t0, t1 = float(x["t0_s"]), float(x["t1_s"])
-            if t0 > horizon_s:
-                continue
-            what = x["what"]
-            key = next((k for k in ["sVLA", "VLA", "verify", "state", "rollback", "act"] if what.startswith(k)), "act")
-            wasted = x["wasted"] == "1"
-            if t1 - t0 < horizon_s / 800:  # too short to see (the HW module's microseconds): a tick
-                ax.vlines(t0, i - 0.4, i + 0.4, colors="grey" if wasted else colors[key], linewidth=0.6)
-                continue
-            ax.broken_barh([(t0, min(t1, horizon_s) - t0)], (i - 0.4, 0.8),
-                           facecolors="lightgrey" if wasted else colors[key],
-                           edgecolor="black" if wasted else "none", hatch="//" if wasted else None, linewidth=0.3)
-    ax.set_yticks(range(len(present)))
-    ax.set_yticklabels(present)
-    ax.invert_yaxis()
-    ax.set_xlim(0, horizon_s)
-    ax.set_xlabel("time [s] (modeled)")
-    handles = [plt.Rectangle((0, 0), 1, 1, color=c) for c in colors.values()]
+        return None
+    end = max(r["t1"] for r in rows)
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(13, 6.2), gridspec_kw={"hspace": 0.55})
+    draw_lanes(a1, rows, 0.0, end)
+    a1.set_title(title + " (whole episode; ticks = intervals too short to draw)")
+    lo, hi = zoom_window(rows)
+    draw_lanes(a2, rows, lo, hi)
+    a2.set_title("Zoom %.2f-%.2f s around the first rollback" % (lo, hi))
+    a2.set_xlabel("time [s] (modeled)")
+    handles = [plt.Rectangle((0, 0), 1, 1, color=c) for c in COLORS.values()]
     handles.append(plt.Rectangle((0, 0), 1, 1, facecolor="lightgrey", edgecolor="black", hatch="//"))
-    ax.legend(handles, list(colors.keys()) + ["wasted (terminated speculation)"], ncol=7, fontsize=7,
-              loc="upper center", bbox_to_anchor=(0.5, -0.35))
-    ax.set_title("Timeline of the first episode (first %.0f s; ticks = intervals too short to draw)" % horizon_s)
-    save(fig, os.path.join(out, "timeline.png"))
+    labels = list(COLORS.keys()) + ["wasted (terminated speculation)"]
+    mh, ml = a1.get_legend_handles_labels()
+    a2.legend(handles + mh, labels + ml, ncol=10, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.35))
+    path = os.path.join(out, "timeline.png")
+    save(fig, path)
+    return path
+
+
+def plot_block_mix(res, out, preproc=None):
+    """Stacked zero / low / high block fractions: the sVLA's frames per suite and
+    configuration, the preprocessing demo's generated scene, and the paper's mix."""
+    bars = []  # (label, zero, low, high) in %
+    for s in res.get("suites", []):
+        for x in s.get("summaries", []):
+            b = x.get("blocks") or {}
+            z, lo, hi = (100 * float(b.get(k, 0) or 0) for k in ("zero", "low", "high"))
+            if z + lo + hi > 0:
+                bars.append(("%s %s" % (s.get("suite", "?"), x.get("mode", "?")), z, lo, hi))
+    if preproc and preproc.get("blocks"):
+        n = float(preproc["blocks"])
+        bars.append(("preproc_demo (generated scene)", 100 * preproc.get("zero", 0) / n,
+                     100 * preproc.get("low", 0) / n, 100 * preproc.get("high", 0) / n))
+    pm = res.get("paper", {}).get("block_mix_pct")
+    if pm:
+        bars.append(("paper: sVLA from OpenVLA (reference)", pm.get("zero", 0), pm.get("low", 0), pm.get("high", 0)))
+    if not bars:
+        return None
+    fig, ax = plt.subplots(figsize=(10, 0.9 + 0.38 * len(bars)))
+    ys = list(range(len(bars)))
+    left = [0.0] * len(bars)
+    for j, (name, col) in enumerate((("zero", "lightgrey"), ("low (4-bit)", "tab:cyan"), ("high (8-bit)", "tab:red"))):
+        vals = [b[1 + j] for b in bars]
+        ax.barh(ys, vals, left=left, color=col, label=name, edgecolor="white", linewidth=0.5)
+        for y, l, v in zip(ys, left, vals):
+            if v >= 6:
+                ax.text(l + v / 2, y, "%.1f" % v, ha="center", va="center", fontsize=7)
+        left = [l + v for l, v in zip(left, vals)]
+    ax.set_yticks(ys)
+    ax.set_yticklabels([b[0] for b in bars], fontsize=8)
+    ax.invert_yaxis()
+    ax.set_xlim(0, 100)
+    ax.set_xlabel("blocks [%]")
+    ax.legend(ncol=3, fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12 - 1.0 / len(bars)))
+    ax.set_title("Block mix of the sVLA's residuals (both quantized layers, mean over frames)")
+    path = os.path.join(out, "blocks.png")
+    save(fig, path)
+    return path
+
+
+MODE_LABELS = {"v1": "v1\nGPU, 1 action", "v2": "v2\nchunks", "v3": "v3\n+verify", "v4": "v4\n2 GPUs spec.",
+               "v5": "v5\nGPU + HW", "corki": "Dadu-Corki\n-like"}
 
 
 def plot_ablation(res, out):
-    suites = res.get("suites", [])
+    suites = [s for s in res.get("suites", []) if s.get("summaries")]
     if not suites:
-        return
+        return None
     modes = ["v1", "v2", "v3", "v4", "v5", "corki"]
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(13, 4))
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(13, 4.2))
     w = 0.8 / max(1, len(suites))
     for si, s in enumerate(suites):
-        by = {x["mode"]: x for x in s["summaries"]}
-        xs = [i + si * w for i, m in enumerate(modes) if m in by]
+        by = {x.get("mode"): x for x in s["summaries"]}
         ms = [m for m in modes if m in by]
-        a1.bar(xs, [by[m]["per_action_ms"] for m in ms], width=w, label=s["suite"])
-        a2.bar(xs, [by[m]["success_rate_pct"] for m in ms], width=w, label=s["suite"])
+        xs = [modes.index(m) + si * w for m in ms]
+        lat = [by[m].get("per_action_ms", 0) for m in ms]
+        bars = a1.bar(xs, lat, width=w, label=s.get("suite", "?"))
+        a1.bar_label(bars, fmt="%.0f", fontsize=6)
+        a2.bar(xs, [by[m].get("success_rate_pct", 0) for m in ms], width=w, label=s.get("suite", "?"))
     for a, lab in ((a1, "per-action latency [ms]"), (a2, "success rate [%]")):
         a.set_xticks([i + 0.4 - w / 2 for i in range(len(modes))])
-        a.set_xticklabels(modes)
+        a.set_xticklabels([MODE_LABELS[m] for m in modes], fontsize=7)
         a.set_ylabel(lab)
-    a1.axhline(res["paper"]["ablation"]["specvla_per_action_ms"], color="grey", ls="--", lw=0.8,
-               label="paper: SpecVLA ~61 ms/action (reference)")
+    ref = res.get("paper", {}).get("ablation", {}).get("specvla_per_action_ms")
+    if ref is not None:
+        a1.axhline(ref, color="grey", ls="--", lw=0.8, label="paper: SpecVLA ~%.0f ms/action (reference)" % ref)
     a1.legend(fontsize=7)
+    a2.set_ylim(0, 105)
+    a2.legend(fontsize=7)
     a1.set_title("Ablation: latency (modeled)")
     a2.set_title("Ablation: success (simulated episodes)")
-    save(fig, os.path.join(out, "ablation.png"))
+    path = os.path.join(out, "ablation.png")
+    save(fig, path)
+    return path
 
 
 def plot_sweeps(res, out):
@@ -131,6 +245,7 @@ def main():
         sys.exit("plot_eval.py: %s is not a version-1 specvla_eval results file" % path)
     plot_timeline(out)
     plot_ablation(res, out)
+    plot_block_mix(res, out)
     plot_sweeps(res, out)
 
 

@@ -35,8 +35,9 @@ fi
 
 echo "setup: missing Debian packages: ${missing[*]}"
 if [ "$(id -u)" -ne 0 ]; then
-  echo "setup: not root; install them with:" >&2
-  echo "  sudo apt-get install -y ${missing[*]}" >&2
+  echo "setup: not root; install them as root with:" >&2
+  echo "  apt-get update && apt-get install -y --no-install-recommends ${missing[*]}" >&2
+  echo "setup: (or with sudo: sudo apt-get install -y --no-install-recommends ${missing[*]})" >&2
   exit 1
 fi
 if ! command -v apt-get >/dev/null 2>&1; then
@@ -44,9 +45,28 @@ if ! command -v apt-get >/dev/null 2>&1; then
   exit 1
 fi
 export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq || { echo "setup: apt-get update failed (no Debian mirror reachable?)" >&2; exit 1; }
-if ! apt-get install -y -qq --no-install-recommends "${missing[@]}"; then
-  echo "setup: apt-get install failed for: ${missing[*]}" >&2
+log=$(mktemp /tmp/specvla-setup.XXXXXX.log)
+echo "setup: installing ${#missing[@]} packages and their dependencies with apt-get (a bare Debian 12:"
+echo "       about 350 MB download, several minutes; log: $log)"
+
+# No network (or no mirror): say so and name the packages instead of showing apt's errors.
+no_mirror() {
+  echo "setup: cannot reach a Debian mirror (apt-get $1 failed; details in $log)." >&2
+  echo "setup: connect this machine to the network (or a local mirror in /etc/apt/sources.list) and rerun," >&2
+  echo "setup: or install these packages by other means: ${missing[*]}" >&2
+  exit 1
+}
+net_err='Temporary failure resolving|Could not resolve|Could not connect|Unable to connect|Failed to fetch|Network is unreachable|No route to host|Connection timed out|Connection refused'
+apt-get update >"$log" 2>&1 || no_mirror update
+if grep -Eq "$net_err" "$log"; then
+  # apt-get update exits 0 even when every mirror failed; stop only if there is no package list at all.
+  compgen -G "/var/lib/apt/lists/*_Packages*" >/dev/null || no_mirror update
+  echo "setup: warning: apt-get update could not reach every mirror; trying the package lists already here"
+fi
+if ! apt-get install -y --no-install-recommends "${missing[@]}" >>"$log" 2>&1; then
+  tail -n 40 "$log" | grep -Eq "$net_err" && no_mirror install
+  echo "setup: apt-get install failed for: ${missing[*]}; the last lines of $log:" >&2
+  tail -n 15 "$log" >&2
   exit 1
 fi
 still=()
@@ -58,4 +78,5 @@ if [ ${#still[@]} -ne 0 ]; then
   echo "setup: still missing after install: ${still[*]}" >&2
   exit 1
 fi
+rm -f "$log"
 echo "setup: installed ${missing[*]}"

@@ -4,14 +4,19 @@
 // the paper's configuration). Prints per-frame block statistics (zero / low /
 // high), the reconstruction error against the double-precision reference, and
 // the RTL-vs-model mismatch count. Exits non-zero on any mismatch or bad option.
+// --json FILE also writes the totals for the demo report (docs/sw.md).
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <random>
 #include <stdexcept>
 #include <string>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "Vpreproc_l8.h"
 #include "preproc_harness.hpp"
@@ -28,7 +33,25 @@ struct Options {
   double qstep = 1.0 / 32;    // quantization step, feature units per code
   double noise = 0.002, stall = 0.0;
   uint64_t seed = 1;
+  std::string json_out;
 };
+
+// Writes through a temporary file renamed into place, so a reader never sees half a file.
+void write_json(const std::string& path, const nlohmann::json& j) {
+  const std::string tmp = fmt::format("{}.tmp.{}", path, static_cast<long>(::getpid()));
+  {
+    std::ofstream f(tmp, std::ios::trunc);
+    f << j.dump(1) << "\n";
+    if (!f.flush()) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error(fmt::format("cannot write '{}'", tmp));
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(fmt::format("cannot rename '{}' to '{}'", tmp, path));
+  }
+}
 
 void validate(const Options& o) {
   auto bad = [](const std::string& m) { throw std::invalid_argument(m); };
@@ -59,6 +82,7 @@ int main(int argc, char** argv) {
   app.add_option("--noise", o.noise, "std of the per-frame feature noise, feature units");
   app.add_option("--stall", o.stall, "probability of output backpressure per lane and cycle");
   app.add_option("--seed", o.seed, "seed of the noise and of the backpressure");
+  app.add_option("--json", o.json_out, "also write the totals as JSON to this file (read by scripts/report.py)");
   try {
     app.parse(argc, argv);
     validate(o);
@@ -147,6 +171,14 @@ int main(int argc, char** argv) {
                tot.class_disagree);
     fmt::print("RTL: {} cycles for {} blocks on {} lanes ({:.3f} blocks/cycle); RTL-vs-model mismatches: {}\n", cycles,
                tot.blocks(), lanes, static_cast<double>(tot.blocks()) / static_cast<double>(cycles), mismatches);
+    if (!o.json_out.empty())
+      write_json(o.json_out, {{"frames", o.frames}, {"rows", o.rows}, {"cols", o.cols}, {"lanes", lanes},
+                              {"tz", o.tz}, {"th", o.th}, {"blocks", tot.blocks()}, {"zero", tot.zero},
+                              {"low", tot.low}, {"high", tot.high}, {"beats", beats},
+                              {"max_abs_err", tot.max_abs_err}, {"rms_err", std::sqrt(sq / n_tot)},
+                              {"float_max_abs_err", tot.float_max_abs_err}, {"float_rms_err", std::sqrt(fsq / n_tot)},
+                              {"class_disagree", tot.class_disagree}, {"cycles", cycles},
+                              {"mismatches", mismatches}});
     return mismatches == 0 ? 0 : 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "preproc_demo: error: {}\n", e.what());

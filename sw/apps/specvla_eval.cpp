@@ -110,14 +110,28 @@ EvalSettings settings_for(const EvalConfig& cfg, const std::string& suite, const
   return s;
 }
 
+// Episodes done / total with the elapsed time and an ETA (the mean time per
+// episode so far times the episodes left), on stderr so the tables on stdout
+// stay clean. On a terminal it is one line rewritten in place; otherwise (CI
+// logs, pipes) one line per episode.
 struct Progress {
   int total = 0, done = 0;
+  bool tty = ::isatty(STDERR_FILENO) == 1;
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
   void operator()(const std::string& what) {
     ++done;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    fmt::print(stderr, "[{:>4}/{}] {:6.1f}s  {}\n", done, total, el, what);
+    const double eta = done < total ? el / done * (total - done) : 0.0;
+    fmt::print(stderr, "{}[{:>4}/{} episodes] {:6.1f} s, ETA {:5.0f} s  {}{}", tty ? "\r\033[K" : "", done, total, el,
+               eta, what, tty ? "" : "\n");
+    pending = tty;
   }
+  // Ends the rewritten line before anything else is printed.
+  void end_line() {
+    if (pending) fmt::print(stderr, "\n");
+    pending = false;
+  }
+  bool pending = false;
 };
 
 // The directory the plots script is found in: $SPECVLA_PLOT_SCRIPT, or
@@ -320,6 +334,7 @@ int main(int argc, char** argv) {
         es.progress = progress;
         results.push_back(evaluate_suite(s, es, envs, pf));
       }
+      prog.end_line();
       print_summaries(std::cout, results);
       print_speculation_table(std::cout, results);
       print_ablation(std::cout, results);
@@ -345,6 +360,7 @@ int main(int argc, char** argv) {
           sweep_pts[p].push_back({p, v, s, r.summaries.at(0), v1_ms});
         }
       }
+      prog.end_line();
       print_sweep(std::cout, sweep_pts[p]);
     }
 

@@ -226,7 +226,7 @@ struct Sim {
       const auto verdict = sp.verify(a, expected);
       const double t_dec = t0 + t_sv + verify_time();
       tl.add(side(), t0, t0 + t_sv, "sVLA");
-      tl.add(side(), t0 + t_sv, t_dec, "verify");
+      tl.add(side(), t0 + t_sv, t_dec, verdict.accept ? "verify (accept)" : "verify (reject)");
       ++st.verified;
       StepEvent ev;
       ev.predicted = a;

@@ -67,6 +67,8 @@ json paper_reference() {
                    {"specvla_per_action_ms", 61.0},
                    {"specvla_speedup_vs_gpu", 2.9},
                    {"specvla_speedup_vs_dadu_corki", 1.9}};
+  // Fig. "proportion of zero / low / high blocks in the sVLA model", averages.
+  p["block_mix_pct"] = {{"zero", 35.8}, {"low", 59.3}, {"high", 4.9}};
   p["chosen"] = {{"ts", 5.0}, {"td", 0.2}, {"tz", 0.2}, {"th", 2.0}, {"L", 8}};
   return p;
 }

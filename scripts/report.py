@@ -1,0 +1,251 @@
+#!/usr/bin/python3
+"""The demo's report: one HTML page a person can read, with PNG plots beside it.
+
+Usage: /usr/bin/python3 scripts/report.py RESULTS_DIR [--preproc FILE] [--synth FILE] [--out FILE]
+
+Reads (schema: docs/sw.md "Demo report"; unknown fields are ignored):
+  RESULTS_DIR/results.json     specvla_eval --out (required)
+  RESULTS_DIR/timeline.csv     specvla_eval --out (required)
+  --preproc FILE               preproc_demo --json (default RESULTS_DIR/preproc_demo.json; optional)
+  --synth FILE                 build/synth/synth_report.json from `make synth` (optional)
+Writes RESULTS_DIR/report.html (default) and timeline.png, ablation.png,
+blocks.png next to it (drawn by scripts/plot_eval.py). Nothing is fetched from
+the network: no scripts, fonts or style sheets outside the page.
+Exit 2 with a message naming the file when a required input is missing or malformed.
+"""
+import argparse
+import html
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_eval  # noqa: E402
+
+
+class ReportError(Exception):
+    pass
+
+
+def esc(x):
+    return html.escape(str(x))
+
+
+def num(x, f="%.2f"):
+    if x is None:
+        return "-"
+    try:
+        return f % float(x)
+    except (TypeError, ValueError):
+        return esc(x)
+
+
+def load_json(path, what):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except OSError as e:
+        raise ReportError("cannot read %s (%s): %s" % (what, path, e.strerror)) from e
+    except ValueError as e:
+        raise ReportError("%s (%s) is not valid JSON: %s" % (what, path, e)) from e
+
+
+def table(head, rows, cls=""):
+    h = "".join("<th>%s</th>" % esc(x) for x in head)
+    b = "".join("<tr>%s</tr>" % "".join("<td>%s</td>" % c for c in r) for r in rows)
+    return '<table class="%s"><tr>%s</tr>%s</table>' % (cls, h, b)
+
+
+def by_mode(suite):
+    return {x.get("mode"): x for x in suite.get("summaries", [])}
+
+
+def settings_line(res):
+    c = res.get("config", {})
+    keys = [("suites", "suites"), ("episodes", "episodes per configuration"), ("seed", "first seed"), ("L", "L"),
+            ("ts", "T_s"), ("td", "T_d"), ("tz", "T_z"), ("th", "T_h"), ("device", "GPU"), ("hw_model", "HW timing"),
+            ("noise", "noise")]
+    parts = []
+    for k, name in keys:
+        if k in c:
+            v = ", ".join(map(str, c[k])) if isinstance(c[k], list) else c[k]
+            parts.append("%s: %s" % (name, esc(v)))
+    return "; ".join(parts)
+
+
+def section_timeline(res, out_dir):
+    rows = plot_eval.read_timeline(out_dir)
+    if not rows:
+        return "<p>timeline.csv is empty: the run had no v5 episode (add v5 to --modes).</p>"
+    suite = (res.get("suites") or [{}])[0].get("suite", "?")
+    png = plot_eval.plot_timeline(out_dir, "Timeline of the first v5 episode of %s" % suite)
+    acc, rej, rb = plot_eval.timeline_events(rows)
+    end = max(r["t1"] for r in rows)
+    acts = sum(1 for r in rows if r["lane"] == "robot" and r["what"].startswith("act"))
+    vla = sum(1 for r in rows if r["lane"] == "VLA")
+    return ('<img src="%s" alt="timeline">'
+            "<p>%s, %.2f s modeled: %d robot actions, %d rollbacks, %d VLA runs (terminated ones hatched), "
+            "%d verifications: %d accepted, %d rejected. The state predictor runs before every action and the "
+            "sVLA before every verification, each in microseconds on the HW module (ticks).</p>"
+            % (os.path.basename(png), esc(suite), end, acts, len(rb), vla, len(acc) + len(rej), len(acc), len(rej)))
+
+
+def section_ablation(res, out_dir):
+    png = plot_eval.plot_ablation(res, out_dir)
+    if not png:
+        return "<p>No summaries in results.json.</p>"
+    a = res.get("paper", {}).get("ablation", {})
+    head = ["suite", "mode", "ms / action", "speedup vs v1", "success %", "effective L", "rollback %", "reject %"]
+    rows = []
+    for s in res.get("suites", []):
+        for x in s.get("summaries", []):
+            rows.append([esc(s.get("suite", "?")), esc(plot_eval.MODE_LABELS.get(x.get("mode"), x.get("mode"))
+                                                       .replace("\n", " ")),
+                         num(x.get("per_action_ms"), "%.1f"), num(x.get("speedup_vs_v1")),
+                         num(x.get("success_rate_pct"), "%.0f"), num(x.get("eff_action_len")),
+                         num(x.get("rollback_pct"), "%.1f"), num(x.get("reject_pct"), "%.1f")])
+    claims = ", ".join("%s %s" % (esc(k), esc(v)) for k, v in a.items())
+    return ('<img src="%s" alt="ablation">%s<p class="ref">Paper\'s ablation claims (references, not targets): '
+            "%s.</p>" % (os.path.basename(png), table(head, rows), claims))
+
+
+def section_blocks(res, out_dir, preproc):
+    png = plot_eval.plot_block_mix(res, out_dir, preproc)
+    if not png:
+        return "<p>No block statistics (no configuration ran the sVLA).</p>"
+    return ('<img src="%s" alt="block mix"><p>Our noise-free scenes are far more static than camera images, so '
+            "zero blocks dominate; docs/sw.md \"VLA and sVLA\" explains the difference to the paper's mix.</p>"
+            % os.path.basename(png))
+
+
+SPEC_COLS = [  # (heading, mode, summary field, paper key, format)
+    ("active %", "v5", "active_pct", "active_pct", "%.1f"),
+    ("rollback all %", "v5", "rollback_pct", "rollback_all_pct", "%.2f"),
+    ("rollback complex %", "v5", "rollback_complex_pct", "rollback_complex_pct", "%.2f"),
+    ("effective L, SpecVLA", "v5", "eff_action_len", "eff_len_specvla", "%.2f"),
+    ("effective L, Dadu-Corki", "corki", "eff_action_len", "eff_len_dadu_corki_adap", "%.2f"),
+    ("steps, non-speculative", "v1", "steps", "path_nonspeculative", "%.0f"),
+    ("steps, SpecVLA", "v5", "steps", "path_specvla", "%.0f"),
+]
+
+
+def section_speculation(res):
+    paper = res.get("paper", {})
+    ps = paper.get("suites", [])
+    pt = paper.get("speculation_table", {})
+    rows = []
+    for s in res.get("suites", []):
+        m = by_mode(s)
+        i = ps.index(s.get("suite")) if s.get("suite") in ps else -1
+        row = [esc(s.get("suite", "?"))]
+        for _, mode, field, key, f in SPEC_COLS:
+            ours = num(m.get(mode, {}).get(field), f) if mode in m else "-"
+            ref = pt.get(key, [])
+            theirs = num(ref[i], f) if 0 <= i < len(ref) and ref[i] is not None else "-"
+            row.append('%s <span class="ref">[%s]</span>' % (ours, theirs))
+        rows.append(row)
+    return (table(["suite"] + [c[0] for c in SPEC_COLS], rows) +
+            '<p class="ref">[bracketed]: the paper\'s figure for the suite, a reference, never a target. '
+            "Ours: simulated kinematic stand-ins of the suites (docs/sw.md \"Why our figures differ\").</p>")
+
+
+def section_preproc(preproc, path):
+    if preproc is None:
+        return "<p>No preprocessing result: run <code>build/bin/preproc_demo --json %s</code>.</p>" % esc(path)
+    n = float(preproc.get("blocks") or 0)
+    frac = lambda k: "%.1f" % (100 * preproc.get(k, 0) / n) if n else "-"  # noqa: E731
+    mm = preproc.get("mismatches")
+    verdict = ('<b class="ok">RTL matches the golden model bit for bit</b>' if mm == 0
+               else '<b class="bad">%s RTL-vs-model mismatches</b>' % esc(mm))
+    rows = [[esc(preproc.get("frames", "-")), "%s x %s" % (esc(preproc.get("rows", "-")), esc(preproc.get("cols", "-"))),
+             esc(preproc.get("lanes", "-")), esc(int(n)), frac("zero"), frac("low"), frac("high"),
+             esc(preproc.get("beats", "-")), esc(preproc.get("cycles", "-")),
+             num(preproc.get("max_abs_err"), "%.5f"), num(preproc.get("rms_err"), "%.5f"), esc(mm)]]
+    return (table(["frames", "rows x cols", "lanes", "blocks", "zero %", "low %", "high %", "beats", "RTL cycles",
+                   "max |err|", "rms err", "mismatches"], rows) +
+            "<p>%s: a generated feature sequence through the Verilated preprocessing module and the C++ model "
+            "(every output beat compared); errors are the reconstruction error against the double-precision "
+            "residual, in feature units.</p>" % verdict)
+
+
+def section_synth(synth, path):
+    if synth is None:
+        return ("<p>No area / power table: <code>make synth</code> writes %s (about 12 min on 2 cores); "
+                "rerun <code>make demo</code> or <code>scripts/report.py</code> afterwards.</p>" % esc(path))
+    rows = []
+    for r in synth.get("rows", []):
+        p = r.get("paper", {})
+        if r.get("status", "ok") != "ok":
+            rows.append([esc(r.get("module", "?")), "not synthesized: " + esc(r.get("reason", "")), "-",
+                         num(p.get("area_mm2")), "-", num(p.get("power_mw")), "-"])
+            continue
+        rows.append([esc(r.get("module", "?")), "", num(r.get("area28_mm2"), "%.3f"), num(p.get("area_mm2")),
+                     num(r.get("power28_mw"), "%.1f"), num(p.get("power_mw")), num(r.get("fmax28_mhz"), "%.0f")])
+    t, pt = synth.get("total", {}), synth.get("paper_total", {})
+    rows.append(["<b>total</b>", "", num(t.get("area28_mm2"), "%.3f"), num(pt.get("area_mm2")),
+                 num(t.get("power28_mw"), "%.1f"), num(pt.get("power_mw")), ""])
+    return (table(["module", "", "area 28 nm [mm²]", "paper", "power 28 nm [mW]", "paper", "Fmax 28 nm [MHz]"], rows) +
+            "<p>From %s (scaled from the 45 nm flow; docs/synth.md explains each difference to the paper).</p>"
+            % esc(path))
+
+
+STYLE = """body{font-family:sans-serif;max-width:1250px;margin:1em auto;color:#222}
+img{max-width:100%;border:1px solid #ddd}table{border-collapse:collapse;margin:0.5em 0;font-size:90%}
+td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}th{background:#f0f0f0}
+td:first-child{text-align:left}.ref{color:#777}.ok{color:#080}.bad{color:#c00}code{background:#f4f4f4}"""
+
+
+def render(res, out_dir, preproc, preproc_path, synth, synth_path):
+    parts = ["<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>SpecVLA demo report</title>"
+             "<style>%s</style></head><body>" % STYLE,
+             "<h1>SpecVLA reference kit: demo report</h1>",
+             "<p>Modeled GPU, the HW module's timing model and kinematic task stand-ins; the paper's figures are "
+             "shown as references. Settings: %s.</p>" % settings_line(res),
+             "<h2>1. One v5 episode</h2>", section_timeline(res, out_dir),
+             "<h2>2. Ablation: v1-v5 and the Dadu-Corki-like baseline</h2>", section_ablation(res, out_dir),
+             "<h2>3. Block mix</h2>", section_blocks(res, out_dir, preproc),
+             "<h2>4. Speculation metrics beside the paper's</h2>", section_speculation(res),
+             "<h2>5. Preprocessing: RTL vs golden model</h2>", section_preproc(preproc, preproc_path),
+             "<h2>6. Area and power</h2>", section_synth(synth, synth_path),
+             "<p class=\"ref\">Inputs: results.json, timeline.csv (specvla_eval --out), preproc_demo.json, "
+             "synth_report.json; schema in docs/sw.md \"Demo report\".</p></body></html>\n"]
+    return "\n".join(parts)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("results_dir")
+    ap.add_argument("--preproc", help="preproc_demo --json output (default RESULTS_DIR/preproc_demo.json)")
+    ap.add_argument("--synth", default="build/synth/synth_report.json", help="make synth's synth_report.json")
+    ap.add_argument("--out", help="report file (default RESULTS_DIR/report.html)")
+    a = ap.parse_args(argv)
+    out_dir = a.results_dir
+    preproc_path = a.preproc or os.path.join(out_dir, "preproc_demo.json")
+    out = a.out or os.path.join(out_dir, "report.html")
+    try:
+        res = load_json(os.path.join(out_dir, "results.json"), "specvla_eval results")
+        if res.get("format") != "specvla_eval results" or res.get("version") != 1:
+            raise ReportError("%s is not a version-1 specvla_eval results file"
+                              % os.path.join(out_dir, "results.json"))
+        tl = os.path.join(out_dir, "timeline.csv")
+        if not os.path.exists(tl):
+            raise ReportError("cannot read %s: run specvla_eval --out %s first" % (tl, out_dir))
+        preproc = load_json(preproc_path, "preproc_demo output") if os.path.exists(preproc_path) else None
+        synth = load_json(a.synth, "synthesis report") if os.path.exists(a.synth) else None
+        try:
+            page = render(res, out_dir, preproc, preproc_path, synth, a.synth)
+        except (KeyError, ValueError, TypeError) as e:
+            raise ReportError("malformed input in %s: %r" % (out_dir, e)) from e
+        tmp = out + ".tmp"
+        with open(tmp, "w") as f:
+            f.write(page)
+        os.replace(tmp, out)
+    except (ReportError, OSError) as e:
+        print("report.py: error: %s" % e, file=sys.stderr)
+        return 2
+    print("wrote", out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
