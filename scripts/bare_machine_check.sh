@@ -113,11 +113,10 @@ run() {
   if [ "$expect" = fail ] && [ $rc -eq 0 ]; then echo "FAIL: $name should have failed (log: $log)"; return 1; fi
   return 0
 }
-inroot() { chroot "$@"; }
 fails=0
 
 # 1. Not root: the exact apt-get line.
-run not_root fail inroot --userspec=nobody:nogroup "$ROOT" "${ENVV[@]}" bash -c 'cd /opt/specvla && bash kit demo' ||
+run not_root fail chroot --userspec=nobody:nogroup "$ROOT" "${ENVV[@]}" bash -c 'cd /opt/specvla && bash kit demo' ||
   fails=$((fails + 1))
 grep -q "apt-get install -y --no-install-recommends .*make" "$LOGS/not_root.log" ||
   { echo "FAIL: not_root: no apt-get line naming make"; fails=$((fails + 1)); }
@@ -129,14 +128,14 @@ grep -q "cannot reach a Debian mirror" "$LOGS/no_network.log" && [ "$(wc -l <"$L
   { echo "FAIL: no_network: expected a short 'cannot reach a Debian mirror' message"; fails=$((fails + 1)); }
 
 # 3. and 4. The README's two commands.
-if run demo 0 inroot "$ROOT" "${ENVV[@]}" bash -c 'cd /opt/specvla && bash kit demo'; then
+if run demo 0 chroot "$ROOT" "${ENVV[@]}" bash -c 'cd /opt/specvla && bash kit demo'; then
   [ -s "$ROOT/opt/specvla/results/report.html" ] ||
     { echo "FAIL: demo: no results/report.html"; fails=$((fails + 1)); }
   grep -E "^demo: |^kit: |^setup: " "$LOGS/demo.log" | sed 's/^/    /'
 else
   fails=$((fails + 1))
 fi
-if run test 0 inroot "$ROOT" "${ENVV[@]}" bash -c 'cd /opt/specvla && bash kit test'; then
+if run test 0 chroot "$ROOT" "${ENVV[@]}" bash -c 'cd /opt/specvla && bash kit test'; then
   grep -E "tests passed|tests failed" "$LOGS/test.log" | sed 's/^/    /'
 else
   fails=$((fails + 1))
