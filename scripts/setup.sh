@@ -64,7 +64,7 @@ if grep -Eq "$net_err" "$log"; then
   echo "setup: warning: apt-get update could not reach every mirror; trying the package lists already here"
 fi
 if ! apt-get install -y --no-install-recommends "${missing[@]}" >>"$log" 2>&1; then
-  tail -n 40 "$log" | grep -Eq "$net_err" && no_mirror install
+  grep -Eq "$net_err" "$log" && no_mirror install
   echo "setup: apt-get install failed for: ${missing[*]}; the last lines of $log:" >&2
   tail -n 15 "$log" >&2
   exit 1
