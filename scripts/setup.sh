@@ -47,7 +47,7 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 log=$(mktemp /tmp/specvla-setup.XXXXXX.log)
 echo "setup: installing ${#missing[@]} packages and their dependencies with apt-get (a bare Debian 12:"
-echo "       about 350 MB download, several minutes; log: $log)"
+echo "       about 260 MB download, 311 packages, several minutes; log: $log)"
 
 # No network (or no mirror): say so and name the packages instead of showing apt's errors.
 no_mirror() {
