@@ -211,7 +211,8 @@ def plot_ablation(res, out):
 
 
 def plot_sweeps(res, out):
-    chosen = res["paper"]["chosen"]
+    chosen = res.get("paper", {}).get("chosen", {})
+    paths = []
     for p, pts in res.get("sweeps", {}).items():
         fig, a1 = plt.subplots(figsize=(6, 4))
         a2 = a1.twinx()
@@ -220,8 +221,9 @@ def plot_sweeps(res, out):
             v = [x["value"] for x in q]
             a1.plot(v, [x["success_rate_pct"] for x in q], "o-", label=s + " success")
             a2.plot(v, [x["speedup_vs_v1"] for x in q], "s--", label=s + " speedup")
-        a1.axvline(chosen[p], color="grey", ls=":", lw=1)
-        a1.set_xlabel(p + " (dotted: paper's choice %s)" % chosen[p])
+        if p in chosen:
+            a1.axvline(chosen[p], color="grey", ls=":", lw=1)
+            a1.set_xlabel(p + " (dotted: paper's choice %s)" % chosen[p])
         a1.set_ylabel("success rate [%]")
         a1.set_ylim(-2, 102)
         a2.set_ylabel("speedup v1 / v5")
@@ -229,7 +231,9 @@ def plot_sweeps(res, out):
         h2, l2 = a2.get_legend_handles_labels()
         a1.legend(h1 + h2, l1 + l2, fontsize=7)
         a1.set_title("Sweep of " + p)
-        save(fig, os.path.join(out, "sweep_%s.png" % p))
+        paths.append(os.path.join(out, "sweep_%s.png" % p))
+        save(fig, paths[-1])
+    return paths
 
 
 def main():

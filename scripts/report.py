@@ -5,13 +5,13 @@ Usage: /usr/bin/python3 scripts/report.py RESULTS_DIR [--preproc FILE] [--synth 
 
 Reads (schema: docs/sw.md "Demo report"; unknown fields are ignored):
   RESULTS_DIR/results.json     specvla_eval --out (required)
-  RESULTS_DIR/timeline.csv     specvla_eval --out (required)
+  RESULTS_DIR/timeline.csv     specvla_eval --out (optional: absent after a --sweep-only run)
   --preproc FILE               preproc_demo --json (default RESULTS_DIR/preproc_demo.json; optional)
   --synth FILE                 build/synth/synth_report.json from `make synth` (optional)
 Writes RESULTS_DIR/report.html (default) and timeline.png, ablation.png,
 blocks.png next to it (drawn by scripts/plot_eval.py). Nothing is fetched from
 the network: no scripts, fonts or style sheets outside the page.
-Exit 2 with a message naming the file when a required input is missing or malformed.
+Exit 2 with a message naming the file when results.json is missing or malformed.
 """
 import argparse
 import html
@@ -76,7 +76,8 @@ def settings_line(res):
 def section_timeline(res, out_dir):
     rows = plot_eval.read_timeline(out_dir)
     if not rows:
-        return "<p>timeline.csv is empty: the run had no v5 episode (add v5 to --modes).</p>"
+        return ("<p>No timeline: timeline.csv is missing or empty (it holds the first v5 episode of a table run: "
+                "specvla_eval --out DIR with v5 among --modes, without --sweep).</p>")
     suite = (res.get("suites") or [{}])[0].get("suite", "?")
     png = plot_eval.plot_timeline(out_dir, "Timeline of the first v5 episode of %s" % suite)
     acc, rej, rb = plot_eval.timeline_events(rows)
@@ -189,6 +190,15 @@ def section_synth(synth, path):
             % esc(path))
 
 
+def section_sweeps(res, out_dir):
+    """Only when the run had sweeps (--sweep P or --full)."""
+    pngs = plot_eval.plot_sweeps(res, out_dir) if res.get("sweeps") else []
+    if not pngs:
+        return ""
+    return "<h2>7. Threshold and L sweeps (v5)</h2>" + "".join(
+        '<img src="%s" alt="sweep" style="max-width:49%%">' % os.path.basename(p) for p in pngs)
+
+
 STYLE = """body{font-family:sans-serif;max-width:1250px;margin:1em auto;color:#222}
 img{max-width:100%;border:1px solid #ddd}table{border-collapse:collapse;margin:0.5em 0;font-size:90%}
 td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}th{background:#f0f0f0}
@@ -207,6 +217,7 @@ def render(res, out_dir, preproc, preproc_path, synth, synth_path):
              "<h2>4. Speculation metrics beside the paper's</h2>", section_speculation(res),
              "<h2>5. Preprocessing: RTL vs golden model</h2>", section_preproc(preproc, preproc_path),
              "<h2>6. Area and power</h2>", section_synth(synth, synth_path),
+             section_sweeps(res, out_dir),
              "<p class=\"ref\">Inputs: results.json, timeline.csv (specvla_eval --out), preproc_demo.json, "
              "synth_report.json; schema in docs/sw.md \"Demo report\".</p></body></html>\n"]
     return "\n".join(parts)
@@ -227,9 +238,6 @@ def main(argv=None):
         if res.get("format") != "specvla_eval results" or res.get("version") != 1:
             raise ReportError("%s is not a version-1 specvla_eval results file"
                               % os.path.join(out_dir, "results.json"))
-        tl = os.path.join(out_dir, "timeline.csv")
-        if not os.path.exists(tl):
-            raise ReportError("cannot read %s: run specvla_eval --out %s first" % (tl, out_dir))
         preproc = load_json(preproc_path, "preproc_demo output") if os.path.exists(preproc_path) else None
         synth = load_json(a.synth, "synthesis report") if os.path.exists(a.synth) else None
         try:

@@ -102,8 +102,16 @@ echo '{"format": "specvla_eval results", ' >"$TMP/bad/results.json"
 expect_fail "bad/results.json.* not valid JSON" "$TMP/bad"
 echo '{"format": "something else", "version": 1}' >"$TMP/wrong/results.json"
 expect_fail "not a version-1 specvla_eval results file" "$TMP/wrong"
-cp "$OUT/results.json" "$TMP/notl/"
-expect_fail "cannot read .*notl/timeline.csv" "$TMP/notl"
+
+# A sweep-only run (no table, no timeline.csv) still renders, with the sweep plots.
+if "$EVAL" --suite maniskill_pickcube --episodes 1 --modes v1,v5 --sweep L --out "$TMP/notl" --no-plots \
+     >"$TMP/sweep.log" 2>&1 && $REPORT "$TMP/notl" --synth "$TMP/no_synth.json" >>"$TMP/sweep.log" 2>&1; then
+  grep -q "No timeline" "$TMP/notl/report.html" || fail "sweep-only report does not say why there is no timeline"
+  grep -q 'src="sweep_L.png"' "$TMP/notl/report.html" || fail "sweep-only report has no sweep plot"
+  check_images "$TMP/notl/report.html" || fail "images of the sweep-only report"
+else
+  cat "$TMP/sweep.log"; fail "sweep-only run and report"
+fi
 
 [ $fails -eq 0 ] && echo "test_report: all checks passed" || echo "test_report: $fails check(s) failed"
 [ $fails -eq 0 ]
