@@ -1,9 +1,12 @@
 // specvla_workload: runs a named workload (workloads/<name>.json) through the
 // golden model and the performance model and, with --rtl, the Verilated
 // accelerator top (2 lanes x 4 PEs; small workloads only), and prints a
-// per-layer table. Perf-only workloads ("chain": false, a fixed "mix", or
-// shapes beyond --max-macs) take their block statistics from the fixed mix or
-// from the frame generator at each layer's width.
+// per-layer table with the physical bounds (compute, DRAM) beside every
+// figure. Perf-only workloads ("chain": false, fixed "mixes", or shapes
+// beyond --max-macs) take their block statistics from the fixed mixes (one
+// table per mix, the first is the headline) or from the frame generator at
+// each layer's width. --dse prints what it takes to reach a target latency
+// (docs/perf_model.md, "Design space").
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -24,52 +27,364 @@ namespace {
 struct Row {
   std::string name;
   int64_t k = 0, m = 0;
+  int count = 1;                       // identical layers folded into this row ("repeat")
   int64_t passes = 1;                  // host K split (top::k_slices)
   double zero = 0, low = 0, high = 0;  // block counts (summed over the frames averaged)
   double cycles = 0, util = 0, bytes = 0, flops_full = 0, flops_svla = 0, rtl = 0;
+  perf::Bounds bounds;                 // summed over the frames averaged
   int n = 0;
 };
 
-void print_table(const std::vector<Row>& rows, const perf::HwConfig& hw, bool rtl, const std::string& what) {
+// Totals of one table, per frame.
+struct Totals {
+  double cycles = 0, bytes = 0, util = 0;
+  perf::Bounds b;
+  double seconds(const perf::HwConfig& hw) const { return cycles / hw.freq_hz; }
+};
+
+std::string base_name(const std::string& s) {
+  const size_t dot = s.find('.');
+  return dot != std::string::npos && dot > 0 && std::all_of(s.begin(), s.begin() + static_cast<long>(dot), ::isdigit)
+             ? s.substr(dot + 1) : s;
+}
+
+// Folds rows with the same base name (after "repeat"'s "<i>." prefix), K and
+// M into one row of count instances, in first-seen order.
+std::vector<Row> fold(const std::vector<Row>& rows) {
+  std::vector<Row> out;
+  std::map<std::tuple<std::string, int64_t, int64_t>, size_t> at;
+  for (const Row& r : rows) {
+    const auto key = std::make_tuple(base_name(r.name), r.k, r.m);
+    auto it = at.find(key);
+    if (it == at.end()) {
+      at.emplace(key, out.size());
+      out.push_back(r);
+      out.back().name = std::get<0>(key);
+      continue;
+    }
+    Row& o = out[it->second];
+    o.count += r.count;
+    o.zero += r.zero; o.low += r.low; o.high += r.high;
+    o.cycles += r.cycles; o.util += r.util; o.bytes += r.bytes;
+    o.flops_full += r.flops_full; o.flops_svla += r.flops_svla; o.rtl += r.rtl;
+    o.bounds += r.bounds;
+  }
+  return out;
+}
+
+std::string bound_line(const perf::Bounds& b, double seconds, const perf::HwConfig& hw, double bytes) {
+  const double mx = b.bound_s();
+  return fmt::format("compute bound {:.4g} ms, DRAM bound {:.4g} ms ({}), time / max(bounds) = {:.2f}; DRAM {:.4g} GB = "
+                     "{:.2f} x the once-traffic {:.4g} GB (weights + features + Y once)",
+                     b.compute_s * 1e3, b.dram_s * 1e3, hw.dram.name, seconds / mx, bytes / 1e9, bytes / b.once_bytes(),
+                     b.once_bytes() / 1e9);
+}
+
+Totals print_table(const std::vector<Row>& in, const perf::HwConfig& hw, bool rtl, const std::string& what, int steps) {
+  const std::vector<Row> rows = fold(in);
   fmt::print("{}\n", what);
-  fmt::print("{:<16} {:>6} {:>6} {:>4} {:>6} {:>6} {:>6} {:>12} {:>7} {:>10} {:>10} {:>7}{}\n", "layer", "K", "M",
-             "pass", "zero%", "low%", "high%", "cycles", "PEutil", "DRAM MB", "time us", "FLOPs%",
-             rtl ? "   rtl cycles   err%" : "");
-  double cyc = 0, bytes = 0, ff = 0, fs = 0, rc = 0, mac_util = 0;
+  fmt::print("{:<12} {:>4} {:>6} {:>6} {:>4} {:>6} {:>6} {:>6} {:>12} {:>7} {:>10} {:>11} {:>11} {:>7} {:>7}{}\n", "layer",
+             "x", "K", "M", "pass", "zero%", "low%", "high%", "cycles/each", "PEutil", "DRAM MB", "time us", "bound us",
+             "xbound", "FLOPs%", rtl ? "   rtl cycles   err%" : "");
+  Totals t;
+  double fs = 0, ff = 0, rc = 0, mac = 0;
   for (const Row& r : rows) {
     const double nb = r.zero + r.low + r.high;
-    const double c = r.cycles / r.n;
-    fmt::print("{:<16} {:>6} {:>6} {:>4} {:>6.1f} {:>6.1f} {:>6.1f} {:>12.0f} {:>6.1f}% {:>10.3f} {:>10.2f} {:>6.1f}%", r.name,
-               r.k, r.m, r.passes, 100 * r.zero / nb, 100 * r.low / nb, 100 * r.high / nb, c, 100 * r.util / r.n,
-               r.bytes / r.n / 1e6, c / hw.freq_hz * 1e6, 100 * r.flops_svla / r.flops_full);
+    const double c = r.cycles / r.n;  // all instances, per frame
+    const double bs = r.bounds.bound_s() / r.n;
+    fmt::print("{:<12} {:>4} {:>6} {:>6} {:>4} {:>6.1f} {:>6.1f} {:>6.1f} {:>12.0f} {:>6.1f}% {:>10.3f} {:>11.2f} {:>11.2f} "
+               "{:>7.2f} {:>6.1f}%", r.name, r.count, r.k, r.m, r.passes, 100 * r.zero / nb, 100 * r.low / nb,
+               100 * r.high / nb, c / r.count, 100 * r.util / r.n / r.count, r.bytes / r.n / 1e6, c / hw.freq_hz * 1e6,
+               bs * 1e6, c / hw.freq_hz / bs, 100 * r.flops_svla / r.flops_full);
     if (rtl) fmt::print(" {:>12.0f} {:>+6.2f}", r.rtl / r.n, 100 * (r.cycles - r.rtl) / r.rtl);
     fmt::print("\n");
-    cyc += c;
-    bytes += r.bytes / r.n;
+    t.cycles += c;
+    t.bytes += r.bytes / r.n;
+    perf::Bounds b = r.bounds;
+    const double inv = 1.0 / r.n;
+    b.compute_s *= inv; b.dram_s *= inv; b.read_once_bytes *= inv; b.write_once_bytes *= inv; b.passes_4bit *= inv;
+    t.b += b;
     ff += r.flops_full / r.n;
     fs += r.flops_svla / r.n;
     rc += r.rtl / std::max(1, r.n);
-    mac_util += r.util / r.n * c;
+    mac += r.util / r.n / r.count * c;  // identical instances: their utilization is the row's
   }
-  fmt::print("{:<16} {:>6} {:>6} {:>4} {:>6} {:>6} {:>6} {:>12.0f} {:>6.1f}% {:>10.3f} {:>10.2f} {:>6.1f}%", "TOTAL", "", "",
-             "", "", "", "", cyc, 100 * mac_util / cyc, bytes / 1e6, cyc / hw.freq_hz * 1e6, 100 * fs / ff);
-  if (rtl) fmt::print(" {:>12.0f} {:>+6.2f}", rc, 100 * (cyc - rc) / rc);
-  fmt::print("\n  time at {:.0f} MHz: {:.3f} ms per frame; sVLA {:.3g} GFLOP vs full-precision {:.3g} GFLOP\n",
-             hw.freq_hz / 1e6, cyc / hw.freq_hz * 1e3, fs / 1e9, ff / 1e9);
+  t.util = mac / t.cycles;
+  fmt::print("{:<12} {:>4} {:>6} {:>6} {:>4} {:>6} {:>6} {:>6} {:>12.0f} {:>6.1f}% {:>10.3f} {:>11.2f} {:>11.2f} {:>7.2f} {:>6.1f}%",
+             "TOTAL", "", "", "", "", "", "", "", t.cycles, 100 * t.util, t.bytes / 1e6, t.seconds(hw) * 1e6,
+             t.b.bound_s() * 1e6, t.seconds(hw) / t.b.bound_s(), 100 * fs / ff);
+  if (rtl) fmt::print(" {:>12.0f} {:>+6.2f}", rc, 100 * (t.cycles - rc) / rc);
+  fmt::print("\n  time at {:.0f} MHz: {:.4g} ms per {}; {}\n", hw.freq_hz / 1e6, t.seconds(hw) * 1e3,
+             steps > 1 ? "step" : "frame", bound_line(t.b, t.seconds(hw), hw, t.bytes));
+  if (steps > 1)
+    fmt::print("  {} steps per frame: {:.4g} ms; compute bound {:.4g} ms, DRAM bound {:.4g} ms, time / max(bounds) = {:.2f}\n",
+               steps, steps * t.seconds(hw) * 1e3, steps * t.b.compute_s * 1e3, steps * t.b.dram_s * 1e3,
+               t.seconds(hw) / t.b.bound_s());
+  fmt::print("  sVLA {:.3g} GFLOP vs full-precision {:.3g} GFLOP per {}\n", fs / 1e9, ff / 1e9, steps > 1 ? "step" : "frame");
+  return t;
+}
+
+// The physical limits of the workload, spelled out (the arithmetic of
+// docs/perf_model.md, "Bounds").
+void print_limits(const wl::Workload& w, const perf::BlockMix& mix, const std::string& mix_name) {
+  double macs = 0, weights = 0;
+  for (const auto& l : w.layers) {
+    macs += static_cast<double>(w.tokens) * l.k * l.m;
+    weights += static_cast<double>(l.k) * l.m;
+  }
+  const double mults = static_cast<double>(w.hw.top.lanes) * w.hw.top.pe_per_line * param::PE_G;
+  const double passes = macs * (mix.low + 2 * mix.high);
+  const double bw = w.hw.effective_dram().bytes_per_cycle * w.hw.freq_hz;
+  fmt::print("physical limits per {} ({} mix {:.1f}/{:.1f}/{:.1f} %): {:.4g} weights, {:.4g} dense MACs, {:.4g} four-bit passes "
+             "= dense x (low + 2 high); compute {:.4g} passes / ({:.0f} multipliers x {:.0f} MHz) = {:.4g} s; DRAM, weights "
+             "read once at {:.1f} GB/s ({}): {:.4g} s (8-bit) / {:.4g} s (16-bit)\n",
+             w.steps > 1 ? "step" : "frame", mix_name, 100 * mix.zero, 100 * mix.low, 100 * mix.high, weights, macs, passes,
+             passes, mults, w.hw.freq_hz / 1e6, passes / (mults * w.hw.freq_hz), bw / 1e9, w.hw.dram.name, weights / bw,
+             2 * weights / bw);
+}
+
+struct DseOpts {
+  bool on = false;
+  double target_ms = perf::PAPER_SVLA_CALL_S * 1e3;
+};
+
+void print_dse(const wl::Workload& w, const DseOpts& o) {
+  std::vector<perf::LayerShape> layers;
+  for (const auto& l : w.layers) layers.push_back({w.tokens, l.k, l.m});
+  perf::DseAxes ax;
+  ax.freq_hz = w.hw.freq_hz;
+  ax.steps = w.steps;
+  if (w.has_mix) ax.base = w.mix;
+  if (w.steps > 1) ax.tokens = {w.tokens};  // decode: one row per step, not a choice
+  else if (std::find(ax.tokens.begin(), ax.tokens.end(), w.tokens) == ax.tokens.end()) ax.tokens.insert(ax.tokens.begin(), w.tokens);
+  const double target = o.target_ms * 1e-3;
+  const auto rows = perf::dse_table(layers, target, ax);
+  fmt::print("\ndesign space for '{}' ({} step{}): what reaches {:.2f} ms{} with an ideal dataflow (every multiplier busy, "
+             "every byte read once; latency = sum over layers of max(compute bound, DRAM bound)); the current RTL is "
+             "the table above\n", w.name, w.steps, w.steps > 1 ? "s" : "", o.target_ms,
+             std::abs(target - perf::PAPER_SVLA_CALL_S) < 1e-9 ? " (the paper's ~27 ms per sVLA call: A100 OpenVLA 0.24 s / 8.78)" : "");
+  // One line per (tokens, zero share, weight bits), one column per DRAM:
+  // the fewest multipliers that reach the target and the latency they give,
+  // or "no" and the latency at the most multipliers (the DRAM bound then).
+  fmt::print("{:>6} {:>6} {:>5}", "tokens", "zero%", "wbits");
+  for (const auto& d : ax.drams) {
+    const auto p0 = perf::dse_point(layers, 8192, 0, w.tokens, d, 16, target, ax);
+    fmt::print(" | {:<27}", fmt::format("{} {:.0f} GB/s {}p", d, p0.dram_gbps, p0.ports));
+  }
+  fmt::print("\n");
+  for (int64_t t : ax.tokens)
+    for (double z : ax.zero)
+      for (int wb : ax.weight_bits) {
+        fmt::print("{:>6} {:>6.1f} {:>5}", t, 100 * z, wb);
+        for (const auto& d : ax.drams)
+          for (const auto& p : rows)
+            if (p.tokens == t && p.zero == z && p.weight_bits == wb && p.dram == d)
+              fmt::print(" | {:<27}", p.meets ? fmt::format("{:>7} mult = {:5.2f} ms", p.multipliers, p.seconds * 1e3)
+                                              : fmt::format("    no: {:.4g} ms ({})", p.seconds * 1e3,
+                                                            p.dram_s >= p.compute_s ? "DRAM" : "compute"));
+        fmt::print("\n");
+      }
+  int n = 0;
+  for (const auto& p : rows) n += p.meets;
+  fmt::print("{} of {} combinations reach {:.2f} ms (the fewest multipliers of {{", n, rows.size(), o.target_ms);
+  for (size_t i = 0; i < ax.multipliers.size(); ++i) fmt::print("{}{}", i ? ", " : "", ax.multipliers[i]);
+  fmt::print("}} that do; 'no': the latency with the most, and which bound sets it)\n");
+  const auto best = perf::dse_smallest(layers, target, ax);
+  if (best)
+    fmt::print("smallest configuration that reaches {:.2f} ms: {} multipliers ({} PEs of 32, {:.1f}x the paper's 8192), {} tokens, "
+               "{:.1f} % zero blocks, {}-bit weights, {} ({:.0f} GB/s, {} ports of 64 B): latency {:.2f} ms (compute {:.2f}, DRAM {:.2f})\n",
+               o.target_ms, best->multipliers, best->multipliers / param::PE_G, best->multipliers / 8192.0, best->tokens,
+               100 * best->zero, best->weight_bits, best->dram, best->dram_gbps, best->ports, best->seconds * 1e3,
+               best->compute_s * 1e3, best->dram_s * 1e3);
+  else
+    fmt::print("no combination of the table reaches {:.2f} ms\n", o.target_ms);
+  perf::DseAxes here = ax;  // the paper's operating point: its tokens and block mix, 16-bit weights
+  here.tokens = {w.tokens};
+  here.zero = {ax.base.zero};
+  here.weight_bits = {16};
+  const auto at = perf::dse_smallest(layers, target, here);
+  if (at)
+    fmt::print("at this workload's operating point ({} tokens, {:.1f} % zero, 16-bit weights): {} multipliers ({:.0f}x the paper's) "
+               "and {} ({} ports): {:.2f} ms\n", w.tokens, 100 * ax.base.zero, at->multipliers, at->multipliers / 8192.0,
+               at->dram, at->ports, at->seconds * 1e3);
+  else
+    fmt::print("at this workload's operating point ({} tokens, {:.1f} % zero, 16-bit weights) nothing in the table reaches it\n",
+               w.tokens, 100 * ax.base.zero);
+  const auto paper = perf::dse_point(layers, 8192, ax.base.zero, w.tokens, "hbm2e", 16, target, ax);
+  fmt::print("the paper's configuration (8192 multipliers, {} tokens, {:.1f} % zero, 16-bit weights) even at hbm2e: {:.1f} ms "
+             "(compute {:.1f}, DRAM {:.1f}) = {:.1f}x the target: {}\n", w.tokens, 100 * ax.base.zero, paper.seconds * 1e3,
+             paper.compute_s * 1e3, paper.dram_s * 1e3, paper.seconds / target, paper.meets ? "reachable" : "NOT reachable");
+}
+
+// The memory system line: the DRAM, the port, and whether the port clips it.
+void print_memory(const perf::HwConfig& hw) {
+  bool clipped = false;
+  const perf::DramConfig e = hw.effective_dram(&clipped);
+  fmt::print("memory: DRAM {} sustains {:.1f} B/cycle = {:.1f} GB/s (latency {} cycles; {}); port {} x {} B = {:.1f} GB/s{}\n",
+             hw.dram.name, hw.dram.bytes_per_cycle, hw.dram.bytes_per_cycle * hw.freq_hz / 1e9, hw.dram.latency,
+             hw.dram.source, hw.port.count, hw.port.width_bytes, hw.port.bytes_per_cycle() * hw.freq_hz / 1e9,
+             clipped ? fmt::format(": CLIPPED to the port's {:.1f} GB/s (--clip; {} ports would carry it)",
+                                   e.bytes_per_cycle * hw.freq_hz / 1e9, hw.ports_needed())
+                     : "");
+  if (hw.port.count > 1 || hw.port.width_bytes > 64)
+    fmt::print("  note: the RTL (rtl/specvla_top.v) has one 64-byte port and issues at most one word per cycle; more port "
+               "bandwidth only lifts the bound here, not the modelled time\n");
+}
+
+perf::BlockMix generator_mix(const wl::Workload& w, int64_t k) {
+  wl::FrameGen g = w.gen;
+  g.count = 2;
+  const wl::Frames fr = wl::generate_frames(g, w.tokens, k);
+  FeatMat a(w.tokens, k), b(w.tokens, k);
+  for (int64_t n = 0; n < w.tokens; ++n)
+    for (int64_t i = 0; i < k; ++i) {
+      a(n, i) = feature_to_fixed(fr[1](n, i));
+      b(n, i) = feature_to_fixed(fr[0](n, i));
+    }
+  PreprocConfig pp;
+  pp.tz = encode_tz(w.t_z);
+  pp.th = encode_th(w.t_h);
+  const auto qs = choose_quant_step(w.step > 0 ? w.step : w.t_h / 128);
+  pp.qm = qs.m;
+  pp.qsh = qs.sh;
+  const auto qr = quantize_residual(a, b, pp);
+  double z = 0, lo = 0, hi = 0;
+  for (int n = 0; n < qr.rows; ++n)
+    for (int bb = 0; bb < qr.blocks_per_row(); ++bb) {
+      const auto cl = static_cast<BlockClass>(qr.cls(n, bb));
+      (cl == BlockClass::Zero ? z : cl == BlockClass::Low ? lo : hi) += 1;
+    }
+  const double tot = z + lo + hi;
+  return perf::BlockMix{z / tot, lo / tot, hi / tot};
+}
+
+std::vector<Row> empty_rows(const wl::Workload& w) {
+  std::vector<Row> rows(w.layers.size());
+  for (size_t i = 0; i < w.layers.size(); ++i) {
+    rows[i].name = w.layers[i].name;
+    rows[i].k = w.layers[i].k;
+    rows[i].m = w.layers[i].m;
+  }
+  return rows;
+}
+
+// One perf-only table: every layer with the given mix (or the generator's at
+// its width when mix is null).
+Totals perf_table(const wl::Workload& w, const perf::BlockMix* mix, const std::string& title) {
+  std::vector<Row> rows = empty_rows(w);
+  std::map<int64_t, perf::BlockMix> mixes;
+  for (size_t i = 0; i < w.layers.size(); ++i) {
+    const auto& l = w.layers[i];
+    perf::BlockMix mx;
+    if (mix) {
+      mx = *mix;
+    } else {
+      auto it = mixes.find(l.k);
+      if (it == mixes.end()) it = mixes.emplace(l.k, generator_mix(w, l.k)).first;
+      mx = it->second;
+    }
+    const perf::LayerTiming t = perf::layer_timing({w.tokens, l.k, l.m}, mx, w.hw);
+    const double nb = static_cast<double>(w.tokens) * ((l.k + param::BLOCK - 1) / param::BLOCK);
+    Row& r = rows[i];
+    r.zero = mx.zero * nb; r.low = mx.low * nb; r.high = mx.high * nb;
+    r.passes = t.k_parts;
+    r.cycles = static_cast<double>(t.cycles);
+    r.util = t.pe_util;
+    r.bytes = static_cast<double>(t.dram_read_bytes + t.dram_write_bytes);
+    r.flops_full = t.flops_full;
+    r.flops_svla = t.flops_svla;
+    r.bounds = perf::layer_bounds({w.tokens, l.k, l.m}, mx, w.hw);
+    r.n = 1;
+  }
+  return print_table(rows, w.hw, false, title, w.steps);
+}
+
+int run_golden(const wl::Workload& w, bool rtl) {
+  const top::TopConfig& c = w.hw.top;
+  std::vector<Row> rows = empty_rows(w);
+  const auto net = wl::make_network(w, w.gen.seed);
+  const wl::Frames fr = w.frames_file.empty() ? wl::generate_frames(w.gen, w.tokens, w.layers[0].k)
+                                              : wl::load_frames(w.frames_file, w.tokens, w.layers[0].k);
+  std::unique_ptr<top::tb::TopEngine<Vtop_l2p4>> rtl_engine;
+  wl::Engine eng;
+  if (rtl) {
+    top::TopConfig rc;
+    rc.lanes = 2; rc.pe_per_line = 4; rc.bb_depth = 16; rc.wb_depth = 4; rc.max_out = 8; rc.yf_depth = 4;
+    if (c.lanes != rc.lanes || c.pe_per_line != rc.pe_per_line || c.bb_depth != rc.bb_depth ||
+        c.wb_depth != rc.wb_depth || c.max_out != rc.max_out || c.yf_depth != rc.yf_depth)
+      throw std::runtime_error("--rtl: the workload's hw must be lanes 2, pe_per_line 4, bb_depth 16, wb_depth 4, max_out 8, yf_depth 4 (the Verilated configuration)");
+    if (w.hw.dram.name != "ideal") throw std::runtime_error("--rtl: use the 'ideal' DRAM (the testbench memory)");
+    top::tb::MemTiming mt;
+    mt.latency = w.hw.dram.latency;
+    rtl_engine = std::make_unique<top::tb::TopEngine<Vtop_l2p4>>("workload_" + w.name, rc, mt, false, false);
+    eng = rtl_engine->engine();
+  }
+  const wl::SequenceReport rep = wl::run_sequence(w, net, fr, rtl ? &eng : nullptr);
+  if (!rep.mismatch.empty()) {
+    fmt::print(stderr, "RTL MISMATCH: {}\n", rep.mismatch);
+    return 3;
+  }
+  // Steady frames (not refresh) averaged; refresh frames reported apart.
+  std::vector<Row> refresh = rows;
+  for (const auto& s : rep.steps) {
+    Row& r = s.refresh ? refresh[static_cast<size_t>(s.layer)] : rows[static_cast<size_t>(s.layer)];
+    r.zero += s.zero; r.low += s.low; r.high += s.high;
+    r.passes = s.k_parts;
+    r.cycles += static_cast<double>(s.timing.cycles);
+    r.util += s.timing.pe_util;
+    r.bytes += static_cast<double>(s.timing.dram_read_bytes + s.timing.dram_write_bytes);
+    r.flops_full += s.timing.flops_full;
+    r.flops_svla += s.timing.flops_svla;
+    r.rtl += static_cast<double>(s.rtl_cycles);
+    const double nb = static_cast<double>(s.zero + s.low + s.high);
+    const auto& l = w.layers[static_cast<size_t>(s.layer)];
+    r.bounds += perf::layer_bounds({w.tokens, l.k, l.m}, perf::BlockMix{s.zero / nb, s.low / nb, s.high / nb}, w.hw, s.refresh);
+    ++r.n;
+  }
+  if (rows[0].n > 0)
+    print_table(rows, w.hw, rtl, fmt::format("steady frames (golden model{}; averaged over {} frames):", rtl ? " = RTL, bit-exact" : "", rows[0].n), 1);
+  print_table(refresh, w.hw, rtl, fmt::format("refresh frames (X_(t-1) = 0; {} frames):", refresh[0].n), 1);
+  fmt::print("drift of the last layer's Y_t from the float network (rms / rms(y)):");
+  for (const auto& s : rep.steps)
+    if (s.layer + 1 == static_cast<int>(w.layers.size())) fmt::print(" {:.4f}{}", s.drift_rms / s.ref_rms, s.refresh ? "R" : "");
+  fmt::print("\n");
+  if (rtl) {
+    fmt::print("RTL: every Y_t of {} layer steps bit-exact with the golden model\n", rep.steps.size());
+    double worst = 0;
+    for (const auto& s : rep.steps)
+      worst = std::max(worst, std::abs(static_cast<double>(s.timing.cycles) - static_cast<double>(s.rtl_cycles)) /
+                                  static_cast<double>(s.rtl_cycles));
+    const bool ok = worst <= 0.05;
+    fmt::print("performance model vs RTL cycles: max |error| {:.2f} % over {} layer steps ({})\n", 100 * worst,
+               rep.steps.size(), ok ? "within 5 %" : "EXCEEDS the 5 % target");
+    if (!ok) return 4;
+  }
+  return 0;
 }
 
 int run(int argc, char** argv) {
   CLI::App app{"Run a named SpecVLA workload through the golden model, the performance model and (--rtl) the RTL"};
-  std::string name, dir = SPECVLA_WORKLOAD_DIR, dram;
-  bool rtl = false, perf_only = false;
-  int frames = 0;
+  std::string name, dir = SPECVLA_WORKLOAD_DIR, dram, ports;
+  bool rtl = false, perf_only = false, clip = false;
+  int frames = 0, port_bytes = 0, bb_depth = 0, wb_depth = 0, pe_per_line = 0, lanes = 0;
   double max_macs = 2e9;
+  DseOpts dse;
   app.add_option("workload", name, "workload name (workloads/<name>.json) or a path to a .json file")->required();
   app.add_option("--dir", dir, "workload directory");
   app.add_flag("--rtl", rtl, "also run the Verilated top (2 lanes x 4 PEs; small workloads only)");
   app.add_flag("--perf-only", perf_only, "skip the golden model (block mix from the generator)");
   app.add_option("--frames", frames, "override the number of generated frames")->check(CLI::Range(1, 10000));
-  app.add_option("--dram", dram, "DRAM preset: ideal, ddr4-3200, lpddr4-4266, lpddr5-6400");
+  app.add_option("--dram", dram, "DRAM preset: ideal, ddr4-3200, lpddr4-4266, lpddr5-6400, hbm2e");
+  app.add_option("--ports", ports, "memory ports (a number, or 'auto': the fewest that carry the DRAM)");
+  app.add_option("--port-bytes", port_bytes, "bytes per port and cycle (a multiple of 64)")->check(CLI::Range(1, 1 << 20));
+  app.add_flag("--clip", clip, "run a DRAM faster than the port at the port's bandwidth (shown as CLIPPED)");
+  app.add_option("--lanes", lanes, "override hw.lanes")->check(CLI::Range(1, 1 << 20));
+  app.add_option("--pe-per-line", pe_per_line, "override hw.pe_per_line")->check(CLI::Range(1, 1 << 20));
+  app.add_option("--bb-depth", bb_depth, "override hw.bb_depth (block buffer entries per lane)")->check(CLI::Range(1, 1 << 20));
+  app.add_option("--wb-depth", wb_depth, "override hw.wb_depth (weight buffer entries per PE)")->check(CLI::Range(1, 1 << 20));
+  app.add_flag("--dse", dse.on, "also print the design-space table for a target latency");
+  app.add_option("--target-ms", dse.target_ms, "--dse target latency in ms (default: the paper's ~27.3 ms per sVLA call)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--max-macs", max_macs, "largest workload (MACs per frame) the golden model runs");
   try {
     app.parse(argc, argv);
@@ -79,128 +394,66 @@ int run(int argc, char** argv) {
   wl::Workload w = wl::load_workload(name, dir);
   if (frames > 0) w.gen.count = frames;
   if (!dram.empty()) w.hw.dram = perf::dram_preset(dram, w.hw.freq_hz);
+  if (lanes) w.hw.top.lanes = lanes;
+  if (pe_per_line) w.hw.top.pe_per_line = pe_per_line;
+  if (bb_depth) w.hw.top.bb_depth = bb_depth;
+  if (wb_depth) w.hw.top.wb_depth = wb_depth;
+  if (port_bytes) w.hw.port.width_bytes = port_bytes;
+  if (ports == "auto") {
+    w.hw.port.count = w.hw.ports_needed();
+  } else if (!ports.empty()) {
+    try {
+      size_t pos = 0;
+      w.hw.port.count = std::stoi(ports, &pos);
+      if (pos != ports.size()) throw std::invalid_argument(ports);
+    } catch (const std::exception&) {
+      throw std::invalid_argument(fmt::format("--ports '{}' must be a number or 'auto'", ports));
+    }
+  }
+  if (clip) w.hw.port.clip = true;
+  w.hw.check();  // a DRAM the port cannot carry, bad sizes: the message names the limit
   double macs = 0;
   for (const auto& l : w.layers) macs += static_cast<double>(w.tokens) * l.k * l.m;
-  const bool golden = !perf_only && w.chain && !w.has_mix && macs <= max_macs;
+  const bool golden = !perf_only && w.chain && !w.has_mix && w.steps == 1 && macs <= max_macs;
   if (rtl && !golden) throw std::runtime_error("--rtl needs a chained workload small enough for the golden model");
   const top::TopConfig& c = w.hw.top;
-  fmt::print("workload '{}': {} layers, {} tokens, {:.3g} MACs per frame; hw {} lanes x {} PEs x {} mult, block buffer {:.1f} KB, "
-             "weight buffer {:.0f} KiB; DRAM {} ({:.1f} B/cycle, latency {} cycles; {})\n",
-             w.name, w.layers.size(), w.tokens, macs, c.lanes, c.pe_per_line, param::PE_G, c.bb_bytes() / 1e3,
-             c.wb_bytes() / 1024, w.hw.dram.name, w.hw.dram.bytes_per_cycle, w.hw.dram.latency, w.hw.dram.source);
-  std::vector<Row> rows(w.layers.size());
-  for (size_t i = 0; i < w.layers.size(); ++i) {
-    rows[i].name = w.layers[i].name;
-    rows[i].k = w.layers[i].k;
-    rows[i].m = w.layers[i].m;
+  fmt::print("workload '{}': {} layers{}, {} tokens, {:.3g} MACs per {}; hw {} lanes x {} PEs x {} mult, block buffer {:.1f} KB, "
+             "weight buffer {:.0f} KiB, {:.0f} MHz\n",
+             w.name, w.layers.size(), w.steps > 1 ? fmt::format(" x {} steps", w.steps) : "", w.tokens, macs,
+             w.steps > 1 ? "step" : "frame", c.lanes, c.pe_per_line, param::PE_G, c.bb_bytes() / 1e3, c.wb_bytes() / 1024,
+             w.hw.freq_hz / 1e6);
+  print_memory(w.hw);
+  if (golden) return run_golden(w, rtl);
+  // Perf only: one table per fixed mix (the first is the headline), or the
+  // generator's block statistics at each layer's width.
+  struct Summary {
+    std::string name;
+    Totals t;
+  };
+  std::vector<Summary> sums;
+  if (w.has_mix) {
+    for (size_t i = 0; i < w.mixes.size(); ++i) {
+      const auto& m = w.mixes[i];
+      if (i == 0) print_limits(w, m.mix, m.name);
+      sums.push_back({m.name, perf_table(w, &m.mix, fmt::format("{}one {} (performance model of the RTL; block mix '{}': {:.1f}/{:.1f}/{:.1f} % "
+                                                                 "zero/low/high{}{}):", i == 0 ? "HEADLINE: " : "\n",
+                                                                 w.steps > 1 ? "decode step" : "steady frame", m.name,
+                                                                 100 * m.mix.zero, 100 * m.mix.low, 100 * m.mix.high,
+                                                                 m.source.empty() ? "" : "; ", m.source))});
+    }
+  } else {
+    sums.push_back({"generator", perf_table(w, nullptr, "one steady frame (performance model; block mix from the frame generator):")});
   }
-  if (golden) {
-    const auto net = wl::make_network(w, w.gen.seed);
-    const wl::Frames fr = w.frames_file.empty() ? wl::generate_frames(w.gen, w.tokens, w.layers[0].k)
-                                                : wl::load_frames(w.frames_file, w.tokens, w.layers[0].k);
-    std::unique_ptr<top::tb::TopEngine<Vtop_l2p4>> rtl_engine;
-    wl::Engine eng;
-    if (rtl) {
-      top::TopConfig rc;
-      rc.lanes = 2; rc.pe_per_line = 4; rc.bb_depth = 16; rc.wb_depth = 4; rc.max_out = 8; rc.yf_depth = 4;
-      if (c.lanes != rc.lanes || c.pe_per_line != rc.pe_per_line || c.bb_depth != rc.bb_depth ||
-          c.wb_depth != rc.wb_depth || c.max_out != rc.max_out || c.yf_depth != rc.yf_depth)
-        throw std::runtime_error("--rtl: the workload's hw must be lanes 2, pe_per_line 4, bb_depth 16, wb_depth 4, max_out 8, yf_depth 4 (the Verilated configuration)");
-      if (w.hw.dram.name != "ideal") throw std::runtime_error("--rtl: use the 'ideal' DRAM (the testbench memory)");
-      top::tb::MemTiming mt;
-      mt.latency = w.hw.dram.latency;
-      rtl_engine = std::make_unique<top::tb::TopEngine<Vtop_l2p4>>("workload_" + w.name, rc, mt, false, false);
-      eng = rtl_engine->engine();
-    }
-    const wl::SequenceReport rep = wl::run_sequence(w, net, fr, rtl ? &eng : nullptr);
-    if (!rep.mismatch.empty()) {
-      fmt::print(stderr, "RTL MISMATCH: {}\n", rep.mismatch);
-      return 3;
-    }
-    // Steady frames (not refresh) averaged; refresh frames reported apart.
-    std::vector<Row> refresh = rows;
-    for (const auto& s : rep.steps) {
-      Row& r = s.refresh ? refresh[static_cast<size_t>(s.layer)] : rows[static_cast<size_t>(s.layer)];
-      r.zero += s.zero; r.low += s.low; r.high += s.high;
-      r.passes = s.k_parts;
-      r.cycles += static_cast<double>(s.timing.cycles);
-      r.util += s.timing.pe_util;
-      r.bytes += static_cast<double>(s.timing.dram_read_bytes + s.timing.dram_write_bytes);
-      r.flops_full += s.timing.flops_full;
-      r.flops_svla += s.timing.flops_svla;
-      r.rtl += static_cast<double>(s.rtl_cycles);
-      ++r.n;
-    }
-    if (rows[0].n > 0)
-      print_table(rows, w.hw, rtl, fmt::format("steady frames (golden model{}; averaged over {} frames):", rtl ? " = RTL, bit-exact" : "", rows[0].n));
-    print_table(refresh, w.hw, rtl, fmt::format("refresh frames (X_(t-1) = 0; {} frames):", refresh[0].n));
-    fmt::print("drift of the last layer's Y_t from the float network (rms / rms(y)):");
-    for (const auto& s : rep.steps)
-      if (s.layer + 1 == static_cast<int>(w.layers.size())) fmt::print(" {:.4f}{}", s.drift_rms / s.ref_rms, s.refresh ? "R" : "");
-    fmt::print("\n");
-    if (rtl) {
-      fmt::print("RTL: every Y_t of {} layer steps bit-exact with the golden model\n", rep.steps.size());
-      double worst = 0;
-      for (const auto& s : rep.steps)
-        worst = std::max(worst, std::abs(static_cast<double>(s.timing.cycles) - static_cast<double>(s.rtl_cycles)) /
-                                    static_cast<double>(s.rtl_cycles));
-      const bool ok = worst <= 0.05;
-      fmt::print("performance model vs RTL cycles: max |error| {:.2f} % over {} layer steps ({})\n", 100 * worst,
-                 rep.steps.size(), ok ? "within 5 %" : "EXCEEDS the 5 % target");
-      if (!ok) return 4;
-    }
-    return 0;
-  }
-  // Perf only: block statistics from the fixed mix or from the generator (two
-  // generated frames at each distinct width, the preprocessing golden model).
-  std::map<int64_t, perf::BlockMix> mixes;
-  for (size_t i = 0; i < w.layers.size(); ++i) {
-    const auto& l = w.layers[i];
-    perf::BlockMix mix = w.mix;
-    if (!w.has_mix) {
-      auto it = mixes.find(l.k);
-      if (it == mixes.end()) {
-        wl::FrameGen g = w.gen;
-        g.count = 2;
-        const wl::Frames fr = wl::generate_frames(g, w.tokens, l.k);
-        FeatMat a(w.tokens, l.k), b(w.tokens, l.k);
-        for (int64_t n = 0; n < w.tokens; ++n)
-          for (int64_t k = 0; k < l.k; ++k) {
-            a(n, k) = feature_to_fixed(fr[1](n, k));
-            b(n, k) = feature_to_fixed(fr[0](n, k));
-          }
-        PreprocConfig pp;
-        pp.tz = encode_tz(w.t_z);
-        pp.th = encode_th(w.t_h);
-        const auto qs = choose_quant_step(w.step > 0 ? w.step : w.t_h / 128);
-        pp.qm = qs.m;
-        pp.qsh = qs.sh;
-        const auto qr = quantize_residual(a, b, pp);
-        double z = 0, lo = 0, hi = 0;
-        for (int n = 0; n < qr.rows; ++n)
-          for (int bb = 0; bb < qr.blocks_per_row(); ++bb) {
-            const auto cl = static_cast<BlockClass>(qr.cls(n, bb));
-            (cl == BlockClass::Zero ? z : cl == BlockClass::Low ? lo : hi) += 1;
-          }
-        const double tot = z + lo + hi;
-        it = mixes.emplace(l.k, perf::BlockMix{z / tot, lo / tot, hi / tot}).first;
-      }
-      mix = it->second;
-    }
-    const perf::LayerTiming t = perf::layer_timing({w.tokens, l.k, l.m}, mix, w.hw);
-    const double nb = static_cast<double>(w.tokens) * ((l.k + param::BLOCK - 1) / param::BLOCK);
-    Row& r = rows[i];
-    r.zero = mix.zero * nb; r.low = mix.low * nb; r.high = mix.high * nb;
-    r.passes = t.k_parts;
-    r.cycles = static_cast<double>(t.cycles);
-    r.util = t.pe_util;
-    r.bytes = static_cast<double>(t.dram_read_bytes + t.dram_write_bytes);
-    r.flops_full = t.flops_full;
-    r.flops_svla = t.flops_svla;
-    r.n = 1;
-  }
-  print_table(rows, w.hw, false, fmt::format("one steady frame (performance model; block mix {}):",
-                                             w.has_mix ? "fixed by the workload" : "from the frame generator"));
+  const int st = w.steps;
+  fmt::print("\nsummary per frame{} ({}):\n", st > 1 ? fmt::format(" ({} steps)", st) : "", w.hw.dram.name);
+  fmt::print("{:<12} {:>11} {:>11} {:>11} {:>9} {:>10} {:>10} {:>8} {:>7}\n", "mix", "time ms", "compute ms", "DRAM ms",
+             "x bound", "DRAM GB", "once GB", "x once", "PEutil");
+  for (const auto& s : sums)
+    fmt::print("{:<12} {:>11.4g} {:>11.4g} {:>11.4g} {:>9.2f} {:>10.4g} {:>10.4g} {:>8.2f} {:>6.1f}%\n", s.name,
+               st * s.t.seconds(w.hw) * 1e3, st * s.t.b.compute_s * 1e3, st * s.t.b.dram_s * 1e3,
+               s.t.seconds(w.hw) / s.t.b.bound_s(), st * s.t.bytes / 1e9, st * s.t.b.once_bytes() / 1e9,
+               s.t.bytes / s.t.b.once_bytes(), 100 * s.t.util);
+  if (dse.on) print_dse(w, dse);
   return 0;
 }
 

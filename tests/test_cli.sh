@@ -8,20 +8,7 @@ TMP=$2
 rm -rf "$TMP" && mkdir -p "$TMP"
 fails=0 n=0
 
-# expect_fail "<message regex>" args...
-expect_fail() {
-  local re=$1; shift
-  n=$((n + 1))
-  local out rc
-  out=$("$BIN" "$@" 2>&1 >/dev/null); rc=$?
-  if [ $rc -eq 0 ]; then
-    echo "FAIL: '$*' exited 0 (expected an error matching /$re/)"; fails=$((fails + 1)); return
-  fi
-  if ! grep -Eq -- "$re" <<<"$out"; then
-    echo "FAIL: '$*' exit $rc, message does not match /$re/: $out"; fails=$((fails + 1)); return
-  fi
-  echo "ok: '$*' -> exit $rc: $(head -n1 <<<"$out")"
-}
+source "$(dirname "$0")/cli_expect.sh"
 
 # --help works and lists the options.
 n=$((n + 1))

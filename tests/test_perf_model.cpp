@@ -180,8 +180,9 @@ TEST(PerfModel, MonotoneInMixAndBandwidth) {
   const LayerTiming hi = layer_timing(s, BlockMix{0, 0, 1}, hw);
   EXPECT_GE(hi.comp_cycles, lo.comp_cycles) << "high blocks are two beats";
   EXPECT_DOUBLE_EQ(hi.flops_svla, hi.flops_full);
-  HwConfig fast = hw;  // same latency, twice the bandwidth
+  HwConfig fast = hw;  // same latency, twice the bandwidth (71.7 B/cycle: two 64-byte ports)
   fast.dram.bytes_per_cycle *= 2;
+  fast.port.count = 2;
   EXPECT_LT(layer_timing(s, BlockMix{0.3, 0.6, 0.1}, fast).cycles, layer_timing(s, BlockMix{0.3, 0.6, 0.1}, hw).cycles);
   // Too few outstanding requests for the latency: the stream is latency bound.
   HwConfig few = hw;
@@ -258,6 +259,147 @@ TEST(PerfModel, BadInput) {
   EXPECT_THROW(dram_preset("ddr9"), std::invalid_argument);
   hw.dram.bytes_per_cycle = 0;
   EXPECT_THROW(layer_timing({1, 64, 64}, BlockMix{}, hw), std::invalid_argument);
+}
+
+// The memory port: a DRAM faster than count x width is an error naming both
+// bandwidths and the ports needed, or, with clip, runs at the port's rate.
+TEST(PerfModel, PortCarriesTheDram) {
+  HwConfig hw;
+  hw.dram = dram_preset("hbm2e");
+  EXPECT_NEAR(hw.dram.bytes_per_cycle * 500e6, 1935e9 * 0.70, 1e6);  // A100 80GB PCIe x 0.70
+  EXPECT_EQ(hw.ports_needed(), 43);
+  try {
+    hw.check();
+    ADD_FAILURE() << "hbm2e on one 64-byte port accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("2709.0 B/cycle"), std::string::npos) << m;
+    EXPECT_NE(m.find("64 B/cycle"), std::string::npos) << m;
+    EXPECT_NE(m.find("43 ports"), std::string::npos) << m;
+  }
+  EXPECT_THROW(layer_timing({4, 64, 64}, BlockMix{}, hw), std::invalid_argument);
+  EXPECT_THROW(layer_bounds({4, 64, 64}, BlockMix{}, hw), std::invalid_argument);
+  hw.port.count = 43;
+  EXPECT_NO_THROW(hw.check());
+  bool clipped = true;
+  EXPECT_DOUBLE_EQ(hw.effective_dram(&clipped).bytes_per_cycle, hw.dram.bytes_per_cycle);
+  EXPECT_FALSE(clipped);
+  HwConfig c = hw;
+  c.port.count = 1;
+  c.port.clip = true;
+  EXPECT_DOUBLE_EQ(c.effective_dram(&clipped).bytes_per_cycle, 64.0);
+  EXPECT_TRUE(clipped);
+  // Clipped to 64 B/cycle the model equals the ideal port's.
+  HwConfig ideal;
+  ideal.dram.latency = c.dram.latency;
+  EXPECT_EQ(layer_timing({8, 256, 64}, BlockMix{0.3, 0.6, 0.1}, c).cycles,
+            layer_timing({8, 256, 64}, BlockMix{0.3, 0.6, 0.1}, ideal).cycles);
+  EXPECT_NEAR(dram_preset("lpddr5-6400").bytes_per_cycle, 143.36, 0.01);
+  HwConfig l5;
+  l5.dram = dram_preset("lpddr5-6400");
+  EXPECT_THROW(l5.check(), std::invalid_argument);
+  l5.port.count = 3;
+  EXPECT_NO_THROW(l5.check());
+  l5.port.width_bytes = 96;  // not whole blocks
+  EXPECT_THROW(l5.check(), std::invalid_argument);
+  l5.port.width_bytes = 64;
+  l5.port.count = 0;
+  EXPECT_THROW(l5.check(), std::invalid_argument);
+}
+
+// The physical limits of the OpenVLA-7B prefill (docs/perf_model.md,
+// "Bounds"), by hand: 6.476e9 weights, 1.658e12 dense MACs; with the paper's
+// mix 1.146e12 four-bit passes on 8192 multipliers at 500 MHz = 0.280 s.
+TEST(PerfModel, BoundsOpenVla7bByHand) {
+  const wl::Workload w = wl::load_workload("openvla7b", std::string(SPECVLA_SOURCE_DIR) + "/workloads");
+  ASSERT_EQ(w.layers.size(), 224u);
+  ASSERT_EQ(w.mixes.size(), 2u);
+  EXPECT_EQ(w.mixes[0].name, "paper");
+  EXPECT_DOUBLE_EQ(w.mixes[0].mix.zero, 0.358);
+  Bounds b;
+  double weights = 0, macs = 0;
+  for (const auto& l : w.layers) {
+    b += layer_bounds({w.tokens, l.k, l.m}, w.mix, w.hw);
+    weights += static_cast<double>(l.k) * l.m;
+    macs += 256.0 * l.k * l.m;
+  }
+  EXPECT_NEAR(weights, 6.476e9, 1e6);
+  EXPECT_NEAR(macs, 1.658e12, 1e9);
+  EXPECT_NEAR(b.passes_4bit, macs * (0.593 + 2 * 0.049), 1.0);
+  EXPECT_NEAR(b.compute_s, 0.2797, 5e-4);
+  // DRAM at ddr4-3200 (17.92 GB/s): 16-bit weights once dominate.
+  const double bw = 25.6e9 * 0.70;
+  double ybytes = 0, feat = 0;  // Y_{t-1} as 64-bit slots; X_t and X_{t-1} as s16
+  for (const auto& l : w.layers) {
+    ybytes += 256.0 * l.m * 8;
+    feat += 256.0 * l.k * 4;
+  }
+  EXPECT_NEAR(b.read_once_bytes, 2 * weights + feat + ybytes, 1.0);
+  EXPECT_NEAR(b.write_once_bytes, ybytes, 1.0);
+  EXPECT_NEAR(b.dram_s, (2 * weights + feat + ybytes) / bw, 1e-9);
+  EXPECT_GT(b.dram_s, 0.72);  // weights alone: 0.7228 s
+  // 8-bit weights halve the weight bytes.
+  Bounds b8;
+  for (const auto& l : w.layers) b8 += layer_bounds({w.tokens, l.k, l.m}, w.mix, w.hw, false, 8);
+  EXPECT_NEAR(b.read_once_bytes - b8.read_once_bytes, weights, 1.0);
+  EXPECT_THROW(layer_bounds({1, 64, 64}, BlockMix{}, HwConfig{}, false, 4), std::invalid_argument);
+}
+
+// The design space: the paper's configuration does not reach the paper's
+// ~27 ms per sVLA call at any DRAM; the smallest configuration that does is a
+// row of the table, meets it, and nothing with fewer multipliers does.
+TEST(PerfModel, DesignSpace) {
+  const wl::Workload w = wl::load_workload("openvla7b", std::string(SPECVLA_SOURCE_DIR) + "/workloads");
+  std::vector<LayerShape> layers;
+  for (const auto& l : w.layers) layers.push_back({w.tokens, l.k, l.m});
+  const double target = PAPER_SVLA_CALL_S;
+  EXPECT_NEAR(target, 0.02733, 1e-4);
+  for (const char* d : {"ddr4-3200", "lpddr5-6400", "hbm2e"}) {
+    const DsePoint p = dse_point(layers, 8192, 0.358, 256, d, 16, target);
+    EXPECT_FALSE(p.meets) << d;
+    EXPECT_GE(p.seconds, 0.2797 - 1e-3) << d;  // compute bound
+  }
+  const auto rows = dse_table(layers, target);
+  EXPECT_EQ(rows.size(), 3u * 4 * 3 * 2);
+  const auto best = dse_smallest(layers, target);
+  ASSERT_TRUE(best.has_value());
+  EXPECT_TRUE(best->meets);
+  EXPECT_LE(best->seconds, target);
+  for (const auto& r : rows)
+    if (r.meets) EXPECT_GE(r.multipliers, best->multipliers);
+  // At the paper's operating point (256 tokens, paper mix, 16-bit weights):
+  // 1.146e12 / 0.0273 s / 500 MHz = 84 k multipliers at least, and only an
+  // HBM-class memory carries 12.96 GB of weights in time.
+  DseAxes here;
+  here.tokens = {256};
+  here.zero = {0.358};
+  here.weight_bits = {16};
+  const auto at = dse_smallest(layers, target, here);
+  ASSERT_TRUE(at.has_value());
+  EXPECT_EQ(at->multipliers, 98304);
+  EXPECT_EQ(at->dram, "hbm2e");
+  EXPECT_THROW(dse_point({}, 8192, 0.3, 256, "hbm2e", 16, target), std::invalid_argument);
+  EXPECT_THROW(dse_point(layers, 8192, 1.3, 256, "hbm2e", 16, target), std::invalid_argument);
+  EXPECT_THROW(dse_point(layers, 8192, 0.3, 256, "ddr9", 16, target), std::invalid_argument);
+}
+
+TEST(Workload, StepsAndMixes) {
+  const wl::Workload d = wl::load_workload("openvla7b_decode", std::string(SPECVLA_SOURCE_DIR) + "/workloads");
+  EXPECT_EQ(d.steps, 7);
+  EXPECT_EQ(d.tokens, 1);
+  EXPECT_TRUE(d.has_mix);
+  EXPECT_THROW(wl::run_sequence(d, {}, {}, nullptr), std::invalid_argument);  // perf only
+  EXPECT_THROW(wl::parse_workload(R"({"name":"x","tokens":2,"layers":[{"k":32,"m":4}],"steps":0})", "t"), std::runtime_error);
+  EXPECT_THROW(wl::parse_workload(R"({"name":"x","tokens":2,"layers":[{"k":32,"m":4}],"mixes":[]})", "t"), std::runtime_error);
+  EXPECT_THROW(wl::parse_workload(R"({"name":"x","tokens":2,"layers":[{"k":32,"m":4}],"mix":{"low":1},"mixes":[{"low":1}]})", "t"),
+               std::runtime_error);
+  EXPECT_THROW(wl::parse_workload(R"({"name":"x","tokens":2,"layers":[{"k":32,"m":4}],"hw":{"dram":"hbm2e"}})", "t"),
+               std::runtime_error);  // the port cannot carry it
+  const wl::Workload ok = wl::parse_workload(
+      R"({"name":"x","tokens":2,"layers":[{"k":32,"m":4}],"hw":{"dram":"hbm2e","ports":43},"mixes":[{"name":"a","low":1},{"zero":0.5,"low":0.5}]})", "t");
+  EXPECT_EQ(ok.mixes.size(), 2u);
+  EXPECT_EQ(ok.mixes[1].name, "mix1");
+  EXPECT_EQ(ok.hw.port.count, 43);
 }
 
 TEST(Workload, BadFiles) {

@@ -288,7 +288,7 @@ void BlockMix::check() const {
     throw std::invalid_argument(fmt::format("block mix: zero + low + high = {} != 1", zero + low + high));
 }
 
-std::vector<std::string> dram_presets() { return {"ideal", "ddr4-3200", "lpddr4-4266", "lpddr5-6400"}; }
+std::vector<std::string> dram_presets() { return {"ideal", "ddr4-3200", "lpddr4-4266", "lpddr5-6400", "hbm2e"}; }
 
 DramConfig dram_preset(const std::string& name, double f) {
   DramConfig d;
@@ -316,10 +316,162 @@ DramConfig dram_preset(const std::string& name, double f) {
     d.bytes_per_cycle = 102.4e9 * 0.70 / f;
     d.latency = ns(90);
     d.source = "JESD209-5 peak 102.4 GB/s (x128) x 0.70 (assumed), 90 ns latency (assumed)";
+  } else if (name == "hbm2e") {
+    // The memory of the paper's server GPU, an NVIDIA A100 80GB PCIe: five
+    // HBM2e stacks, 1935 GB/s peak (NVIDIA A100 datasheet; the SXM part
+    // quotes 2039 GB/s). 70 % efficiency (as for the other presets) and 120 ns
+    // latency are ASSUMPTIONS. It needs 43 ports of 64 bytes at 500 MHz.
+    d.bytes_per_cycle = 1935e9 * 0.70 / f;
+    d.latency = ns(120);
+    d.source = "NVIDIA A100 80GB PCIe datasheet peak 1935 GB/s x 0.70 (assumed), 120 ns latency (assumed)";
   } else {
-    throw std::invalid_argument(fmt::format("unknown DRAM preset '{}' (known: ideal, ddr4-3200, lpddr4-4266, lpddr5-6400)", name));
+    throw std::invalid_argument(fmt::format("unknown DRAM preset '{}' (known: ideal, ddr4-3200, lpddr4-4266, lpddr5-6400, hbm2e)", name));
   }
   return d;
+}
+
+void HwConfig::check() const {
+  top.check();
+  dram.check();
+  if (!(freq_hz > 0) || !std::isfinite(freq_hz)) throw std::invalid_argument("hw: the clock must be a positive frequency");
+  if (port.width_bytes < WORD_BYTES || port.width_bytes % WORD_BYTES != 0 || port.count < 1)
+    throw std::invalid_argument(fmt::format("hw: memory port {} x {} bytes: the width must be a multiple of {} bytes (whole blocks) and the count >= 1",
+                                            port.count, port.width_bytes, WORD_BYTES));
+  if (!port.clip && dram.bytes_per_cycle > port.bytes_per_cycle() * (1 + 1e-9))
+    throw std::invalid_argument(fmt::format(
+        "hw: DRAM '{}' sustains {:.1f} B/cycle ({:.1f} GB/s at {:.0f} MHz) but the memory port carries {:.0f} B/cycle "
+        "({} x {} B, {:.1f} GB/s): use at least {} ports, or clip to the port",
+        dram.name, dram.bytes_per_cycle, dram.bytes_per_cycle * freq_hz / 1e9, freq_hz / 1e6, port.bytes_per_cycle(),
+        port.count, port.width_bytes, port.bytes_per_cycle() * freq_hz / 1e9, ports_needed()));
+}
+
+DramConfig HwConfig::effective_dram(bool* clipped) const {
+  check();
+  DramConfig d = dram;
+  const bool c = d.bytes_per_cycle > port.bytes_per_cycle();
+  if (c) d.bytes_per_cycle = port.bytes_per_cycle();
+  if (clipped) *clipped = c;
+  return d;
+}
+
+int HwConfig::ports_needed() const {
+  const double per = std::max(1, port.width_bytes);
+  return std::max(1, static_cast<int>(std::ceil(dram.bytes_per_cycle / per - 1e-9)));
+}
+
+Bounds& Bounds::operator+=(const Bounds& o) {
+  compute_s += o.compute_s;
+  dram_s += o.dram_s;
+  read_once_bytes += o.read_once_bytes;
+  write_once_bytes += o.write_once_bytes;
+  passes_4bit += o.passes_4bit;
+  return *this;
+}
+
+namespace {
+// The physical limits of n rows x k inputs (kp = k padded to whole blocks) ->
+// m_cols computed columns with y_bytes of Y_{t-1} / Y_t (docs/perf_model.md,
+// "Bounds"); bpc = read bandwidth in bytes per cycle.
+Bounds bounds_of(double n, double k, double kp, double m, double m_cols, double y_bytes, const BlockMix& mix,
+                 double mults, double freq, double bpc, int weight_bits, bool refresh) {
+  if (weight_bits != 8 && weight_bits != 16) throw std::invalid_argument("bounds: weight_bits must be 8 or 16");
+  Bounds b;
+  b.passes_4bit = n * kp * m_cols * (mix.low + 2 * mix.high);
+  b.compute_s = b.passes_4bit / (mults * freq);
+  const double feat = n * k * 2.0 * (refresh ? 1 : 2);  // s16 X_t (and X_{t-1})
+  b.read_once_bytes = k * m * weight_bits / 8.0 + feat + (refresh ? 0 : y_bytes);
+  b.write_once_bytes = y_bytes;
+  b.dram_s = b.read_once_bytes / (bpc * freq);
+  return b;
+}
+}  // namespace
+
+Bounds layer_bounds(const LayerShape& s, const BlockMix& mix, const HwConfig& hw, bool refresh, int weight_bits) {
+  mix.check();
+  const DramConfig d = hw.effective_dram();
+  if (s.rows <= 0 || s.k <= 0 || s.m <= 0) throw std::invalid_argument("layer_bounds: empty shape");
+  const top::TopConfig& c = hw.top;
+  const double n = static_cast<double>(s.rows);
+  const double kb = static_cast<double>((s.k + param::BLOCK - 1) / param::BLOCK);
+  const double tiles = static_cast<double>((s.m + c.pe_per_line - 1) / c.pe_per_line);
+  const double mults = static_cast<double>(c.lanes) * c.pe_per_line * param::PE_G;
+  const double y_bytes = n * tiles * c.words_per_tile() * WORD_BYTES;  // 64-bit slots, whole words per tile
+  return bounds_of(n, static_cast<double>(s.k), kb * param::BLOCK, static_cast<double>(s.m), tiles * c.pe_per_line,
+                   y_bytes, mix, mults, hw.freq_hz, d.bytes_per_cycle, weight_bits, refresh);
+}
+
+DsePoint dse_point(const std::vector<LayerShape>& layers, int64_t multipliers, double zero, int64_t tokens,
+                   const std::string& dram, int weight_bits, double target_s, const DseAxes& axes) {
+  if (layers.empty()) throw std::invalid_argument("dse: no layers");
+  if (multipliers < 1 || tokens < 1 || axes.steps < 1 || !(axes.freq_hz > 0))
+    throw std::invalid_argument("dse: multipliers, tokens, steps and the clock must be positive");
+  if (!(zero >= 0 && zero <= 1)) throw std::invalid_argument(fmt::format("dse: zero-block share {} outside [0, 1]", zero));
+  axes.base.check();
+  const double nz = axes.base.low + axes.base.high;
+  if (!(nz > 0)) throw std::invalid_argument("dse: the base mix has no non-zero blocks");
+  DsePoint p;
+  p.multipliers = multipliers;
+  p.zero = zero;
+  p.mix = BlockMix{zero, (1 - zero) * axes.base.low / nz, (1 - zero) * axes.base.high / nz};
+  p.tokens = tokens;
+  p.dram = dram;
+  p.weight_bits = weight_bits;
+  const DramConfig d = dram_preset(dram, axes.freq_hz);
+  p.dram_gbps = d.bytes_per_cycle * axes.freq_hz / 1e9;
+  p.ports = static_cast<int>(std::ceil(d.bytes_per_cycle / WORD_BYTES - 1e-9));
+  const double n = static_cast<double>(tokens);
+  for (const LayerShape& l : layers) {
+    if (l.k <= 0 || l.m <= 0) throw std::invalid_argument("dse: empty layer shape");
+    const double kp = static_cast<double>((l.k + param::BLOCK - 1) / param::BLOCK * param::BLOCK);
+    const double m = static_cast<double>(l.m);
+    const double y_bytes = n * m * param::Y_SLOT_W / 8.0;
+    const Bounds b = bounds_of(n, static_cast<double>(l.k), kp, m, m, y_bytes, p.mix, static_cast<double>(multipliers),
+                               axes.freq_hz, d.bytes_per_cycle, weight_bits, false);
+    p.compute_s += b.compute_s * axes.steps;
+    p.dram_s += b.dram_s * axes.steps;
+    p.seconds += b.bound_s() * axes.steps;
+  }
+  p.meets = p.seconds <= target_s;
+  return p;
+}
+
+std::vector<DsePoint> dse_table(const std::vector<LayerShape>& layers, double target_s, const DseAxes& axes) {
+  if (axes.multipliers.empty() || axes.zero.empty() || axes.tokens.empty() || axes.drams.empty() || axes.weight_bits.empty())
+    throw std::invalid_argument("dse: every axis needs at least one value");
+  std::vector<int64_t> mults = axes.multipliers;
+  std::sort(mults.begin(), mults.end());
+  std::vector<DsePoint> rows;
+  for (int64_t t : axes.tokens)
+    for (double z : axes.zero)
+      for (const std::string& d : axes.drams)
+        for (int wb : axes.weight_bits) {
+          DsePoint best;
+          for (int64_t m : mults) {
+            best = dse_point(layers, m, z, t, d, wb, target_s, axes);
+            if (best.meets) break;
+          }
+          rows.push_back(best);
+        }
+  return rows;
+}
+
+std::optional<DsePoint> dse_smallest(const std::vector<LayerShape>& layers, double target_s, const DseAxes& axes) {
+  std::optional<DsePoint> best;
+  auto dram_rank = [&](const std::string& name) {
+    return dram_preset(name, axes.freq_hz).bytes_per_cycle;
+  };
+  // Lexicographic: fewer multipliers, more tokens, lower zero share, wider
+  // weights, slower DRAM (the least change from the paper's operating point).
+  auto better = [&](const DsePoint& a, const DsePoint& b) {
+    if (a.multipliers != b.multipliers) return a.multipliers < b.multipliers;
+    if (a.tokens != b.tokens) return a.tokens > b.tokens;
+    if (a.zero != b.zero) return a.zero < b.zero;
+    if (a.weight_bits != b.weight_bits) return a.weight_bits > b.weight_bits;
+    return dram_rank(a.dram) < dram_rank(b.dram);
+  };
+  for (const DsePoint& p : dse_table(layers, target_s, axes))
+    if (p.meets && (!best || better(p, *best))) best = p;
+  return best;
 }
 
 int64_t stream_end(int64_t n, const DramConfig& d, int max_out) {
@@ -372,9 +524,11 @@ LayerTiming layer_timing_one(const LayerShape& s, const BlockMix& mix, const HwC
 }
 }  // namespace
 
-LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfig& hw, bool refresh) {
+LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfig& hw_in, bool refresh) {
   mix.check();
-  hw.top.check();
+  HwConfig hw = hw_in;
+  hw.dram = hw_in.effective_dram();  // checks; a clip the caller allowed
+  hw.port.clip = true;
   if (s.rows <= 0 || s.k <= 0 || s.m <= 0) throw std::invalid_argument("layer_timing: empty shape");
   // K split (host, top::k_slices): each pass adds its dY to Y (pass 0 may be
   // a refresh; later passes read the partial Y back, with X_{t-1} pointed at
@@ -439,8 +593,10 @@ BeatCounts beat_counts(const pe::Streams& streams, const QuantizedResidual& qr, 
   return bc;
 }
 
-LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatCounts& bc, const HwConfig& hw) {
-  hw.dram.check();
+LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatCounts& bc, const HwConfig& hw_in) {
+  HwConfig hw = hw_in;
+  hw.dram = hw_in.effective_dram();
+  hw.port.clip = true;
   const top::TopConfig& c = hw.top;
   c.check();
   if (!top::regs_valid(r, c)) throw std::invalid_argument("layer_timing: registers rejected by the RTL");

@@ -51,7 +51,10 @@ std::vector<KSlice> k_slices(int64_t k, const TopConfig& c) {
     throw std::invalid_argument(fmt::format("K = {} outside 1..{} (PE accumulator bound, numerics §7)", k, K_MAX));
   const int kb = static_cast<int>((k + param::BLOCK - 1) / param::BLOCK);
   const int kb_max = max_row_blocks(c);
-  if (kb_max < 1) throw std::invalid_argument("k_slices: the configuration holds no block per row");
+  if (kb_max < 1)
+    throw std::invalid_argument(fmt::format("k_slices: no row fits: the block buffer ({} entries per lane) must hold one high "
+                                            "block (2 beats) and the weight buffer ({} entries per PE) one block",
+                                            c.bb_depth, c.wb_depth));
   const int parts = (kb + kb_max - 1) / kb_max;
   std::vector<KSlice> v;
   int b0 = 0;

@@ -62,7 +62,7 @@ Workload parse_workload(const std::string& text, const std::string& origin) {
     fail(origin, fmt::format("malformed JSON: {}", e.what()));
   }
   check_keys(j, {"name", "tokens", "layers", "repeat", "chain", "thresholds", "step", "refresh_period",
-                 "frames", "mix", "hw", "comment"}, origin, "the workload");
+                 "frames", "mix", "mixes", "steps", "hw", "comment"}, origin, "the workload");
   Workload w;
   w.name = get<std::string>(j, "name", "", origin);
   if (w.name.empty()) fail(origin, "missing 'name'");
@@ -123,23 +123,38 @@ Workload parse_workload(const std::string& text, const std::string& origin) {
       if (w.gen.sparse > 1) fail(origin, "frames.generator.sparse must be <= 1");
     }
   }
-  if (j.contains("mix")) {
-    const json& m = j["mix"];
-    check_keys(m, {"zero", "low", "high"}, origin, "mix");
-    w.has_mix = true;
-    w.mix.zero = get<double>(m, "zero", 0.0, origin);
-    w.mix.low = get<double>(m, "low", 0.0, origin);
-    w.mix.high = get<double>(m, "high", 0.0, origin);
+  w.steps = get<int>(j, "steps", 1, origin);
+  if (w.steps < 1 || w.steps > 1000) fail(origin, fmt::format("steps = {} must be in [1, 1000]", w.steps));
+  if (j.contains("mix") && j.contains("mixes")) fail(origin, "give either 'mix' or 'mixes', not both");
+  auto parse_mix = [&](const json& m, const char* where, const std::string& dflt_name) {
+    check_keys(m, {"name", "zero", "low", "high", "source"}, origin, where);
+    NamedMix nm;
+    nm.name = get<std::string>(m, "name", dflt_name, origin);
+    nm.source = get<std::string>(m, "source", "", origin);
+    nm.mix.zero = get<double>(m, "zero", 0.0, origin);
+    nm.mix.low = get<double>(m, "low", 0.0, origin);
+    nm.mix.high = get<double>(m, "high", 0.0, origin);
     try {
-      w.mix.check();
+      nm.mix.check();
     } catch (const std::invalid_argument& e) {
-      fail(origin, e.what());
+      fail(origin, fmt::format("{} '{}': {}", where, nm.name, e.what()));
     }
+    w.mixes.push_back(nm);
+  };
+  if (j.contains("mix")) parse_mix(j["mix"], "mix", "fixed");
+  if (j.contains("mixes")) {
+    if (!j["mixes"].is_array() || j["mixes"].empty()) fail(origin, "'mixes' must be a non-empty array");
+    for (const json& m : j["mixes"]) parse_mix(m, "mixes", fmt::format("mix{}", w.mixes.size()));
+  }
+  if (!w.mixes.empty()) {
+    w.has_mix = true;
+    w.mix = w.mixes.front().mix;
   }
   w.hw.dram = perf::dram_preset("ddr4-3200");
   if (j.contains("hw")) {
     const json& h = j["hw"];
-    check_keys(h, {"lanes", "pe_per_line", "bb_depth", "wb_depth", "max_out", "yf_depth", "dram", "freq_mhz"}, origin, "hw");
+    check_keys(h, {"lanes", "pe_per_line", "bb_depth", "wb_depth", "max_out", "yf_depth", "dram", "freq_mhz", "ports",
+                   "port_bytes", "clip"}, origin, "hw");
     w.hw.top.lanes = get<int>(h, "lanes", w.hw.top.lanes, origin);
     w.hw.top.pe_per_line = get<int>(h, "pe_per_line", w.hw.top.pe_per_line, origin);
     w.hw.top.bb_depth = get<int>(h, "bb_depth", w.hw.top.bb_depth, origin);
@@ -147,9 +162,13 @@ Workload parse_workload(const std::string& text, const std::string& origin) {
     w.hw.top.max_out = get<int>(h, "max_out", w.hw.top.max_out, origin);
     w.hw.top.yf_depth = get<int>(h, "yf_depth", w.hw.top.yf_depth, origin);
     w.hw.freq_hz = finite_pos(get<double>(h, "freq_mhz", 500.0, origin), origin, "freq_mhz", false) * 1e6;
+    w.hw.port.count = get<int>(h, "ports", w.hw.port.count, origin);
+    w.hw.port.width_bytes = get<int>(h, "port_bytes", w.hw.port.width_bytes, origin);
+    w.hw.port.clip = get<bool>(h, "clip", false, origin);
     try {
       w.hw.top.check();
       w.hw.dram = perf::dram_preset(get<std::string>(h, "dram", "ddr4-3200", origin), w.hw.freq_hz);
+      w.hw.check();
     } catch (const std::invalid_argument& e) {
       fail(origin, e.what());
     }
@@ -290,6 +309,7 @@ std::vector<Pass> passes_of(const NetLayer& l, const top::TopConfig& c) {
 SequenceReport run_sequence(const Workload& w, const std::vector<NetLayer>& net, const Frames& frames,
                             const Engine* rtl) {
   if (!w.chain) throw std::invalid_argument("run_sequence: the workload is not a chain of layers");
+  if (w.steps != 1) throw std::invalid_argument("run_sequence: workloads with steps > 1 are perf only");
   const top::TopConfig& c = w.hw.top;
   const size_t L = net.size();
   SequenceReport rep;

@@ -23,10 +23,14 @@ foreach(_case "unknown;no_such_workload" "malformed;${PROJECT_SOURCE_DIR}/tests/
   add_test(NAME workload_bad_${_n} COMMAND specvla_workload ${_args})
   set_tests_properties(workload_bad_${_n} PROPERTIES WILL_FAIL TRUE LABELS "quick;top")
 endforeach()
+# Configurations the hardware cannot run: the message names the limit (and a non-zero exit).
+add_test(NAME workload_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_workload_cli.sh $<TARGET_FILE:specvla_workload>
+         ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(workload_cli PROPERTIES LABELS "quick;top")
 add_test(NAME workload_rtl_small COMMAND specvla_workload rtl_small --rtl)
 set_tests_properties(workload_rtl_small PROPERTIES LABELS "quick;rtl;top" PASS_REGULAR_EXPRESSION "bit-exact with the golden model.*within 5 %")
 add_test(NAME workload_rtl_ksplit COMMAND specvla_workload rtl_ksplit --rtl)
-set_tests_properties(workload_rtl_ksplit PROPERTIES LABELS "quick;rtl;top" PASS_REGULAR_EXPRESSION "fc1 +300 +12 +2 .*bit-exact with the golden model.*within 5 %")
+set_tests_properties(workload_rtl_ksplit PROPERTIES LABELS "quick;rtl;top" PASS_REGULAR_EXPRESSION "fc1 +1 +300 +12 +2 .*bit-exact with the golden model.*within 5 %")
 add_test(NAME workload_openvla7b COMMAND specvla_workload openvla7b)
 set_tests_properties(workload_openvla7b PROPERTIES LABELS "quick;top" PASS_REGULAR_EXPRESSION "TOTAL")
 

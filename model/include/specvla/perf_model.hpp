@@ -13,6 +13,7 @@
 // memory port's channels, evaluated by Monte Carlo (docs/perf_model.md).
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,8 @@ struct DramConfig {
   void check() const;
 };
 // Presets at freq_hz: "ideal" (the testbench: 1 word/cycle, latency 4),
-// "ddr4-3200", "lpddr4-4266", "lpddr5-6400". Throws on an unknown name.
+// "ddr4-3200", "lpddr4-4266", "lpddr5-6400", "hbm2e" (the A100 80GB PCIe's
+// memory). Throws on an unknown name.
 DramConfig dram_preset(const std::string& name, double freq_hz = 500e6);
 std::vector<std::string> dram_presets();
 
@@ -68,10 +70,34 @@ class BandwidthGate {
   bool started_ = false;
 };
 
+// The accelerator's memory port(s): `count` ports, each carrying one request
+// of `width_bytes` per cycle. rtl/specvla_top.v has one port of MEM_W = 512
+// bits (64 bytes: one block of 32 s16 values per word). A DRAM whose
+// sustained bandwidth exceeds count x width_bytes per cycle cannot be carried:
+// HwConfig::check() rejects it unless `clip` is set, and then the model runs
+// at the port's bandwidth and effective_dram() says so (never silently).
+struct PortConfig {
+  int width_bytes = param::MEM_W / 8;
+  int count = 1;
+  bool clip = false;
+  double bytes_per_cycle() const { return static_cast<double>(width_bytes) * count; }
+};
+
 struct HwConfig {
   top::TopConfig top;     // buffers, lanes, PEs (the RTL parameters)
   DramConfig dram;
+  PortConfig port;        // default: the RTL's one 64-byte port
   double freq_hz = 500e6; // paper: 500 MHz
+  // Throws std::invalid_argument on a bad top or DRAM configuration, a port
+  // whose width is not a positive multiple of 64 bytes (a word holds whole
+  // blocks) or count < 1, and on a DRAM faster than the port unless
+  // port.clip; the message names both bandwidths and the ports needed.
+  void check() const;
+  // The DRAM as the model uses it: bytes_per_cycle = min(DRAM, port) when
+  // clipped, else the DRAM's (after check()). `clipped` tells which.
+  DramConfig effective_dram(bool* clipped = nullptr) const;
+  // Fewest ports of port.width_bytes that carry dram (>= 1).
+  int ports_needed() const;
 };
 
 // Real layer dimensions: rows (tokens) x k (input channels) -> m (outputs).
@@ -110,6 +136,27 @@ struct LayerTiming {
 LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfig& hw,
                          bool refresh = false);
 
+// Physical limits of one layer (docs/perf_model.md, "Bounds"), independent of
+// the dataflow:
+//  * compute: the 4-bit passes (N x KB x 32 x M' x (low + 2 high), M' = the
+//    tiles' padded columns) on lanes x pe_per_line x 32 multipliers at freq;
+//  * DRAM: every byte read once (weights at weight_bits, X_t and X_{t-1} as
+//    s16, Y_{t-1} as the RTL's 64-bit slots) at the effective read
+//    bandwidth; Y_t written once goes to the write channel, which the model
+//    does not charge (the same assumption as layer_timing).
+// The bounds ignore the host's K split (whose later passes read and write Y
+// again): they are what any dataflow needs, not what this RTL does.
+struct Bounds {
+  double compute_s = 0, dram_s = 0;
+  double read_once_bytes = 0, write_once_bytes = 0;  // the traffic floor
+  double passes_4bit = 0;                           // 4-bit MAC passes
+  double bound_s() const { return compute_s > dram_s ? compute_s : dram_s; }
+  double once_bytes() const { return read_once_bytes + write_once_bytes; }
+  Bounds& operator+=(const Bounds& o);
+};
+Bounds layer_bounds(const LayerShape& s, const BlockMix& mix, const HwConfig& hw, bool refresh = false,
+                    int weight_bits = 16);
+
 // Exact beat counts of one frame: beats(n, l) = beats lane l sends for row n.
 struct BeatCounts {
   int rows = 0, lanes = 0;
@@ -127,5 +174,60 @@ LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatC
 // (wait-state probabilities ignored). Throws std::invalid_argument on a bad
 // DramConfig or max_out < 1.
 int64_t stream_end(int64_t n, const DramConfig& d, int max_out);
+
+// ---- Design space (docs/perf_model.md, "Design space") ------------------------
+// What it takes to reach a target latency, from the physical limits only
+// (layer_bounds: an ideal dataflow that keeps every multiplier busy and reads
+// every byte once, on a port wide enough for the DRAM): latency =
+// max(compute bound, DRAM bound) summed over the layers and steps. This is
+// not the RTL's time (layer_timing is): a configuration that misses the
+// target here misses it with any dataflow.
+struct DseAxes {
+  // 4-bit multipliers: the paper's 8192 times 1, 2, 4, 8, 12, 16, 24, 32
+  std::vector<int64_t> multipliers = {8192, 16384, 32768, 65536, 98304, 131072, 196608, 262144};
+  std::vector<double> zero = {0.358, 0.6, 0.8, 0.9};  // zero-block share
+  std::vector<int64_t> tokens = {256, 128, 64};       // rows per layer
+  std::vector<std::string> drams = {"ddr4-3200", "lpddr5-6400", "hbm2e"};  // dram_preset names
+  std::vector<int> weight_bits = {16, 8};
+  // The non-zero blocks keep this mix's low : high ratio (default: the
+  // paper's 59.3 : 4.9) as the zero share varies.
+  BlockMix base{0.358, 0.593, 0.049};
+  double freq_hz = 500e6;
+  int steps = 1;  // the layer list runs this many times (decode steps)
+};
+struct DsePoint {
+  int64_t multipliers = 0;  // 4-bit multipliers; PEs = multipliers / 32
+  double zero = 0;          // zero-block share
+  BlockMix mix;             // the mix that share gives
+  int64_t tokens = 0;
+  std::string dram;
+  double dram_gbps = 0;     // sustained (the preset's efficiency applied)
+  int ports = 0;            // 64-byte ports the DRAM needs at freq
+  int weight_bits = 16;
+  double compute_s = 0, dram_s = 0;  // summed over layers and steps
+  double seconds = 0;       // sum over layers of max(compute, DRAM) (>= max of the sums)
+  bool meets = false;       // seconds <= target
+};
+// The bounds of one point. layers: k and m of each layer (rows are replaced by
+// `tokens`). Throws std::invalid_argument on an empty layer list, bad shapes,
+// an unknown DRAM, multipliers < 1, weight bits other than 8/16, zero
+// outside [0, 1].
+DsePoint dse_point(const std::vector<LayerShape>& layers, int64_t multipliers, double zero, int64_t tokens,
+                   const std::string& dram, int weight_bits, double target_s, const DseAxes& axes = {});
+// The table: for every (tokens, zero, DRAM, weight bits), in that nesting
+// order, the point with the fewest multipliers of axes.multipliers that meets
+// target_s, or, if none does, the point with the most (meets = false).
+std::vector<DsePoint> dse_table(const std::vector<LayerShape>& layers, double target_s, const DseAxes& axes = {});
+// The smallest configuration of the table that meets target_s: the fewest
+// multipliers; among equals the one that changes the least from the paper's
+// operating point, in this order: more tokens (256 before 64), a lower zero
+// share, 16-bit before 8-bit weights, the slower DRAM. std::nullopt if no
+// point meets the target. This is the entry point for the host evaluation
+// ("what would reach the paper's ~27 ms per sVLA call").
+std::optional<DsePoint> dse_smallest(const std::vector<LayerShape>& layers, double target_s,
+                                     const DseAxes& axes = {});
+// The paper's implied time of one sVLA call: an A100 runs OpenVLA in about
+// 0.24 s, the paper reports 8.78x end to end for the sVLA on its hardware.
+inline constexpr double PAPER_SVLA_CALL_S = 0.24 / 8.78;
 
 }  // namespace specvla::perf

@@ -32,9 +32,18 @@ struct FrameGen {
   double jump = 1.0;        // std of a jump
 };
 
+// A fixed block mix of a perf-only workload, with where it comes from.
+struct NamedMix {
+  std::string name;
+  perf::BlockMix mix;
+  std::string source;
+};
+
 struct Workload {
   std::string name;
   int64_t tokens = 0;
+  int steps = 1;                   // the layer list runs `steps` times per frame, one after the
+                                   // other (autoregressive decode steps); perf only when > 1
   std::vector<LayerSpec> layers;   // after "repeat"
   bool chain = true;               // layer l+1 consumes layer l's output (k == previous m)
   double t_z = 0.2, t_h = 2.0;     // real thresholds (paper: 0.2, 2)
@@ -42,8 +51,9 @@ struct Workload {
   int refresh_period = 0;          // R: frames 0, R, 2R, ... are refresh frames; 0: frame 0 only
   FrameGen gen;
   std::string frames_file;         // if set: frames from this JSON file instead of gen
-  bool has_mix = false;            // fixed block mix for the perf model (perf-only workloads)
-  perf::BlockMix mix;
+  bool has_mix = false;            // fixed block mixes for the perf model (perf-only workloads)
+  perf::BlockMix mix;              // = mixes[0].mix: the headline mix
+  std::vector<NamedMix> mixes;     // "mix" (one, named "fixed") or "mixes" (first = headline)
   perf::HwConfig hw;               // default: the paper's configuration, DRAM "ddr4-3200"
 };
 

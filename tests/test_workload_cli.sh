@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# specvla_workload: a configuration the hardware cannot run is rejected with a
+# message naming the limit and a non-zero exit; the bounds and the design-space
+# table are printed where they should be.
+# Usage: test_workload_cli.sh <path to specvla_workload> <tests/data dir>
+set -u
+BIN=$1
+DATA=$2
+fails=0 n=0
+
+source "$(dirname "$0")/cli_expect.sh"
+# expect_out "<stdout regex>" args...
+expect_out() {
+  local re=$1; shift
+  n=$((n + 1))
+  local out
+  if ! out=$("$BIN" "$@" 2>&1); then
+    echo "FAIL: '$*' failed: $(tail -n2 <<<"$out")"; fails=$((fails + 1)); return
+  fi
+  if ! grep -Eq -- "$re" <<<"$out"; then
+    echo "FAIL: '$*': output does not match /$re/"; fails=$((fails + 1)); return
+  fi
+  echo "ok: '$*' prints /$re/"
+}
+
+# A DRAM the port cannot carry: the message names both bandwidths and the ports needed.
+expect_fail "hbm2e' sustains 2709.0 B/cycle .* port carries 64 B/cycle .* at least 43 ports" openvla7b --dram hbm2e
+expect_fail "lpddr5-6400' sustains 143.4 B/cycle .* at least 3 ports" openvla7b --dram lpddr5-6400
+expect_fail "memory port 0 x 64 bytes" openvla7b --ports 0
+expect_fail "must be a number or 'auto'" openvla7b --ports many
+expect_fail "memory port 1 x 100 bytes: the width must be a multiple of 64" openvla7b --port-bytes 100
+# Buffers that cannot hold one row; K beyond the accumulator bound; bad sizes.
+expect_fail "block buffer \(1 entries per lane\) must hold one high block" openvla7b --bb-depth 1
+expect_fail "k = 200000, m = 64 out of range \(1..131040" "$DATA/workload_k_too_large.json"
+expect_fail "lanes = 3 must be a power of two" openvla7b --lanes 3
+expect_fail "wb-depth" openvla7b --wb-depth 0
+expect_fail "unknown DRAM preset 'ddr9'" openvla7b --dram ddr9
+
+# Shown as clipped, never silently; bounds beside every total.
+expect_out "CLIPPED to the port's 32.0 GB/s" openvla7b --dram lpddr5-6400 --clip
+expect_out "TOTAL .*time / max\(bounds\)|time / max\(bounds\) = [0-9.]+" openvla7b --dram hbm2e --ports auto
+expect_out "compute bound 279.7 ms, DRAM bound .* \(hbm2e\)" openvla7b --dram hbm2e --ports 43
+expect_out "compute 1.146e\+12 passes / \(8192 multipliers x 500 MHz\) = 0.2797 s" openvla7b
+expect_out "7 steps per frame" openvla7b_decode
+expect_out "smallest configuration that reaches 27.33 ms" openvla7b --dse
+expect_out "the paper's configuration .* NOT reachable" openvla7b --dse
+
+echo "$((n - fails)) of $n checks passed"
+[ $fails -eq 0 ]
