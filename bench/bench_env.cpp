@@ -1,5 +1,5 @@
 // bench_env: per-frame cost of the host-software world (docs/sw.md): one
-// kinematic step with the expert, the scene rendering + patch embedding, the
+// environment step with the expert (kinematic, or MuJoCo physics with --env mujoco), the scene rendering + patch embedding, the
 // sVLA's quantized and float forward passes, the readout fit, and trace write /
 // read throughput. Every figure is the median of --reps repetitions of an
 // expert episode. Prints figures; asserts nothing about speed. BENCH_ENV_KEEP=1
@@ -28,9 +28,10 @@ using specvla::bench::seconds_between;
 
 int main(int argc, char** argv) {
   CLI::App app{"bench_env: environment, features, sVLA and trace throughput"};
-  std::string suite = "libero_goal";
+  std::string suite = "libero_goal", backend = "kinematic";
   int reps = 5, rows = 64, cols = 256, hidden = 256;
   app.add_option("--suite", suite, "task suite")->capture_default_str();
+  app.add_option("--env", backend, "environment backend: kinematic or mujoco")->capture_default_str();
   app.add_option("--reps", reps, "repetitions (episodes)")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--rows", rows, "feature rows")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--cols", cols, "feature columns (multiple of 32)")->capture_default_str()->check(CLI::PositiveNumber);
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
     EnvOptions o;
     o.features.rows = rows;
     o.features.cols = cols;
+    o.backend = backend;
     auto env = make_env(suite, o);
     SvlaConfig cfg;
     cfg.hidden = hidden;
@@ -98,9 +100,13 @@ int main(int argc, char** argv) {
     }
     if (!std::getenv("BENCH_ENV_KEEP")) std::remove(path.c_str());
     else fmt::print("kept {}\n", path);
-    fmt::print("bench_env: suite {}, frames {}x{}, hidden {}, {} episodes ({} frames), medians over episodes\n", suite,
-               rows, cols, hidden, reps, frames);
-    fmt::print("  expert action + kinematic step   {:8.2f} us/step\n", median(step_us));
+    fmt::print("bench_env: suite {}, env {}, frames {}x{}, hidden {}, {} episodes ({} frames), medians over episodes\n",
+               suite, backend, rows, cols, hidden, reps, frames);
+    const double us = median(step_us);
+    // Bound: the control period (real-time factor 1 at 20 Hz).
+    fmt::print("  expert action + {} step {:8.2f} us/step = {:.0f} steps/s ({:.0f}x real time at {:.0f} Hz)\n",
+               backend == "mujoco" ? "MuJoCo   " : "kinematic", us, 1e6 / us, 1e6 / us * env->control_period(),
+               1.0 / env->control_period());
     fmt::print("  render + embed features          {:8.3f} ms/frame\n", median(feat_ms));
     fmt::print("  sVLA quantized forward (2 layers){:8.3f} ms/frame\n", median(q_ms));
     fmt::print("  sVLA float twin forward          {:8.3f} ms/frame\n", median(f_ms));

@@ -21,19 +21,35 @@ REQ=(
   "libcli11-dev:/usr/include/CLI/CLI.hpp"
   "python3-matplotlib:/usr/lib/python3/dist-packages/matplotlib/__init__.py"
 )
+# Optional: installed as root (so CI builds and tests them), only reported otherwise;
+# the build detects them and works without (docs/sw.md "MuJoCo backend").
+#   libmujoco-dev 2.2.2: the MuJoCo physics backend (specvla_eval --env mujoco); headless,
+#   no GUI stack: it pulls libmujoco2.2.2, libccd2, liblodepng0 (about 2.1 MB installed).
+OPT=(
+  "libmujoco-dev:/usr/include/mujoco/mujoco.h"
+)
 
 missing=()
 for r in "${REQ[@]}"; do
   pkg=${r%%:*}; probe=${r#*:}
   [ -e "$probe" ] || missing+=("$pkg")
 done
+opt_missing=()
+for r in "${OPT[@]}"; do
+  pkg=${r%%:*}; probe=${r#*:}
+  [ -e "$probe" ] || opt_missing+=("$pkg")
+done
 
-if [ ${#missing[@]} -eq 0 ]; then
+if [ ${#missing[@]} -eq 0 ] && { [ ${#opt_missing[@]} -eq 0 ] || [ "$(id -u)" -ne 0 ]; }; then
+  if [ ${#opt_missing[@]} -ne 0 ]; then
+    echo "setup: optional Debian packages not installed: ${opt_missing[*]} (the MuJoCo backend is not built);" \
+         "install as root with: apt-get install -y --no-install-recommends ${opt_missing[*]}"
+  fi
   [ "${SPECVLA_SETUP_QUIET:-0}" = 1 ] || echo "setup: all required Debian packages are installed"
   exit 0
 fi
 
-echo "setup: missing Debian packages: ${missing[*]}"
+[ ${#missing[@]} -eq 0 ] || echo "setup: missing Debian packages: ${missing[*]}"
 if [ "$(id -u)" -ne 0 ]; then
   echo "setup: not root; install them as root with:" >&2
   echo "  apt-get update && apt-get install -y --no-install-recommends ${missing[*]}" >&2
@@ -46,11 +62,17 @@ if ! command -v apt-get >/dev/null 2>&1; then
 fi
 export DEBIAN_FRONTEND=noninteractive
 log=$(mktemp /tmp/specvla-setup.XXXXXX.log)
-echo "setup: installing ${#missing[@]} packages and their dependencies with apt-get (a bare Debian 12:"
-echo "       about 260 MB download, 311 packages, several minutes; log: $log)"
+if [ ${#missing[@]} -ne 0 ]; then
+  echo "setup: installing ${#missing[@]} packages and their dependencies with apt-get (a bare Debian 12:"
+  echo "       about 260 MB download, 311 packages, several minutes; log: $log)"
+fi
 
 # No network (or no mirror): say so and name the packages instead of showing apt's errors.
 no_mirror() {
+  if [ ${#missing[@]} -eq 0 ]; then  # only optional packages were wanted: the build works without them
+    echo "setup: warning: cannot reach a Debian mirror; optional packages not installed: ${opt_missing[*]}" >&2
+    exit 0
+  fi
   echo "setup: cannot reach a Debian mirror (apt-get $1 failed; details in $log)." >&2
   echo "setup: connect this machine to the network (or a local mirror in /etc/apt/sources.list) and rerun," >&2
   echo "setup: or install these packages by other means: ${missing[*]}" >&2
@@ -63,11 +85,18 @@ if grep -Eq "$net_err" "$log"; then
   compgen -G "/var/lib/apt/lists/*_Packages*" >/dev/null || no_mirror update
   echo "setup: warning: apt-get update could not reach every mirror; trying the package lists already here"
 fi
-if ! apt-get install -y --no-install-recommends "${missing[@]}" >>"$log" 2>&1; then
+if [ ${#missing[@]} -ne 0 ] && ! apt-get install -y --no-install-recommends "${missing[@]}" >>"$log" 2>&1; then
   grep -Eq "$net_err" "$log" && no_mirror install
   echo "setup: apt-get install failed for: ${missing[*]}; the last lines of $log:" >&2
   tail -n 15 "$log" >&2
   exit 1
+fi
+if [ ${#opt_missing[@]} -ne 0 ]; then
+  if apt-get install -y --no-install-recommends "${opt_missing[@]}" >>"$log" 2>&1; then
+    missing+=("${opt_missing[@]}")
+  else
+    echo "setup: warning: optional packages failed to install: ${opt_missing[*]} (the build works without them; $log)" >&2
+  fi
 fi
 still=()
 for r in "${REQ[@]}"; do

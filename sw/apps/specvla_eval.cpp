@@ -75,6 +75,7 @@ class Policies {
     o.perturb_count = c.perturb;
     o.step_cap = c.step_cap;
     o.control_period_s = c.period_s;
+    o.backend = c.env;
     o.validate();
     return o;
   }
@@ -222,6 +223,9 @@ int main(int argc, char** argv) {
   app.add_option("--tz", cfg.tz, "zero-block threshold T_z, feature units (paper: 0.2)");
   app.add_option("--th", cfg.th, "high-precision threshold T_h, feature units (paper: 2)");
   app.add_option("--noise", cfg.noise, "sensor noise: none, low_light, fog");
+  app.add_option("--env", cfg.env,
+                 "environment backend: kinematic (default) or mujoco (MuJoCo physics; libero_spatial, "
+                 "maniskill_pickcube, maniskill_pushcube; only in builds that found libmujoco-dev)");
   app.add_option("--perturb", cfg.perturb, "object perturbations per episode");
   app.add_option("--decoding", cfg.decoding, "OpenVLA chunk decoding: parallel (OFT-style) or autoregressive");
   app.add_option("--svla-timing", cfg.svla_timing,
@@ -263,6 +267,7 @@ int main(int argc, char** argv) {
       if (given("--tz")) merged.tz = cfg.tz;
       if (given("--th")) merged.th = cfg.th;
       if (given("--noise")) merged.noise = cfg.noise;
+      if (given("--env")) merged.env = cfg.env;
       if (given("--perturb")) merged.perturb = cfg.perturb;
       if (given("--decoding")) merged.decoding = cfg.decoding;
       if (given("--svla-timing")) merged.svla_timing = cfg.svla_timing;
@@ -281,7 +286,7 @@ int main(int argc, char** argv) {
         if (!x.empty()) v.push_back(x);
       return v;
     };
-    if (!suite_opt.empty()) cfg.suites = suite_opt == "all" ? known_suites() : split(suite_opt);
+    if (!suite_opt.empty()) cfg.suites = suite_opt == "all" ? suites_of_env(cfg.env) : split(suite_opt);
     if (!mode_opt.empty()) cfg.modes = split(mode_opt);
     validate(cfg);
     if (trace_rows < 0 || trace_cols < 0 || trace_cols % 32 != 0)
@@ -306,13 +311,15 @@ int main(int argc, char** argv) {
     }
     const HwTiming& hw = *hw_ptr;
     fmt::print("hardware timing: {}\n", hw.name());
+    fmt::print("environment: {}\n", cfg.env == "mujoco" ? "mujoco (MuJoCo physics, docs/sw.md \"MuJoCo backend\")"
+                                                          : "kinematic");
     const auto cal = calibration(gpu.assumptions());
     print_calibration(std::cout, cal);
     if (list) return 0;
     Policies pol(cfg);
     if (!cfg.trace_file.empty()) write_trace(cfg, cfg.suites.front(), gpu, hw, pol, trace_rows, trace_cols);
 
-    const std::vector<std::string> table_suites = cfg.full ? known_suites() : cfg.suites;
+    const std::vector<std::string> table_suites = cfg.full ? suites_of_env(cfg.env) : cfg.suites;
     std::vector<std::string> sweeps;
     if (cfg.full) sweeps = {"ts", "td", "tz", "th", "L"};
     else if (!cfg.sweep.empty()) sweeps = {cfg.sweep};

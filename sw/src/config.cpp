@@ -11,6 +11,7 @@
 #include "specvla/sw/dataflow.hpp"
 #include "specvla/sw/env.hpp"
 #include "specvla/sw/gpu_model.hpp"
+#include "specvla/sw/mujoco_env.hpp"
 
 namespace specvla::sw {
 
@@ -44,6 +45,10 @@ void check_threshold(const char* name, double v) {
 }  // namespace
 
 std::vector<std::string> known_suites() { return suite_names(); }
+
+std::vector<std::string> suites_of_env(const std::string& env) {
+  return env == "mujoco" ? mujoco_suites() : suite_names();
+}
 
 void load_config_file(const std::string& path, EvalConfig& cfg) {
   std::ifstream in(path);
@@ -82,6 +87,7 @@ void load_config_file(const std::string& path, EvalConfig& cfg) {
     else if (k == "noise") cfg.noise = get<std::string>(v, k, path);
     else if (k == "perturb") cfg.perturb = get<int>(v, k, path);
     else if (k == "step_cap") cfg.step_cap = get<int>(v, k, path);
+    else if (k == "env") cfg.env = get<std::string>(v, k, path);
     else
       throw ConfigError(fmt::format("{}: unknown key '{}'", path, k));
   }
@@ -92,7 +98,9 @@ std::string workload_for(const EvalConfig& cfg, const std::string& suite) {
   return suite.rfind("maniskill", 0) == 0 ? "rdt_1b" : "openvla_7b";
 }
 
-void validate(const EvalConfig& cfg) {
+void validate(const EvalConfig& cfg) { validate(cfg, mujoco_compiled()); }
+
+void validate(const EvalConfig& cfg, bool have_mujoco) {
   check_threshold("ts", cfg.ts);
   check_threshold("td", cfg.td);
   check_threshold("tz", cfg.tz);
@@ -117,6 +125,14 @@ void validate(const EvalConfig& cfg) {
   for (const auto& s : cfg.suites)
     if (std::find(suites.begin(), suites.end(), s) == suites.end())
       throw ConfigError(fmt::format("unknown suite '{}' (known: {})", s, join(suites)));
+  if (cfg.env != "kinematic" && cfg.env != "mujoco")
+    throw ConfigError(fmt::format("unknown env '{}' (known: kinematic, mujoco)", cfg.env));
+  if (cfg.env == "mujoco" && !have_mujoco) throw ConfigError("--env mujoco: " + mujoco_missing_message());
+  const auto env_suites = suites_of_env(cfg.env);
+  for (const auto& s : cfg.suites)
+    if (std::find(env_suites.begin(), env_suites.end(), s) == env_suites.end())
+      throw ConfigError(fmt::format("--env {}: suite '{}' is not modelled by this backend (its suites: {})", cfg.env,
+                                    s, join(env_suites)));
   const auto devs = device_names();
   if (std::find(devs.begin(), devs.end(), cfg.device) == devs.end())
     throw ConfigError(fmt::format("unknown device '{}' (known: {})", cfg.device, join(devs)));

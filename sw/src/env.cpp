@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "specvla/sw/mujoco_env.hpp"
 #include "specvla/sw/rng.hpp"
 
 namespace specvla::sw {
@@ -21,6 +22,8 @@ void EnvOptions::validate() const {
   check_finite_nonneg(perturb_magnitude, "perturb_magnitude");
   if (perturb_count < 0) throw std::invalid_argument(fmt::format("perturb_count = {} must be >= 0", perturb_count));
   if (step_cap < 0) throw std::invalid_argument(fmt::format("step_cap = {} must be >= 0 (0: suite default)", step_cap));
+  if (std::find(env_backends().begin(), env_backends().end(), backend) == env_backends().end())
+    throw std::invalid_argument(fmt::format("unknown environment backend '{}'; valid: kinematic, mujoco", backend));
   if (!std::isfinite(control_period_s) || control_period_s <= 0)
     throw std::invalid_argument(fmt::format("control_period_s = {} must be positive", control_period_s));
   const NoiseParams& n = noise_params;
@@ -46,16 +49,48 @@ std::string to_string(SensorNoise n) {
   return "?";
 }
 
+const std::vector<std::string>& env_backends() {
+  static const std::vector<std::string> names = {"kinematic", "mujoco"};
+  return names;
+}
+
+const std::vector<std::string>& mujoco_suites() {
+  static const std::vector<std::string> names = {"libero_spatial", "maniskill_pickcube", "maniskill_pushcube"};
+  return names;
+}
+
+bool mujoco_compiled() {
+#ifdef SPECVLA_HAVE_MUJOCO
+  return true;
+#else
+  return false;
+#endif
+}
+
+std::string mujoco_missing_message() {
+  return "the MuJoCo backend (--env mujoco) is not compiled into this build: CMake did not find libmujoco-dev "
+         "(mujoco/mujoco.h, libmujoco.so) when it configured. Install it (apt-get install libmujoco-dev, or "
+         "scripts/setup.sh as root) and reconfigure (cmake -DSPECVLA_MUJOCO=ON ...), or use --env kinematic";
+}
+
 std::unique_ptr<TaskEnv> make_env(const std::string& suite, const EnvOptions& opt) {
+  opt.validate();
+  if (opt.backend == "mujoco") {
+#ifdef SPECVLA_HAVE_MUJOCO
+    return make_mujoco_env(suite, opt);
+#else
+    throw std::invalid_argument(mujoco_missing_message());
+#endif
+  }
   return std::make_unique<KinematicEnv>(suite, opt);
 }
 
-KinematicEnv::KinematicEnv(const std::string& suite, const EnvOptions& opt)
+WorldEnv::WorldEnv(const std::string& suite, const EnvOptions& opt)
     : suite_(suite), opt_((opt.validate(), opt)), renderer_(opt.features), w_(make_world(suite, 0)) {
-  reset(0);
+  WorldEnv::reset(0);
 }
 
-void KinematicEnv::reset(uint64_t seed) {
+void WorldEnv::reset(uint64_t seed) {
   w_ = make_world(suite_, seed);
   cap_ = opt_.step_cap > 0 ? opt_.step_cap : w_.params.step_cap;
   perturb_at_.clear();
@@ -66,7 +101,7 @@ void KinematicEnv::reset(uint64_t seed) {
   feat_step_ = -1;
 }
 
-Observation KinematicEnv::observe_true() const {
+Observation WorldEnv::observe_true() const {
   Observation o;
   o.step = w_.step;
   o.gripper_pos = w_.grip;
@@ -76,7 +111,7 @@ Observation KinematicEnv::observe_true() const {
   return o;
 }
 
-Observation KinematicEnv::observe() const {
+Observation WorldEnv::observe() const {
   Observation o = observe_true();
   if (opt_.noise == SensorNoise::None || opt_.obs_pos_sigma <= 0) return o;
   Rng r(hash_seed(w_.seed, static_cast<uint64_t>(w_.step), 0x0B5));
@@ -89,11 +124,23 @@ Observation KinematicEnv::observe() const {
 void KinematicEnv::step(const Action& a) {
   if (done()) throw std::logic_error(fmt::format("{}: step() after the episode ended (step {})", suite_, w_.step));
   world_step(w_, a);
-  for (int64_t s : perturb_at_)
-    if (s == w_.step) perturb();
+  for (int k = perturbs_due(); k > 0; --k) perturb();
 }
 
 void KinematicEnv::perturb() {
+  const Nudge n = nudge();
+  if (n.body < 0) return;
+  Body& b = w_.bodies[n.body];
+  b.pos[0] = std::clamp(b.pos[0] + n.dx, -0.3, 0.3);
+  b.pos[1] = std::clamp(b.pos[1] + n.dy, -0.3, 0.3);
+  settle(w_, n.body);
+}
+
+int WorldEnv::perturbs_due() const {
+  return static_cast<int>(std::count(perturb_at_.begin(), perturb_at_.end(), w_.step));
+}
+
+WorldEnv::Nudge WorldEnv::nudge() const {
   int target = -1;
   if (!world_success(w_)) {
     const int o = w_.tasks[w_.stage].obj;
@@ -104,25 +151,22 @@ void KinematicEnv::perturb() {
     std::vector<int> cand;
     for (size_t i = 0; i < w_.bodies.size(); ++i)
       if (w_.bodies[i].movable && static_cast<int>(i) != w_.held) cand.push_back(static_cast<int>(i));
-    if (cand.empty()) return;
+    if (cand.empty()) return {};
     target = cand[r.below(cand.size())];
   }
   const double ang = r.uniform(-PI, PI);
-  Body& b = w_.bodies[target];
-  b.pos[0] = std::clamp(b.pos[0] + opt_.perturb_magnitude * std::cos(ang), -0.3, 0.3);
-  b.pos[1] = std::clamp(b.pos[1] + opt_.perturb_magnitude * std::sin(ang), -0.3, 0.3);
-  settle(w_, target);
+  return {target, opt_.perturb_magnitude * std::cos(ang), opt_.perturb_magnitude * std::sin(ang)};
 }
 
-FeatureFrame KinematicEnv::features() const {
+FeatureFrame WorldEnv::features() const {
   if (feat_step_ != w_.step) {
-    feat_ = renderer_.render(w_, opt_.noise, opt_.noise_params, hash_seed(w_.seed, 0xFEA7));
+    feat_ = renderer_.render(render_world(), opt_.noise, opt_.noise_params, hash_seed(w_.seed, 0xFEA7));
     feat_step_ = w_.step;
   }
   return feat_;
 }
 
-std::vector<Action> KinematicEnv::expert_plan(const Observation& from, int L) const {
+std::vector<Action> WorldEnv::expert_plan(const Observation& from, int L) const {
   if (L < 1) throw std::invalid_argument(fmt::format("expert_plan: L = {} must be >= 1", L));
   if (from.objects.size() != w_.bodies.size())
     throw std::invalid_argument(fmt::format("expert_plan: observation has {} objects, the scene {}",

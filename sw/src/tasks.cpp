@@ -12,11 +12,7 @@
 namespace specvla::sw {
 namespace {
 
-double wrap(double a) {
-  while (a > PI) a -= 2 * PI;
-  while (a < -PI) a += 2 * PI;
-  return a;
-}
+double wrap(double a) { return wrap_angle(a); }
 double hypot2(double x, double y) { return std::sqrt(x * x + y * y); }
 double dist3(const Vec3& a, const Vec3& b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));

@@ -37,6 +37,7 @@ struct EvalConfig {
   std::string noise = "none";      // sensor noise: none | low_light | fog (the paper evaluates under noise; see docs/sw.md)
   int perturb = 2;                 // assumption: object nudges per episode (makes open-loop chunks stale)
   int step_cap = 0;                // 0: the suite's default
+  std::string env = "kinematic";   // environment backend: kinematic | mujoco (builds with MuJoCo only)
   std::string out_dir;             // empty: no files
   std::string trace_file;          // empty: no trace
   std::string sweep;               // "", ts, td, tz, th, L
@@ -47,11 +48,16 @@ struct EvalConfig {
 // unreadable or malformed file -> ConfigError naming the file and the key.
 void load_config_file(const std::string& path, EvalConfig& cfg);
 // Checks every field (thresholds finite and >= 0, T_z <= T_h, L >= 1, known
-// names, ...). Throws ConfigError with the offending option.
-void validate(const EvalConfig& cfg);
+// names, ...). Throws ConfigError with the offending option. `have_mujoco`:
+// whether the MuJoCo backend is compiled in (mujoco_compiled(); a parameter so
+// that the error of a build without it can be tested in any build).
+void validate(const EvalConfig& cfg, bool have_mujoco);
+void validate(const EvalConfig& cfg);  // validate(cfg, mujoco_compiled())
 // The workload a suite runs under cfg ("auto" resolved).
 std::string workload_for(const EvalConfig& cfg, const std::string& suite);
 // Known suite names (the environment's list).
 std::vector<std::string> known_suites();
+// The suites backend `env` runs (every suite for kinematic, mujoco_suites() for mujoco).
+std::vector<std::string> suites_of_env(const std::string& env);
 
 }  // namespace specvla::sw

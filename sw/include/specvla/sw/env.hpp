@@ -1,7 +1,8 @@
 // The robot task environment (docs/sw.md "Environment"): make_env() builds one
-// of the built-in suites on the kinematic world of tasks.hpp, with optional
-// sensor noise and perturbations. A physics backend (MuJoCo) would be another
-// TaskEnv implementation returned by the same factory (see docs/sw.md).
+// of the built-in suites, with optional sensor noise and perturbations, on one
+// of two backends: the kinematic world of tasks.hpp (the fast default, always
+// built) or the MuJoCo physics world of mujoco_env.hpp (only in builds that
+// found libmujoco-dev; docs/sw.md "MuJoCo backend").
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -30,25 +31,37 @@ struct EnvOptions {
   FeatureConfig features;
   int step_cap = 0;               // 0: the suite's default
   double control_period_s = 0.05;  // 20 Hz, as LIBERO and ManiSkill control
+  std::string backend = "kinematic";  // "kinematic" | "mujoco" (env_backends())
   void validate() const;          // throws std::invalid_argument
 };
+
+// The backends every build knows: {"kinematic", "mujoco"}.
+const std::vector<std::string>& env_backends();
+// Was this build configured with MuJoCo (SPECVLA_MUJOCO, libmujoco-dev found)?
+bool mujoco_compiled();
+// Why "mujoco" cannot be used in a build without it (what to install, how to reconfigure).
+std::string mujoco_missing_message();
 
 // Parses "none" | "low_light" | "fog"; throws std::invalid_argument otherwise.
 SensorNoise parse_noise(const std::string& s);
 std::string to_string(SensorNoise n);
 
-// One of suite_names(); throws std::invalid_argument listing them for any other name.
+// One of suite_names() on opt.backend; throws std::invalid_argument listing the
+// valid names for any other suite or backend, with mujoco_missing_message() for
+// "mujoco" in a build without it, and for a suite the MuJoCo backend lacks.
 std::unique_ptr<TaskEnv> make_env(const std::string& suite, const EnvOptions& opt = {});
 
-// The built-in implementation (exposed for tests and the policies).
-class KinematicEnv final : public TaskEnv {
+// What both backends share: the World of tasks.hpp as the state the expert,
+// the success predicates, the renderer and the observations read (the MuJoCo
+// backend keeps it in sync with its simulated bodies), the perturbation
+// schedule, sensor noise and the feature cache. Subclasses implement step().
+class WorldEnv : public TaskEnv {
  public:
-  KinematicEnv(const std::string& suite, const EnvOptions& opt);
+  WorldEnv(const std::string& suite, const EnvOptions& opt);
   std::string suite() const override { return suite_; }
   void reset(uint64_t seed) override;
   Observation observe() const override;
   Observation observe_true() const override;
-  void step(const Action& a) override;
   bool success() const override { return world_success(w_); }
   bool done() const override { return success() || w_.step >= step_cap(); }
   int step_cap() const override { return cap_; }
@@ -65,16 +78,38 @@ class KinematicEnv final : public TaskEnv {
   const EnvOptions& options() const { return opt_; }
   const std::vector<int64_t>& perturb_steps() const { return perturb_at_; }
 
- private:
-  void perturb();
+ protected:
+  // The world the renderer draws (the MuJoCo backend draws its measured finger opening).
+  virtual const World& render_world() const { return w_; }
+  // The perturbations due at the current step (perturb_steps() may repeat a
+  // step): the body each nudges (-1: none) and its horizontal displacement,
+  // drawn from hash(seed, step) on the current world.
+  struct Nudge {
+    int body = -1;
+    double dx = 0, dy = 0;
+  };
+  int perturbs_due() const;
+  Nudge nudge() const;
   std::string suite_;
   EnvOptions opt_;
   FeatureRenderer renderer_;
   World w_;
   int cap_ = 0;
   std::vector<int64_t> perturb_at_;
+
+ private:
   mutable int64_t feat_step_ = -1;  // features() cache: the frame of step feat_step_
   mutable FeatureFrame feat_;
+};
+
+// The built-in kinematic backend (exposed for tests and the policies).
+class KinematicEnv final : public WorldEnv {
+ public:
+  KinematicEnv(const std::string& suite, const EnvOptions& opt) : WorldEnv(suite, opt) {}
+  void step(const Action& a) override;
+
+ private:
+  void perturb();
 };
 
 }  // namespace specvla::sw

@@ -96,5 +96,11 @@ bool subtask_done(const World& w, const SubTask& t);
 // robosuite's and ManiSkill's parallel-jaw grippers need a few 50 ms steps to close.
 inline constexpr double APERTURE_RATE = 0.34;
 inline constexpr double PI = 3.14159265358979323846;
+// An angle wrapped into [-pi, pi].
+inline double wrap_angle(double a) {
+  while (a > PI) a -= 2 * PI;
+  while (a < -PI) a += 2 * PI;
+  return a;
+}
 
 }  // namespace specvla::sw
