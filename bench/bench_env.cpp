@@ -104,9 +104,8 @@ int main(int argc, char** argv) {
                suite, backend, rows, cols, hidden, reps, frames);
     const double us = median(step_us);
     // Bound: the control period (real-time factor 1 at 20 Hz).
-    fmt::print("  expert action + {} step {:8.2f} us/step = {:.0f} steps/s ({:.0f}x real time at {:.0f} Hz)\n",
-               backend == "mujoco" ? "MuJoCo   " : "kinematic", us, 1e6 / us, 1e6 / us * env->control_period(),
-               1.0 / env->control_period());
+    fmt::print("  expert action + {:<9} step   {:8.2f} us/step = {:.0f} steps/s ({:.0f}x real time at {:.0f} Hz)\n",
+               backend, us, 1e6 / us, 1e6 / us * env->control_period(), 1.0 / env->control_period());
     fmt::print("  render + embed features          {:8.3f} ms/frame\n", median(feat_ms));
     fmt::print("  sVLA quantized forward (2 layers){:8.3f} ms/frame\n", median(q_ms));
     fmt::print("  sVLA float twin forward          {:8.3f} ms/frame\n", median(f_ms));
