@@ -68,9 +68,10 @@ bool mujoco_compiled() {
 }
 
 std::string mujoco_missing_message() {
-  return "the MuJoCo backend (--env mujoco) is not compiled into this build: CMake did not find libmujoco-dev "
-         "(mujoco/mujoco.h, libmujoco.so) when it configured. Install it (apt-get install libmujoco-dev, or "
-         "scripts/setup.sh as root) and reconfigure (cmake -DSPECVLA_MUJOCO=ON ...), or use --env kinematic";
+  return "the MuJoCo backend (--env mujoco) is not compiled into this build: it was configured with "
+         "SPECVLA_MUJOCO=OFF, or CMake did not find libmujoco-dev (mujoco/mujoco.h, libmujoco.so). Install it "
+         "(apt-get install libmujoco-dev, or scripts/setup.sh as root) and reconfigure (cmake -DSPECVLA_MUJOCO=ON "
+         "...), or use --env kinematic";
 }
 
 std::unique_ptr<TaskEnv> make_env(const std::string& suite, const EnvOptions& opt) {
