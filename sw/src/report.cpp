@@ -199,7 +199,7 @@ json results_json(const EvalConfig& cfg, const std::vector<CalibrationPoint>& ca
                  {"rdt_steps", cfg.rdt_steps}, {"svla_hidden", cfg.svla_hidden}, {"svla_timing", cfg.svla_timing}, {"hw_dram_gbps", cfg.hw_dram_gbps}, {"hw_model", cfg.hw_model},
                  {"sigma_floor", cfg.sigma_floor}, {"sigma_episodes", cfg.sigma_episodes},
                  {"corki_angle_deg", cfg.corki_angle_deg}, {"noise", cfg.noise}, {"perturb", cfg.perturb},
-                 {"step_cap", cfg.step_cap}};
+                 {"step_cap", cfg.step_cap}, {"env", cfg.env}};
   json c = json::array();
   for (const auto& p : cal)
     c.push_back({{"device", p.device}, {"workload", p.workload}, {"setting", p.setting}, {"predicted_s", p.predicted_s},
