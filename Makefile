@@ -8,7 +8,7 @@ JOBS  ?= $(shell nproc)
 LONG  ?= OFF
 CTEST  = ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
-.PHONY: all help setup configure build test test-long lint demo bench synth clean
+.PHONY: all help setup configure build test test-long lint demo bench synth synth-osu018 clean
 
 all: build ## same as build
 
@@ -46,6 +46,9 @@ bench: build ## throughput benchmarks (build/bin/bench_*)
 
 synth: build ## area / power / Fmax table (build/synth/synth_report.{txt,json})
 	@cmake --build $(BUILD) --target synth
+
+synth-osu018: build ## the same table on the OSU 0.18 um cells (fetched by scripts/setup.sh osu018)
+	@d=$$(bash scripts/setup.sh osu018) && LIBERTY=$$d/osu018_stdcells.lib cmake --build $(BUILD) --target synth
 
 clean: ## remove the build directory
 	rm -rf $(BUILD)

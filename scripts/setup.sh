@@ -1,7 +1,31 @@
 #!/usr/bin/env bash
 # Installs (as root) or lists (otherwise) the Debian packages the kit needs.
 # Called by `make`, `make test`, `make demo` and .ci/run; safe to run again.
+#   scripts/setup.sh osu018   fetches the second real cell library of the synthesis
+#                             flow (docs/synth.md "Libraries") and prints its folder
 set -euo pipefail
+
+# The OSU 0.18 um standard cells of the Debian package qflow-tech-osu018 (liberty
+# and Verilog models), unpacked with `apt-get download` + `dpkg -x` into a cache
+# folder: qflow itself and its dependencies are not installed.
+fetch_osu018() {
+  local cache=${SPECVLA_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/specvla}/osu018
+  local dir=$cache/usr/share/qflow/tech/osu018
+  if [ ! -f "$dir/osu018_stdcells.lib" ]; then
+    command -v apt-get >/dev/null 2>&1 || { echo "setup: apt-get not found (Debian 12 expected)" >&2; exit 1; }
+    mkdir -p "$cache"
+    (cd "$cache" && rm -f qflow-tech-osu018_*.deb && apt-get download -qq qflow-tech-osu018 2>/dev/null) || {
+      echo "setup: 'apt-get download qflow-tech-osu018' failed (no Debian mirror reachable? run apt-get update)" >&2
+      exit 1; }
+    dpkg -x "$cache"/qflow-tech-osu018_*.deb "$cache"
+    [ -f "$dir/osu018_stdcells.lib" ] || { echo "setup: $dir/osu018_stdcells.lib missing in the package" >&2; exit 1; }
+  fi
+  echo "$dir"
+}
+if [ "${1:-}" = osu018 ]; then
+  fetch_osu018
+  exit 0
+fi
 
 # package:command-or-file that proves it is installed
 REQ=(

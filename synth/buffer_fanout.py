@@ -6,8 +6,8 @@ by flip-flops or input ports, and this flow has no sizing/repair tool).
         [--exclude clk_i rst_ni]
 
 Every net with more than --max-fanout cell-input loads gets a tree of buffer
-cells (the liberty's single-input identity cell, BUF_X1 in the shipped
-library): the loads are split into groups of at most max-fanout, each group is
+cells (the liberty's smallest single-input identity cell, picked by function in
+synth/liberty.py, or --buffer; BUF_X1 in the shipped library): the loads are split into groups of at most max-fanout, each group is
 driven by its own buffer, and the buffers are grouped again until the original
 net drives at most max-fanout of them. The clock and reset nets are excluded
 (ideal clock and a false-path reset, as in a pre-layout Design Compiler run).
@@ -15,39 +15,32 @@ The logic function is unchanged (checked by the gate-level simulation tests).
 Prints the number of buffers added.
 """
 import argparse
+import os
 import re
 import sys
+
+sys.dont_write_bytecode = True  # keep synth/ free of __pycache__
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import liberty  # noqa: E402
 
 CELL_START = re.compile(r"^\s*(\w+)\s+(\\\S+|\w+)\s*\(\s*$")
 CONN = re.compile(r"^(\s*)\.(\w+)\((.*)\)(,?)\s*$")
 
 
-def groups(text, keyword):
-    """(name, body) of every `keyword (name) { ... }` group, braces matched."""
-    out = []
-    for m in re.finditer(keyword + r"\s*\(\s*\"?(\w+)\"?\s*\)\s*\{", text):
-        depth, i = 1, m.end()
-        while depth and i < len(text):
-            depth += (text[i] == "{") - (text[i] == "}")
-            i += 1
-        out.append((m.group(1), text[m.end():i - 1]))
-    return out
-
-
-def liberty_pins(lib_text):
-    """{cell: set of input pins}, and (name, in pin, out pin) of a buffer cell
-    (a combinational cell with one input and one output whose function is the input)."""
-    inputs, bufs = {}, []
-    for name, body in groups(lib_text, r"\bcell"):
-        pins = groups(body, r"\bpin")
-        ins = [p for p, b in pins if re.search(r"direction\s*:\s*input", b)]
-        outs = [(p, b) for p, b in pins if re.search(r"direction\s*:\s*output", b)]
-        inputs[name] = set(ins)
-        if len(ins) == 1 and len(outs) == 1 and not re.search(r"\b(ff|latch)\s*\(", body):
-            f = re.search(r'function\s*:\s*"([^"]*)"', outs[0][1])
-            if f and f.group(1).strip("() ") == ins[0]:
-                bufs.append((name, ins[0], outs[0][0]))
-    return inputs, (min(bufs) if bufs else None)
+def liberty_pins(summary, buffer_cell=None):
+    """{cell: set of input pins}, and (name, in pin, out pin) of the buffer cell:
+    buffer_cell if given, else the smallest cell whose function is its input
+    (synth/liberty.py picks it by function)."""
+    inputs = {n: {p for p, d in c["pins"].items() if d["direction"] == "input"}
+              for n, c in summary["cells"].items()}
+    name = buffer_cell or liberty.find_cells(summary, required=("buffer",))["buffer"]
+    cell = summary["cells"].get(name)
+    if cell is None or "buffer" not in liberty.classify(cell):
+        raise liberty.LibertyError(f"{name} is not a buffer cell of {summary['path']}")
+    pins = cell["pins"]
+    (bin_,) = [p for p, d in pins.items() if d["direction"] == "input"]
+    (bout,) = [p for p, d in pins.items() if d["direction"] == "output"]
+    return inputs, (name, bin_, bout)
 
 
 def buffer_netlist(text, inputs, buf, max_fanout, exclude):
@@ -119,22 +112,19 @@ def main(argv=None):
     ap.add_argument("--liberty", required=True)
     ap.add_argument("--max-fanout", type=int, default=8)
     ap.add_argument("--exclude", nargs="*", default=["clk_i", "rst_ni"])
+    ap.add_argument("--buffer", default=None, help="buffer cell (default: the smallest buffer of the liberty)")
     args = ap.parse_args(argv)
     if args.max_fanout < 2:
         print("buffer_fanout: --max-fanout must be >= 2", file=sys.stderr)
         return 2
     try:
         text = open(args.input).read()
-        lib = open(args.liberty, errors="replace").read()
-    except OSError as e:
+        inputs, buf = liberty_pins(liberty.summarize(args.liberty), args.buffer)
+    except (OSError, liberty.LibertyError) as e:
         print(f"buffer_fanout: {e}", file=sys.stderr)
         return 2
     if text.count("\nmodule ") + text.startswith("module ") > 1:
         print("buffer_fanout: the netlist must be flat (one module)", file=sys.stderr)
-        return 2
-    inputs, buf = liberty_pins(lib)
-    if buf is None:
-        print("buffer_fanout: no buffer cell in the liberty", file=sys.stderr)
         return 2
     out, n = buffer_netlist(text, inputs, buf, args.max_fanout, args.exclude)
     with open(args.output, "w") as f:

@@ -23,6 +23,11 @@ import subprocess
 import sys
 import time
 
+sys.dont_write_bytecode = True  # keep synth/ free of __pycache__
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import liberty  # noqa: E402
+import models  # noqa: E402
+
 SYNTH_DIR = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(SYNTH_DIR)
 DEFAULT_LIB = os.path.join(SYNTH_DIR, "lib", "specvla_generic45.lib")
@@ -88,37 +93,46 @@ def expand_files(patterns):
     return files, missing
 
 
-def cell_area(lib, cell):
-    with open(lib, errors="replace") as f:
-        m = re.search(r"\bcell\s*\(\s*\"?" + re.escape(cell) + r"\"?\s*\)\s*\{[^}]*?\barea\s*:\s*([0-9.eE+-]+)", f.read())
-    if not m:
-        raise FlowError(f"no area for cell {cell} in {lib}")
-    return float(m.group(1))
+def read_library(path, dont_use, out_dir):
+    """Parses the liberty (synth/liberty.py), picks the cells the flow needs by
+    function and, if --dont-use patterns exclude cells, writes the library
+    without them for Yosys/ABC/OpenSTA (Yosys 0.23 has no dont-use option).
+    Returns (summary, picks, path of the library the tools read)."""
+    try:
+        text = liberty.read_text(path)
+        summary = liberty.summarize(path, text)
+        picks = liberty.find_cells(summary, dont_use)
+    except liberty.LibertyError as e:
+        raise FlowError(str(e)) from e
+    dropped = liberty.excluded(summary, dont_use)
+    tool_lib = path
+    if dropped or path.endswith(".gz"):
+        tool_lib = os.path.join(out_dir, "mapping.lib")
+        new = liberty.filtered_text(text, summary, dropped)
+        old = None
+        if os.path.exists(tool_lib):
+            with open(tool_lib, errors="replace") as f:
+                old = f.read()
+        if old != new:  # keep the mtime (and --reuse) when nothing changed
+            with open(tool_lib, "w") as f:
+                f.write(new)
+    summary["excluded_cells"] = sorted(dropped)
+    return summary, picks, tool_lib
 
 
-def liberty_cells(lib):
-    """Cell names of a liberty file, after a sanity check (Yosys 0.23 hangs on a
-    truncated liberty instead of reporting it)."""
-    with open(lib, errors="replace") as f:
-        text = f.read()
-    body = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
-    body = re.sub(r'"[^"]*"', '""', body)
-    if not re.search(r"\blibrary\s*\(", body):
-        raise FlowError(f"{lib} is not a liberty file (no library group)")
-    depth = 0
-    for ch in body:
-        depth += (ch == "{") - (ch == "}")
-        if depth < 0:
-            break
-    if depth != 0:
-        raise FlowError(f"liberty {lib} is malformed: unbalanced braces (truncated file?)")
-    cells = set(re.findall(r"\bcell\s*\(\s*\"?([A-Za-z0-9_]+)\"?\s*\)", body))
-    if not cells:
-        raise FlowError(f"liberty {lib} has no cells")
-    return cells
+def tie_cells(summary, picks):
+    """(cell, pin) of the tie-high and tie-low outputs, or None if the library has none."""
+    out = {}
+    for fn, const in (("tie_high", "1"), ("tie_low", "0")):
+        if fn not in picks:
+            return None
+        pins = summary["cells"][picks[fn]]["pins"]
+        out[fn] = (picks[fn], next(p for p, d in pins.items()
+                                   if d["direction"] == "output" and liberty.norm_fn(d["function"]) == const))
+    return out
 
 
-def yosys_script(unit, lib, out_prefix, abc, use_fa):
+def yosys_script(unit, lib, out_prefix, abc, use_fa, delay_ps, ties):
     with open(os.path.join(SYNTH_DIR, "scripts", "synth.ys.in")) as f:
         tmpl = f.read()
     incdirs = unit.get("include_dirs", ["rtl"])
@@ -133,7 +147,11 @@ def yosys_script(unit, lib, out_prefix, abc, use_fa):
     subst = {
         "@LIB@": lib, "@READ@": read, "@TOP@": unit["top"], "@CHPARAM@": chparam,
         "@FLATTEN@": "-flatten" if unit.get("flatten", True) else "",
-        "@FA@": fa, "@ABC@": "abc -fast" if abc == "fast" else "abc", "@OUT@": out_prefix,
+        "@FA@": fa, "@ABC@": ("abc -fast" if abc == "fast" else "abc") + f" -D {delay_ps:.0f}",
+        "@OUT@": out_prefix,
+        "@TIE@": (f"hilomap -singleton -hicell {ties['tie_high'][0]} {ties['tie_high'][1]} "
+                  f"-locell {ties['tie_low'][0]} {ties['tie_low'][1]}") if ties else
+                 "# no tie cells in the library: constants stay netlist constants",
     }
     for k, v in subst.items():
         tmpl = tmpl.replace(k, v)
@@ -235,14 +253,15 @@ def reusable(ys_path, ys_text, outputs, inputs):
     return oldest_out >= newest_in
 
 
-def synth_unit(unit, args, lib, use_fa):
+def synth_unit(unit, args, libinfo, use_fa):
+    summary, picks, lib = libinfo["summary"], libinfo["picks"], libinfo["tool_lib"]
     name = unit["name"]
     files, missing = expand_files(unit["files"])
     if missing:
         return {"name": name, "top": unit["top"], "status": "missing", "missing_files": missing}
     unit = dict(unit, files=files)
     prefix = os.path.join(args.out, name)
-    ys = yosys_script(unit, lib, prefix, args.abc, use_fa)
+    ys = yosys_script(unit, lib, prefix, args.abc, use_fa, args.period_ns * 1000.0, libinfo["ties"])
     outputs = [prefix + ext for ext in (".v", ".stat.json", ".stat.txt", ".words.json", ".yosys.log")]
     deps = [resolve(f) for f in files] + [lib, os.path.join(ROOT, "rtl", "specvla_params.vh")]
     if args.reuse and reusable(prefix + ".ys", ys, outputs, deps):
@@ -272,11 +291,12 @@ def synth_unit(unit, args, lib, use_fa):
         if not os.path.exists(prefix + ".unbuffered.v"):
             os.replace(prefix + ".v", prefix + ".unbuffered.v")
         run([sys.executable, os.path.join(SYNTH_DIR, "buffer_fanout.py"), prefix + ".unbuffered.v", prefix + ".v",
-             "--liberty", lib, "--max-fanout", str(args.max_fanout)], prefix + ".buffer.log", args.timeout)
+             "--liberty", lib, "--max-fanout", str(args.max_fanout), "--buffer", picks["buffer"]],
+            prefix + ".buffer.log", args.timeout)
         with open(prefix + ".buffer.log") as f:
             words = f.read().split()
         nbuf, bcell = int(words[1]), words[3]
-        barea = cell_area(lib, bcell)
+        barea = summary["cells"][bcell]["area"]
         res["fanout_buffers"] = nbuf
         res["fanout_buffers_area_um2"] = nbuf * barea
         res["area_um2"] += nbuf * barea
@@ -286,10 +306,13 @@ def synth_unit(unit, args, lib, use_fa):
     if unit.get("sta", True):
         period = float(args.period_ns)
         tcl = prefix + ".sta.tcl"
+        sram_ports = [p for p in unit.get("sram_fed_inputs", [])]
         with open(tcl, "w") as f:
             f.write(f"set lib {{{lib}}}\nset netlist {{{prefix}.v}}\nset top {unit['top']}_gl\n"
                     f"set clk_port {unit.get('clock', 'clk_i')}\nset period_ns {period}\n"
                     f"set activity {args.activity}\nset out_load_pf {args.out_load_pf}\n"
+                    f"set wire_load {{{libinfo['wire_load']}}}\n"
+                    f"set sram_ports {{{' '.join(sram_ports)}}}\nset sram_access_ns {libinfo['sram_access_ns']}\n"
                     f"set report_prefix {{{prefix}}}\n"
                     f"source {{{os.path.join(SYNTH_DIR, 'scripts', 'sta.tcl')}}}\n")
         t_sta = run(["sta", "-no_init", "-no_splash", "-exit", tcl], prefix + ".sta.log", args.timeout)
@@ -298,10 +321,15 @@ def synth_unit(unit, args, lib, use_fa):
         if errs:
             raise FlowError(f"OpenSTA reported errors for {name} (log {prefix}.sta.log): {errs[:3]}")
         with open(prefix + ".slack.txt") as f:
-            ws_s = float(f.read().split()[1])
+            sl = dict(ln.split() for ln in f if ln.strip())
+        ws_s = float(sl["worst_slack_max"])
+        hold = sl.get("worst_slack_min", "INF")
         crit_ns = period - ws_s * 1e9
         res["sta"] = {"period_ns": period, "worst_slack_ns": round(ws_s * 1e9, 4),
                       "critical_path_ns": round(crit_ns, 4),
+                      "hold_slack_ns": round(float(hold) * 1e9, 4) if hold not in ("INF", "-INF") else None,
+                      "sram_fed_inputs": sram_ports,
+                      "sram_input_delay_ns": libinfo["sram_access_ns"] if sram_ports else 0.0,
                       "fmax_mhz": round(1000.0 / crit_ns, 1) if crit_ns > 0 else None,
                       "activity": args.activity, "sta_seconds": round(t_sta, 2)}
         res["sta"].update(parse_critical_path(prefix + ".timing.txt"))
@@ -319,6 +347,7 @@ def main(argv=None):
                     help="map adders onto FA_X1/HA_X1 with extract_fa (off by default: extract_fa "
                          "ran > 8 CPU-minutes on preproc_lane without finishing)")
     ap.add_argument("--only", nargs="*", default=None, help="synthesize only these units")
+    ap.add_argument("--skip", nargs="*", default=[], help="do not synthesize these units")
     ap.add_argument("--period-ns", type=float, default=None, help="STA clock period (default: config)")
     ap.add_argument("--activity", type=float, default=None, help="input toggle probability per cycle")
     ap.add_argument("--out-load-pf", type=float, default=0.002)
@@ -326,6 +355,10 @@ def main(argv=None):
     ap.add_argument("--reuse", action="store_true",
                     help="keep a unit's previous Yosys results if its script is unchanged and newer "
                          "than its RTL files and the liberty (buffering and STA are always redone)")
+    ap.add_argument("--dont-use", nargs="*", default=(os.environ.get("SYNTH_DONT_USE") or "").split(),
+                    help="cell name patterns (fnmatch) the mapping must not use (env SYNTH_DONT_USE)")
+    ap.add_argument("--node-nm", type=int, default=None,
+                    help="technology node of the liberty (default: known from the library name, synth/models.py)")
     ap.add_argument("--max-fanout", type=int, default=8,
                     help="buffer nets of flat units above this fan-out (synth/buffer_fanout.py); 0: off")
     args = ap.parse_args(argv)
@@ -342,23 +375,40 @@ def main(argv=None):
         lib = os.path.abspath(args.liberty)
         if not os.path.isfile(lib):
             raise FlowError(f"liberty file not found: {lib}")
-        cells = liberty_cells(lib)
-        use_fa = args.fa
-        if use_fa and not {"FA_X1", "HA_X1"} <= cells:
-            raise FlowError(f"--fa needs FA_X1 and HA_X1 cells in {lib}")
         os.makedirs(args.out, exist_ok=True)
+        summary, picks, tool_lib = read_library(lib, args.dont_use, args.out)
+        use_fa = args.fa
+        if use_fa and not {"FA_X1", "HA_X1"} <= set(summary["cells"]):
+            raise FlowError(f"--fa needs FA_X1 and HA_X1 cells in {lib}")
+        try:
+            node = models.library_node(summary["name"], args.node_nm)
+        except ValueError as e:
+            raise FlowError(str(e)) from e
+        vdd = summary["nom_voltage"]
+        if vdd is None:
+            raise FlowError(f"liberty {lib} states no nominal voltage (nom_voltage or operating_conditions)")
+        wl = "specvla_wl" if "specvla_wl" in summary["wire_loads"] else (summary["default_wire_load"] or "")
+        if wl and wl not in summary["wire_loads"]:
+            raise FlowError(f"liberty {lib}: default_wire_load {wl} is not one of its wire_load groups")
+        libinfo = {"summary": summary, "picks": picks, "tool_lib": tool_lib, "ties": tie_cells(summary, picks),
+                   "wire_load": wl, "sram_access_ns": round(models.sram_access_ns(node, vdd), 4)}
+        print(f"synth: library {summary['name']} ({node} nm, {vdd} V): buffer {picks['buffer']}, "
+              f"flops {picks['dff']} / {picks['dff_async_reset_low']}, "
+              f"tie {picks.get('tie_high', 'none')} / {picks.get('tie_low', 'none')}, "
+              f"wire load {wl or 'none'}, {len(summary['excluded_cells'])} cells excluded; "
+              f"SRAM access time {libinfo['sram_access_ns']} ns", flush=True)
         known = {u["name"] for u in cfg["units"]}
-        if args.only:
-            unknown = [n for n in args.only if n not in known]
+        if args.only or args.skip:
+            unknown = [n for n in (args.only or []) + args.skip if n not in known]
             if unknown:
                 raise FlowError(f"unknown unit(s) {unknown}; config has {sorted(known)}")
         results = []
         for unit in cfg["units"]:
-            if args.only and unit["name"] not in args.only:
+            if (args.only and unit["name"] not in args.only) or unit["name"] in args.skip:
                 continue
             t0 = time.time()
             try:
-                r = synth_unit(unit, args, lib, use_fa)
+                r = synth_unit(unit, args, libinfo, use_fa)
             except FlowError as e:
                 if not unit.get("optional", False):
                     raise
@@ -372,6 +422,9 @@ def main(argv=None):
             results.append(r)
         out = {"config": os.path.abspath(args.config), "liberty": lib,
                "liberty_is_default": os.path.samefile(lib, DEFAULT_LIB),
+               "library": {"name": summary["name"], "node_nm": node, "vdd": vdd, "cells": picks,
+                           "wire_load": wl, "excluded_cells": summary["excluded_cells"],
+                           "sram_access_ns": libinfo["sram_access_ns"]},
                "abc": args.abc, "fa_mapping": use_fa, "max_fanout": args.max_fanout, "params_vh": read_params_vh(),
                "period_ns": args.period_ns, "activity": args.activity, "units": results}
         with open(os.path.join(args.out, "units.json"), "w") as f:

@@ -5,7 +5,10 @@
                                   [--work DIR] [--seeds N | --seed S]
 
 Builds one Icarus simulation holding the RTL (with the unit's parameters) and
-the flow's netlist (<top>_gl over synth/cells.v), drives both with the same
+the flow's netlist (<top>_gl over the cell models: synth/cells.v for the
+shipped library, --cell-models for a library's own models such as osu018's
+osu018_stdcells.v, else models generated from the liberty's cell functions by
+synth/lib_models.py), drives both with the same
 random inputs (every input port, new value each cycle at the falling edge; an
 asynchronous reset at the start and another in the middle of the run) and
 compares every output bit at the next falling edge. An output bit the RTL
@@ -131,6 +134,22 @@ def testbench(top, params, ports, clk, rst, cycles, warmup):
     return "\n".join(L) + "\n"
 
 
+def cell_models(given, data, netlist, work):
+    """The Verilog cell models to simulate the netlist with (see --cell-models)."""
+    if given:
+        if not os.path.isfile(given):
+            raise GlsError(f"cell models not found: {given}")
+        return given
+    if data.get("liberty_is_default", True):
+        return os.path.join(SYNTH_DIR, "cells.v")
+    out = os.path.join(work, "lib_models.v")
+    p = subprocess.run([sys.executable, os.path.join(SYNTH_DIR, "lib_models.py"), data["liberty"], out,
+                        "--netlists", netlist], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise GlsError(f"cannot model the cells of {data['liberty']}: {p.stderr.strip()}")
+    return out
+
+
 def seeds_from_env():
     if os.environ.get("SPECVLA_SEED"):
         try:
@@ -158,6 +177,9 @@ def main(argv=None):
     ap.add_argument("--clock", default="clk_i")
     ap.add_argument("--reset", default="rst_ni")
     ap.add_argument("--netlist", default=None, help="override the netlist (for the self-test of this check)")
+    ap.add_argument("--cell-models", default=os.environ.get("SYNTH_CELL_MODELS"),
+                    help="Verilog models of the library's cells (env SYNTH_CELL_MODELS; default: synth/cells.v "
+                         "for the shipped library, else generated from the liberty by synth/lib_models.py)")
     args = ap.parse_args(argv)
     try:
         with open(args.units) as f:
@@ -180,8 +202,10 @@ def main(argv=None):
             f.write(testbench(u["top"], u.get("params", {}), ports, clk, rst, args.cycles, args.warmup))
         sim = os.path.join(work, "gls.vvp")
         rtl = [os.path.join(ROOT, x) for x in u["files"]]
+        models = cell_models(args.cell_models, data, netlist, work)
+        print(f"gls {args.unit}: cell models {models}", flush=True)
         cmd = ["iverilog", "-g2012", "-o", sim, "-I", os.path.join(ROOT, "rtl"), "-s", "gls_tb",
-               tb, os.path.join(SYNTH_DIR, "cells.v"), netlist] + rtl
+               tb, models, netlist] + rtl
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode != 0:
             raise GlsError(f"iverilog failed:\n{p.stdout}{p.stderr}")

@@ -67,8 +67,8 @@ def components_from_netlist(unit, count):
     return out
 
 
-def build_row(row, units, params, sf, freq_hz, sram_duty):
-    res = {"module": row["module"], "paper": row["paper"]}
+def build_row(row, units, params, sf, sf_sram, lib_node, freq_hz, sram_duty):
+    res = {"module": row["module"], "paper": row["paper"], "variant_of": row.get("variant_of")}
     logic = None
     for cand in row["logic"]:
         u = units.get(cand["unit"])
@@ -107,27 +107,36 @@ def build_row(row, units, params, sf, freq_hz, sram_duty):
     for s in row.get("srams", []):
         m = models.sram(evaluate(s["bytes"], params), evaluate(s["banks"], params),
                         evaluate(s["read_bits_per_cycle"], params) * sram_duty,
-                        evaluate(s["write_bits_per_cycle"], params) * sram_duty, freq_hz, sf)
+                        evaluate(s["write_bits_per_cycle"], params) * sram_duty, freq_hz, sf_sram, lib_node)
         m["name"] = s["name"]
         m["note"] = s.get("note", "")
         srams.append(m)
-    a45 = area_logic45 + sum(m["area45_um2"] for m in srams)
+    a_lib = area_logic45 + sum(m["area_lib_um2"] for m in srams)
     a28 = area_logic45 * sf["area"] + sum(m["area28_um2"] for m in srams)
-    p45 = p_logic45 + sum(m["power45_w"] for m in srams)
+    p_lib = p_logic45 + sum(m["power_lib_w"] for m in srams)
     p28 = p_logic45 * sf["energy"] + sum(m["power28_w"] for m in srams)
+    macs = evaluate(row["macs"], params) if "macs" in row else None
+    hold = [u["sta"].get("hold_slack_ns") for u in (leaf, lu) if "sta" in u and u["sta"].get("hold_slack_ns") is not None]
     res.update({
         "status": "ok",
         "logic_unit": lu["name"], "logic_count": lcount, "buffer_note": buf_note, "hierarchical": not lu.get("flatten", True),
         "components_netlist": components_from_netlist(lu, lcount),
         "cells": lu["cells"] * lcount,
-        "logic_area45_mm2": area_logic45 * 1e-6, "logic_area28_mm2": area_logic45 * sf["area"] * 1e-6,
-        "logic_power45_mw": p_logic45 * 1e3, "logic_power28_mw": p_logic45 * sf["energy"] * 1e3,
+        "logic_area_lib_mm2": area_logic45 * 1e-6, "logic_area28_mm2": area_logic45 * sf["area"] * 1e-6,
+        "logic_power_lib_mw": p_logic45 * 1e3, "logic_power28_mw": p_logic45 * sf["energy"] * 1e3,
         "power_method": power_method,
         "srams": srams,
-        "area45_mm2": a45 * 1e-6, "area28_mm2": a28 * 1e-6,
-        "power45_mw": p45 * 1e3, "power28_mw": p28 * 1e3,
-        "fmax45_mhz": fmax45, "fmax28_mhz": fmax45 / sf["delay"] if fmax45 else None,
-        "critical_path_ns_45": leaf["sta"]["critical_path_ns"],
+        "area_lib_mm2": a_lib * 1e-6, "area28_mm2": a28 * 1e-6,
+        "power_lib_mw": p_lib * 1e3, "power28_mw": p28 * 1e3,
+        "macs": macs,
+        "area_per_mac28_um2": a28 / macs if macs else None,
+        "logic_area_per_mac28_um2": area_logic45 * sf["area"] / macs if macs else None,
+        "paper_area_per_mac_um2": row["paper"]["area_mm2"] * 1e6 / macs if macs and row["paper"]["area_mm2"] else None,
+        "fmax_lib_mhz": fmax45, "fmax28_mhz": fmax45 / sf["delay"] if fmax45 else None,
+        "critical_path_ns_lib": leaf["sta"]["critical_path_ns"],
+        "hold_slack_ns": min(hold) if hold else None,
+        "sram_input_delay_ns": leaf["sta"].get("sram_input_delay_ns", 0.0),
+        "sram_fed_inputs": leaf["sta"].get("sram_fed_inputs", []),
         "critical_path": f"{leaf['sta']['startpoint']} -> {leaf['sta']['endpoint']} "
                          f"({leaf['sta']['cells_on_path']} cells) in {leaf['name']}",
     })
@@ -158,81 +167,168 @@ def fmt_mm2(x):
     return f"{x:.3f}" if x is not None else "-"
 
 
+def library_of(data):
+    """The library record of a units.json (older files: the shipped generic library)."""
+    return data.get("library") or {"name": "specvla_generic45", "node_nm": 45, "vdd": 1.1}
+
+
 def render(rows, totals, sf, data, check, sram_duty):
+    lib = library_of(data)
+    n = lib["node_nm"]
     L = []
     L.append("SpecVLA robotic-specific hardware module: area / power / timing (regenerated)")
-    lib = "shipped generic 45 nm library (synth/lib/specvla_generic45.lib)" if data.get("liberty_is_default") \
-        else f"user liberty {data['liberty']}"
-    L.append(f"Library: {lib}; Yosys 0.23 abc{' -fast' if data['abc'] == 'fast' else ''}"
-             f"{', FA/HA cells' if data['fa_mapping'] else ''}; OpenSTA 2.0; "
-             f"power at {1000.0 / data['period_ns']:.0f} MHz, input activity {data['activity']}, "
-             f"SRAM duty {sram_duty}")
-    L.append(f"45 -> 28 nm (Stillmaker & Baas 2017, log-interpolated 32..20 nm): "
-             f"area x{sf['area']:.3f}, delay x{sf['delay']:.3f}, energy x{sf['energy']:.3f}; "
-             f"SRAM from published bit cells + Horowitz 2014 energies")
+    where = "shipped, synth/lib/specvla_generic45.lib" if data.get("liberty_is_default") else data["liberty"]
+    L.append(f"Library: {lib['name']} ({n} nm, {lib['vdd']} V; {where}); Yosys 0.23 "
+             f"abc{' -fast' if data['abc'] == 'fast' else ''} -D {data['period_ns'] * 1000:.0f}"
+             f"{', FA/HA cells' if data['fa_mapping'] else ''}; OpenSTA 2.0")
+    L.append(f"Power ({lib['name']}): OpenSTA propagated activity, input toggle probability {data['activity']} "
+             f"(no simulated stream), at {1000.0 / data['period_ns']:.0f} MHz; SRAM duty {sram_duty}")
+    L.append(f"{n} nm {lib['vdd']} V -> 28 nm (Stillmaker & Baas 2017, log-interpolated 32..20 nm at 0.9 V): "
+             f"area x{sf['area']:.4f}, delay x{sf['delay']:.4f}, energy x{sf['energy']:.4f}; "
+             f"SRAM: published bit cells + Horowitz 2014 energies (45 nm, 0.9 V)")
     L.append("")
-    hdr = (f"{'Module':<22}{'Components (netlist | paper)':<44}{'A45 mm2':>9}{'A28 mm2':>9}"
-           f"{'paper':>7}{'P45 mW':>9}{'P28 mW':>9}{'paper':>8}{'Fmax45':>8}{'Fmax28':>8}")
+    hdr = (f"{'Module':<24}{'Components (netlist | paper)':<44}{f'A{n} mm2':>9}{'A28 mm2':>9}"
+           f"{'paper':>7}{f'P{n} mW':>9}{'P28 mW':>9}{'paper':>8}{f'Fmax{n}':>8}{'Fmax28':>8}")
     L.append(hdr)
     L.append("-" * len(hdr))
     for r in rows:
         paper = r["paper"]
         if r["status"] != "ok":
-            L.append(f"{r['module']:<22}{'NOT SYNTHESIZED: ' + r['reason']}")
-            L.append(f"{'':<22}{'paper: ' + ', '.join(paper['components']):<44}{'':>9}{'':>9}"
+            L.append(f"{r['module']:<24}{'NOT SYNTHESIZED: ' + r['reason']}")
+            L.append(f"{'':<24}{'paper: ' + ', '.join(paper['components']):<44}{'':>9}{'':>9}"
                      f"{paper['area_mm2']:>7.2f}{'':>9}{'':>9}{paper['power_mw']:>8.2f}")
             continue
         comps = r["components_netlist"] + [f"{m['name']} (SRAM model)" for m in r["srams"]]
         pcomps = paper["components"]
-        n = max(len(comps), len(pcomps))
-        for i in range(n):
+        for i in range(max(len(comps), len(pcomps))):
             c = comps[i] if i < len(comps) else ""
             pc = pcomps[i] if i < len(pcomps) else ""
             cell = f"{c:<26.26} | {pc:<15.15}"
             if i == 0:
-                L.append(f"{r['module']:<22}{cell:<44}{r['area45_mm2']:>9.3f}{r['area28_mm2']:>9.3f}"
-                         f"{paper['area_mm2']:>7.2f}{r['power45_mw']:>9.1f}{r['power28_mw']:>9.1f}"
-                         f"{paper['power_mw']:>8.2f}{r['fmax45_mhz']:>8.0f}{r['fmax28_mhz']:>8.0f}")
+                L.append(f"{r['module'][:23]:<24}{cell:<44}{r['area_lib_mm2']:>9.3f}{r['area28_mm2']:>9.3f}"
+                         f"{paper['area_mm2']:>7.2f}{r['power_lib_mw']:>9.1f}{r['power28_mw']:>9.1f}"
+                         f"{paper['power_mw']:>8.2f}{r['fmax_lib_mhz']:>8.0f}{r['fmax28_mhz']:>8.0f}")
             else:
-                L.append(f"{'':<22}{cell:<44}")
-        L.append(f"{'':<22}  logic {r['logic_area45_mm2']:.3f} / {r['logic_area28_mm2']:.3f} mm2, "
-                 f"{r['logic_power45_mw']:.1f} / {r['logic_power28_mw']:.1f} mW "
+                L.append(f"{'':<24}{cell:<44}")
+        if r.get("variant_of"):
+            L.append(f"{'':<24}  variant of '{r['variant_of']}' (not in the total above the paper-equivalent one)")
+        L.append(f"{'':<24}  logic {r['logic_area_lib_mm2']:.3f} / {r['logic_area28_mm2']:.3f} mm2, "
+                 f"{r['logic_power_lib_mw']:.1f} / {r['logic_power28_mw']:.1f} mW "
                  f"({r['logic_count']} x {r['logic_unit']}{', hierarchical' if r['hierarchical'] else ''}"
                  f"{r['buffer_note']}, {r['cells']} cells)")
         for m in r["srams"]:
-            L.append(f"{'':<22}  {m['name']}: {m['area45_um2'] * 1e-6:.3f} / {m['area28_um2'] * 1e-6:.3f} mm2, "
-                     f"{m['power45_w'] * 1e3:.1f} / {m['power28_w'] * 1e3:.1f} mW "
+            L.append(f"{'':<24}  {m['name']}: {m['area_lib_um2'] * 1e-6:.3f} / {m['area28_um2'] * 1e-6:.3f} mm2, "
+                     f"{m['power_lib_w'] * 1e3:.1f} / {m['power28_w'] * 1e3:.1f} mW "
                      f"({m['banks']:.0f} banks x {m['bank_bytes']:.0f} B, "
                      f"{m['read_bits_per_cycle'] + m['write_bits_per_cycle']:.0f} bits/cycle)")
+        if r.get("macs"):
+            pp = r["paper_area_per_mac_um2"]
+            L.append(f"{'':<24}  per MAC at 28 nm ({r['macs']} MACs): {r['area_per_mac28_um2']:.1f} um2 with buffer, "
+                     f"{r['logic_area_per_mac28_um2']:.1f} um2 logic"
+                     + (f"; paper {pp:.1f} um2 with buffer, ratio {r['area_per_mac28_um2'] / pp:.2f}" if pp else ""))
     L.append("-" * len(hdr))
-    t = totals
-    L.append(f"{'Total':<22}{'':<44}{t['area45_mm2']:>9.3f}{t['area28_mm2']:>9.3f}"
-             f"{PAPER_TOTAL['area_mm2']:>7.2f}{t['power45_mw']:>9.1f}{t['power28_mw']:>9.1f}"
-             f"{PAPER_TOTAL['power_mw']:>8.2f}")
-    if t.get("incomplete"):
+    for key, label in ((None, "Total"), ("paper_equivalent", "Total, paper-eq. PE")):
+        t = totals.get(key) if key else totals
+        if not t:
+            continue
+        L.append(f"{label:<24}{'':<44}{t['area_lib_mm2']:>9.3f}{t['area28_mm2']:>9.3f}"
+                 f"{PAPER_TOTAL['area_mm2']:>7.2f}{t['power_lib_mw']:>9.1f}{t['power28_mw']:>9.1f}"
+                 f"{PAPER_TOTAL['power_mw']:>8.2f}")
+        L.append(f"{'':<24}  ratio to the paper at 28 nm: area {t['area28_mm2'] / PAPER_TOTAL['area_mm2']:.2f}, "
+                 f"power {t['power28_mw'] / PAPER_TOTAL['power_mw']:.2f}")
+    if totals.get("incomplete"):
         L.append("  (total covers only the synthesized modules)")
     L.append("")
-    L.append(f"Timing (OpenSTA, critical path of the STA'd unit; paper: {PAPER_FREQ_MHZ:.0f} MHz at 28 nm):")
+    L.append(f"Timing ({lib['name']}, OpenSTA, critical path of the STA'd unit; paper: {PAPER_FREQ_MHZ:.0f} MHz "
+             f"at 28 nm):")
     for r in rows:
         if r["status"] != "ok":
             continue
         ok = "meets" if r["fmax28_mhz"] >= PAPER_FREQ_MHZ else "misses"
-        L.append(f"  {r['module']:<22} {r['critical_path_ns_45']:.3f} ns at 45 nm -> Fmax {r['fmax45_mhz']:.0f} MHz; "
-                 f"{r['fmax28_mhz']:.0f} MHz at 28 nm ({ok} 500 MHz); path {r['critical_path']}")
+        sram_in = (f"; {', '.join(r['sram_fed_inputs'])} arrive {r['sram_input_delay_ns']:.3f} ns after the edge "
+                   f"(SRAM access)") if r["sram_fed_inputs"] else ""
+        hold = f"; hold slack {r['hold_slack_ns']:+.3f} ns" if r["hold_slack_ns"] is not None else ""
+        L.append(f"  {r['module'][:23]:<24} {r['critical_path_ns_lib']:.3f} ns at {n} nm -> Fmax "
+                 f"{r['fmax_lib_mhz']:.0f} MHz; {r['fmax28_mhz']:.0f} MHz at 28 nm ({ok} 500 MHz, "
+                 f"ratio {r['fmax28_mhz'] / PAPER_FREQ_MHZ:.2f}){hold}{sram_in}; path {r['critical_path']}")
     if check:
         L.append("")
-        L.append("Hierarchical scaling check (small configurations, hierarchical vs flat synthesis, "
+        L.append(f"Hierarchical scaling check ({lib['name']}, small configurations, hierarchical vs flat synthesis, "
                  "areas before fan-out buffering):")
         for c in check:
-            L.append(f"  {c['design']:<22} {c['params']}: hier {c['hier_area_um2']:.1f} um2 "
+            L.append(f"  {c['design']:<24} {c['params']}: hier {c['hier_area_um2']:.1f} um2 "
                      f"({c['hier_cells']} cells), flat {c['flat_area_um2']:.1f} um2 "
                      f"({c['flat_cells']} cells): error {100 * c['area_error']:+.2f} %")
     return "\n".join(L) + "\n"
 
 
+def totals_of(rows):
+    keys = ("area_lib_mm2", "area28_mm2", "power_lib_mw", "power28_mw")
+    ok = [r for r in rows if r["status"] == "ok"]
+    built = [r for r in ok if not r.get("variant_of")]
+    out = {k: sum(r[k] for r in built) for k in keys}
+    out["incomplete"] = len(built) != len([r for r in rows if not r.get("variant_of")])
+    variants = {r["variant_of"]: r for r in ok if r.get("variant_of")}
+    if variants:
+        eq = [variants.get(r["module"], r) for r in built]
+        out["paper_equivalent"] = {k: sum(r[k] for r in eq) for k in keys}
+    return out
+
+
+def compare(paths):
+    """One column per library: the reports (synth_report.json) of several runs side by side."""
+    reps = []
+    for p in paths:
+        try:
+            with open(p) as f:
+                reps.append(json.load(f))
+        except (OSError, json.JSONDecodeError) as e:
+            raise ReportError(f"cannot read report {p}: {e}") from e
+    for p, r in zip(paths, reps):
+        if "library" not in r or "rows" not in r:
+            raise ReportError(f"{p} is not a report of this version of synth/report.py (no library)")
+    names = [f"{r['library']['name'][:22]}" for r in reps]
+    w = max(12, max(len(n) for n in names) + 1)
+    L = ["Per-library comparison (one column per library; '@node' at the library's own node and supply, "
+         "'28' scaled by Stillmaker & Baas from that node and supply)"]
+    L.append(f"{'':<44}" + "".join(f"{n:>{w}}" for n in names) + f"{'paper':>9}")
+    L.append(f"{'node, supply':<44}" + "".join(
+        f"{str(r['library']['node_nm']) + ' nm ' + str(r['library']['vdd']) + ' V':>{w}}" for r in reps))
+    metrics = (("area_lib_mm2", "area @node mm2", "area_mm2", "{:.3f}"),
+               ("area28_mm2", "area 28 nm mm2", "area_mm2", "{:.3f}"),
+               ("power_lib_mw", "power @node mW", "power_mw", "{:.1f}"),
+               ("power28_mw", "power 28 nm mW", "power_mw", "{:.1f}"),
+               ("fmax_lib_mhz", "Fmax @node MHz", None, "{:.0f}"),
+               ("fmax28_mhz", "Fmax 28 nm MHz", None, "{:.0f}"),
+               ("area_per_mac28_um2", "area per MAC 28 nm um2 (with buffer)", "per_mac", "{:.1f}"))
+    modules = [row["module"] for row in reps[0]["rows"]]
+    for m in modules:
+        rows = [next((x for x in r["rows"] if x["module"] == m), None) for r in reps]
+        for key, label, pkey, fmt in metrics:
+            vals = [fmt.format(x[key]) if x and x.get("status") == "ok" and x.get(key) is not None else "-"
+                    for x in rows]
+            if all(v == "-" for v in vals):
+                continue
+            ref = rows[0]["paper"] if rows[0] else {}
+            if pkey == "per_mac":
+                pv = next((x.get("paper_area_per_mac_um2") for x in rows if x and x.get("paper_area_per_mac_um2")), None)
+                paper = f"{pv:.1f}" if pv else ""
+            else:
+                paper = fmt.format(ref[pkey]) if pkey and ref.get(pkey) else ""
+            L.append(f"{(m[:22] + ': ' + label)[:44]:<44}" + "".join(f"{v:>{w}}" for v in vals) + f"{paper:>9}")
+    for key, label in ((None, "Total"), ("paper_equivalent", "Total, paper-eq. PE")):
+        for k, lab, pk in (("area28_mm2", "area 28 nm mm2", "area_mm2"), ("power28_mw", "power 28 nm mW", "power_mw")):
+            tots = [(r["total"].get(key) if key else r["total"]) for r in reps]
+            vals = [f"{t[k]:.3f}" if t and k in t else "-" for t in tots]
+            L.append(f"{(label + ': ' + lab):<44}" + "".join(f"{v:>{w}}" for v in vals)
+                     + f"{PAPER_TOTAL[pk]:>9}")
+    return "\n".join(L) + "\n"
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--units", required=True, help="units.json of the default configuration")
+    ap.add_argument("--units", help="units.json of the default configuration")
+    ap.add_argument("--compare", nargs="+", help="print the synth_report.json of several libraries side by side")
     ap.add_argument("--check", help="units.json of the small configuration (scaling check)")
     ap.add_argument("--json", help="write the table as JSON here")
     ap.add_argument("--text", help="write the table as text here")
@@ -240,6 +336,11 @@ def main(argv=None):
                     help="fraction of cycles the SRAM ports are used (default 1: peak)")
     args = ap.parse_args(argv)
     try:
+        if args.compare:
+            sys.stdout.write(compare(args.compare))
+            return 0
+        if not args.units:
+            raise ReportError("--units or --compare is required")
         if not (0.0 <= args.sram_duty <= 1.0):
             raise ReportError(f"--sram-duty must be in [0, 1], got {args.sram_duty}")
         try:
@@ -252,13 +353,14 @@ def main(argv=None):
         if "table" not in cfg:
             raise ReportError(f"config {data['config']} has no 'table' section")
         params = data["params_vh"]
-        sf = models.scale_factors(28)
+        lib = library_of(data)
+        sf = models.scale_factors(28, lib["node_nm"], lib["vdd"])
+        sf_sram = models.scale_factors(28, 45, models.HOROWITZ_VDD)
         freq_hz = 1e9 / data["period_ns"]
         units = units_by_name(data)
-        rows = [build_row(r, units, params, sf, freq_hz, args.sram_duty) for r in cfg["table"]]
-        ok = [r for r in rows if r["status"] == "ok"]
-        totals = {k: sum(r[k] for r in ok) for k in ("area45_mm2", "area28_mm2", "power45_mw", "power28_mw")}
-        totals["incomplete"] = len(ok) != len(rows)
+        rows = [build_row(r, units, params, sf, sf_sram, (lib["node_nm"], lib["vdd"]), freq_hz, args.sram_duty)
+                for r in cfg["table"]]
+        totals = totals_of(rows)
         check = None
         if args.check:
             try:
@@ -268,7 +370,7 @@ def main(argv=None):
                 raise ReportError(f"cannot read {args.check}: {e}") from e
         text = render(rows, totals, sf, data, check, args.sram_duty)
         sys.stdout.write(text)
-        out = {"rows": rows, "total": totals, "paper_total": PAPER_TOTAL, "scale_factors": sf,
+        out = {"rows": rows, "total": totals, "units": os.path.abspath(args.units), "paper_total": PAPER_TOTAL, "scale_factors": sf, "sram_scale_factors": sf_sram, "library": lib,
                "sram_duty": args.sram_duty, "scaling_check": check, "liberty": data["liberty"],
                "period_ns": data["period_ns"], "activity": data["activity"]}
         if args.json:

@@ -6,13 +6,22 @@
 # mapping instead of -fast; SYNTH_SRAM_DUTY (default 1) scales SRAM accesses;
 # SYNTH_FRESH=1 re-runs Yosys on every unit (by default a unit whose script,
 # RTL files and liberty are unchanged since the last run keeps its netlist).
+# SYNTH_DONT_USE="pattern ..." keeps cells out of the mapping; SYNTH_TOP=1 also
+# synthesizes the whole accelerator top (optional unit, not in the table; long);
+# SYNTH_CHECK=0 skips the small configurations (hierarchical scaling check).
 # Reports: BUILD_DIR/synth/synth_report.{txt,json}, per-unit files under
-# BUILD_DIR/synth/{default,small}/.
+# BUILD_DIR/synth/{default,small}/ for the shipped library; another library's
+# results go to BUILD_DIR/synth-<liberty file name>/. At the end the reports of
+# every library run so far in BUILD_DIR are compared side by side.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
-out="$build/synth"
 lib=${LIBERTY:-$root/synth/lib/specvla_generic45.lib}
+out="$build/synth"
+if [ -n "${LIBERTY:-}" ]; then
+  name=$(basename "$lib"); name=${name%.gz}; name=${name%.lib}
+  out="$build/synth-$name"
+fi
 abc=${SYNTH_ABC:-fast}
 duty=${SYNTH_SRAM_DUTY:-1}
 py=/usr/bin/python3
@@ -25,14 +34,27 @@ done
 mkdir -p "$out"
 t0=$(date +%s)
 echo "== synthesis, paper default parameters (liberty: $lib)"
+skip=(--skip specvla_top)
+[ "${SYNTH_TOP:-0}" = 1 ] && skip=()
 $py "$root/synth/flow.py" --config "$root/synth/config/default.json" --out "$out/default" \
-    --liberty "$lib" --abc "$abc" $reuse
-echo "== small configurations (hierarchical vs flat scaling check)"
-$py "$root/synth/flow.py" --config "$root/synth/config/small.json" --out "$out/small" \
-    --liberty "$lib" --abc "$abc" $reuse
+    --liberty "$lib" --abc "$abc" $reuse "${skip[@]}"
+check=()
+if [ "${SYNTH_CHECK:-1}" != 0 ]; then
+  echo "== small configurations (hierarchical vs flat scaling check)"
+  $py "$root/synth/flow.py" --config "$root/synth/config/small.json" --out "$out/small" \
+      --liberty "$lib" --abc "$abc" $reuse
+  check=(--check "$out/small/units.json")
+fi
 echo
-$py "$root/synth/report.py" --units "$out/default/units.json" --check "$out/small/units.json" \
+$py "$root/synth/report.py" --units "$out/default/units.json" "${check[@]}" \
     --sram-duty "$duty" --json "$out/synth_report.json" --text "$out/synth_report.txt"
 t1=$(date +%s)
+reports=("$build"/synth/synth_report.json "$build"/synth-*/synth_report.json)
+existing=()
+for r in "${reports[@]}"; do [ -f "$r" ] && existing+=("$r"); done
+if [ ${#existing[@]} -gt 1 ]; then
+  echo
+  $py "$root/synth/report.py" --compare "${existing[@]}"
+fi
 echo
 echo "reports: $out/synth_report.txt, $out/synth_report.json (flow runtime $((t1 - t0)) s)"

@@ -15,6 +15,16 @@ checks (tests/cmake/synth.cmake registers each as a ctest):
   models        scaling and SRAM models reproduce their published anchor points
   report        the table generator runs on the small results; bad inputs fail
   scaling       the hierarchical-vs-flat area error of the small configurations
+  liberty_reader  synth/liberty.py on hand-written liberty snippets (quoted names,
+                attributes after nested groups, cells without function, missing
+                functions and malformed files reported)
+  sky130        the per-module flow (synth/config/reallib_quick.json) on the real
+                SkyWater sky130 hd liberty found in ../shared beside the source
+                tree (skipped, exit 77, if absent), gate-level equivalence of its
+                netlists over cell models generated from the liberty
+  osu018        the same on the OSU 0.18 um cells of `scripts/setup.sh osu018`
+                (skipped if they were not fetched), simulated with the library's
+                own Verilog models
   full          synth/run_synth.sh, the whole paper-size table (label long)
 """
 import json
@@ -190,10 +200,11 @@ def t_report(work):
     row = r["rows"][0]
     u = {x["name"]: x for x in data["units"]}
     expect = u["pe_line_small"]["area_um2"] + 4 * u["pe_unit_g4"]["fanout_buffers_area_um2"]
-    check(abs(row["logic_area45_mm2"] - expect * 1e-6) < 1e-12,
+    check(abs(row["logic_area_lib_mm2"] - expect * 1e-6) < 1e-12,
           "logic area = the hierarchical netlist's area + the leaf's fan-out buffers per instance")
-    check(abs(row["logic_area28_mm2"] / row["logic_area45_mm2"] - r["scale_factors"]["area"]) < 1e-9,
+    check(abs(row["logic_area28_mm2"] / row["logic_area_lib_mm2"] - r["scale_factors"]["area"]) < 1e-9,
           "28 nm logic area = 45 nm area x area factor")
+    check("Library: specvla_generic45 (45 nm, 1.1 V" in p.stdout, "the table names its library, node and supply")
     check(r["rows"][1]["status"] == "not synthesized" and "NOT SYNTHESIZED" in p.stdout,
           "a module without RTL is shown as not synthesized, not as a number")
     check(r["total"]["incomplete"], "the total says it is incomplete")
@@ -228,9 +239,144 @@ def t_full(work):
     check(os.path.exists(os.path.join(work, "synth", "synth_report.json")), "JSON report written")
 
 
+LIB_OK = r"""library (test_lib) {
+  capacitive_load_unit (1, "ff") ;
+  nom_voltage : 1.2 ;
+  /* a comment { with a brace */
+  cell ("BUFQ") {
+    pin ("A") { direction : "input" ; capacitance : 1.5 ; }
+    pin ("Y") { direction : "output" ; function : "(A)" ;
+      timing () { related_pin : "A" ; cell_rise ("t") { values ("0.1, \
+        0.2") ; } } }
+    area : 2.5 ;
+  }
+  cell (FILL1) { area : 0.5 ; }
+  cell (TIEHL) { area : 1 ; pin (H) { direction : output ; function : "1" ; }
+                 pin (L) { direction : output ; function : "0" ; } }
+  cell (DFRN) {
+    area : 6 ;
+    ff (IQ, IQN) { next_state : "D" ; clocked_on : "CK" ; clear : "!RN" ; }
+    pin (D) { direction : input ; } pin (CK) { direction : input ; clock : true ; }
+    pin (RN) { direction : input ; } pin (Q) { direction : output ; function : "IQ" ; }
+  }
+  cell (DF) {
+    area : 5 ;
+    ff (IQ, IQN) { next_state : "D" ; clocked_on : "CK" ; }
+    pin (D) { direction : input ; } pin (CK) { direction : input ; } pin (Q) { direction : output ; function : "IQ" ; }
+  }
+}
+"""
+
+
+def t_liberty_reader(work):
+    import liberty
+    import lib_models
+    s = liberty.summarize("ok.lib", LIB_OK)
+    check(set(s["cells"]) == {"BUFQ", "FILL1", "TIEHL", "DFRN", "DF"}, f"cells {sorted(s['cells'])}")
+    check(s["cells"]["BUFQ"]["area"] == 2.5, "area after a nested pin/timing group is read")
+    check(s["cap_unit_pf"] == 1e-3 and s["nom_voltage"] == 1.2, "units and supply")
+    check(s["cells"]["FILL1"]["pins"] == {}, "a cell without pins or function is kept")
+    picks = liberty.find_cells(s)
+    check(picks == {"buffer": "BUFQ", "tie_high": "TIEHL", "tie_low": "TIEHL", "dff": "DF",
+                    "dff_async_reset_low": "DFRN"}, f"cells picked by function: {picks}")
+    try:
+        liberty.find_cells(s, dont_use=["DFRN"])
+        check(False, "a library without an async-reset flop is rejected")
+    except liberty.LibertyError as e:
+        check("asynchronous active-low reset" in str(e), f"the missing function is named: {e}")
+    text = liberty.filtered_text(LIB_OK, s, ["DF"])
+    check("cell (DF)" not in text and "cell (DFRN)" in text and liberty.summarize("f.lib", text),
+          "a filtered library drops exactly the excluded cell and still parses")
+    for bad, what in ((LIB_OK[: len(LIB_OK) // 2], "truncated"), (LIB_OK + "}", "extra brace"),
+                      ("cell (X) { area : 1 ; }", "no library group"), ("library (x) { a : ; }", "empty value")):
+        try:
+            liberty.summarize("bad.lib", bad)
+            check(False, f"{what} liberty is rejected")
+        except liberty.LibertyError as e:
+            check("bad.lib" in str(e), f"{what} liberty is rejected: {e}")
+    check(lib_models.to_verilog("!(A B) + C'^D", {"A", "B", "C", "D"}) == "(~((A & B)) | (~C ^ D))",
+          "liberty function syntax (juxtaposition, postfix ', +) translated to Verilog")
+    bad = os.path.join(work, "no_reset_flop.lib")
+    with open(bad, "w") as f:
+        f.write(liberty.filtered_text(LIB_OK, s, ["DFRN"]))
+    p = run([PY, os.path.join(SYNTH, "flow.py"), "--config", os.path.join(SYNTH, "config", "selftest.json"),
+             "--out", os.path.join(work, "no_reset"), "--liberty", bad, "--node-nm", "45"])
+    check(p.returncode == 2 and "asynchronous active-low reset" in p.stderr,
+          f"the flow stops on a library lacking a reset flop, naming the function ({p.stderr.strip()})")
+    p = run([PY, os.path.join(SYNTH, "flow.py"), "--config", os.path.join(SYNTH, "config", "selftest.json"),
+             "--out", os.path.join(work, "no_reset"), "--liberty", os.path.join(SYNTH, "flow.py")])
+    check(p.returncode == 2 and "error" in p.stderr, f"a file that is no liberty is rejected ({p.stderr.strip()})")
+
+
+def shared_liberty(name):
+    """A file of the shared folder beside the source tree (CI: ../shared), or None."""
+    for base in (os.environ.get("SPECVLA_SHARED_DIR"), os.path.join(ROOT, "..", "shared"),
+                 os.path.join(ROOT, "..", "..", "shared")):
+        if base and os.path.isfile(os.path.join(base, "liberty", name)):
+            return os.path.abspath(os.path.join(base, "liberty", name))
+    return None
+
+
+def real_library_flow(work, lib, name_prefix, cell_models=None):
+    out = os.path.join(work, "out")
+    p = run([PY, os.path.join(SYNTH, "flow.py"), "--config", os.path.join(SYNTH, "config", "reallib_quick.json"),
+             "--out", out, "--liberty", lib])
+    print(p.stdout + p.stderr)
+    check(p.returncode == 0, "flow on the real library exits 0")
+    if p.returncode != 0:
+        return
+    with open(os.path.join(out, "units.json")) as f:
+        data = json.load(f)
+    check(data["library"]["name"].startswith(name_prefix), f"library {data['library']['name']}")
+    u = {x["name"]: x for x in data["units"]}
+    for name, x in u.items():
+        foreign = [c for c in x["cells_by_type"] if c not in data["library"]["cells"].values()
+                   and c.startswith("$")]
+        check(not foreign, f"{name}: only library cells ({len(x['cells_by_type'])} types), no Yosys internal cells")
+        check(x["sta"]["hold_slack_ns"] is not None, f"{name}: hold slack {x['sta']['hold_slack_ns']} ns reported")
+    pe, acc = u["pe_unit_g2"], u["pe_unit_g2_acc"]
+    check(pe["sta"]["sram_input_delay_ns"] == data["library"]["sram_access_ns"] > 0,
+          f"w_data_i arrives after the SRAM access time {pe['sta']['sram_input_delay_ns']} ns")
+    check(acc["area_um2"] < pe["area_um2"], f"the accumulator-only PE ({acc['area_um2']:.0f} um2) is smaller than "
+          f"the PE with its result FIFO ({pe['area_um2']:.0f} um2)")
+    rep = run([PY, os.path.join(SYNTH, "report.py"), "--units", os.path.join(out, "units.json")])
+    print(rep.stdout + rep.stderr)
+    check(rep.returncode == 0 and f"Library: {data['library']['name']}" in rep.stdout
+          and "Total, paper-eq. PE" in rep.stdout, "the table prints with the library's name")
+    extra = ["--cell-models", cell_models] if cell_models else []
+    for unit in ("synth_tiny_counter", "pe_unit_g2", "pe_unit_g2_acc"):
+        g = gls(work, "out", unit, ["--cycles", "400"] + extra, {"SPECVLA_SEEDS": "2"})
+        check(g.returncode == 0 and "GLS PASS" in g.stdout, f"{unit}: {name_prefix} netlist equals RTL")
+
+
+def t_sky130(work):
+    gz = shared_liberty("sky130_fd_sc_hd__tt_025C_1v80.lib.gz")
+    if gz is None:
+        print(f"SKIPPED: sky130 liberty not found in {os.path.join(ROOT, '..', 'shared', 'liberty')} "
+              "(set SPECVLA_SHARED_DIR to the folder holding liberty/)")
+        return 77
+    import gzip
+    lib = os.path.join(work, "sky130_fd_sc_hd__tt_025C_1v80.lib")
+    with gzip.open(gz, "rb") as f, open(lib, "wb") as g:
+        shutil.copyfileobj(f, g)
+    print(f"sky130 liberty {gz} -> {lib}")
+    real_library_flow(work, lib, "sky130_fd_sc_hd")
+
+
+def t_osu018(work):
+    cache = os.environ.get("SPECVLA_CACHE") or os.path.join(
+        os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"), "specvla")
+    d = os.path.join(cache, "osu018", "usr", "share", "qflow", "tech", "osu018")
+    if not os.path.isfile(os.path.join(d, "osu018_stdcells.lib")):
+        print(f"SKIPPED: osu018 cells not in {d} (run: bash scripts/setup.sh osu018)")
+        return 77
+    real_library_flow(work, os.path.join(d, "osu018_stdcells.lib"), "osu018",
+                      os.path.join(d, "osu018_stdcells.v"))
+
+
 CHECKS = {"run_flow": t_run_flow, "hand_count": t_hand_count, "gls_tiny": t_gls_tiny, "gls_real": t_gls_real,
           "liberty_sync": t_liberty_sync, "models": t_models, "report": t_report, "scaling": t_scaling,
-          "full": t_full}
+          "full": t_full, "liberty_reader": t_liberty_reader, "sky130": t_sky130, "osu018": t_osu018}
 
 
 def main():
@@ -243,7 +389,8 @@ def main():
         print("yosys, sta and iverilog are required (scripts/setup.sh)", file=sys.stderr)
         return 2
     print(f"synth check {sys.argv[1]} in {work}")
-    CHECKS[sys.argv[1]](work)
+    if CHECKS[sys.argv[1]](work) == 77:
+        return 77
     print(f"{len(failures)} failure(s)")
     return 1 if failures else 0
 

@@ -13,3 +13,11 @@ add_test(NAME synth_models COMMAND ${_synth_py} models ${_synth_work})
 set_tests_properties(synth_models PROPERTIES LABELS "quick;synth" TIMEOUT 60)
 add_test(NAME synth_full_table COMMAND ${_synth_py} full ${PROJECT_BINARY_DIR}/synth-long)
 set_tests_properties(synth_full_table PROPERTIES LABELS "long;synth" TIMEOUT 7200)
+add_test(NAME synth_liberty_reader COMMAND ${_synth_py} liberty_reader ${PROJECT_BINARY_DIR}/synth-test-lib)
+set_tests_properties(synth_liberty_reader PROPERTIES LABELS "quick;synth" TIMEOUT 120)
+# Real libraries: sky130 from ../shared beside the source tree (skipped if absent),
+# osu018 from scripts/setup.sh osu018 (skipped if not fetched).
+foreach(_lib sky130 osu018)
+  add_test(NAME synth_${_lib} COMMAND ${_synth_py} ${_lib} ${PROJECT_BINARY_DIR}/synth-test-${_lib})
+  set_tests_properties(synth_${_lib} PROPERTIES LABELS "quick;synth" SKIP_RETURN_CODE 77 TIMEOUT 1200)
+endforeach()
