@@ -238,6 +238,7 @@ def render(rows, totals, sf, data, check, sram_duty):
                  f"power {t['power28_mw'] / PAPER_TOTAL['power_mw']:.2f}")
     if totals.get("incomplete"):
         L.append("  (total covers only the synthesized modules)")
+    L += gap_lines(rows, lib)
     L.append("")
     L.append(f"Timing ({lib['name']}, OpenSTA, critical path of the STA'd unit; paper: {PAPER_FREQ_MHZ:.0f} MHz "
              f"at 28 nm):")
@@ -260,6 +261,40 @@ def render(rows, totals, sf, data, check, sram_duty):
                      f"({c['hier_cells']} cells), flat {c['flat_area_um2']:.1f} um2 "
                      f"({c['flat_cells']} cells): error {100 * c['area_error']:+.2f} %")
     return "\n".join(L) + "\n"
+
+
+def gap_lines(rows, lib):
+    """The 28 nm total split into its parts, each beside the paper's row it belongs to."""
+    ok = {r["module"]: r for r in rows if r["status"] == "ok"}
+    built = [r for r in ok.values() if not r.get("variant_of")]
+    if not built:
+        return []
+    eq = {r["variant_of"]: r for r in ok.values() if r.get("variant_of")}
+    L = ["", f"Gap to the paper at 28 nm, part by part ({lib['name']}; paper: its module rows):",
+         f"  {'part':<58}{'mm2':>8}{'mW':>9}   paper row (mm2 / mW)"]
+    tot_a = tot_p = 0.0
+    for r in built:
+        paper = f"{r['module']} {r['paper']['area_mm2']:.2f} / {r['paper']['power_mw']:.2f}"
+        parts = []
+        v = eq.get(r["module"])
+        if v:
+            parts.append((f"{r['module']}: result FIFO + line/array glue (built - paper-eq.)",
+                          r["logic_area28_mm2"] - v["logic_area28_mm2"], r["logic_power28_mw"] - v["logic_power28_mw"]))
+            parts.append((f"{r['module']}: paper-equivalent logic ({v['logic_count']} x {v['logic_unit']})",
+                          v["logic_area28_mm2"], v["logic_power28_mw"]))
+        else:
+            parts.append((f"{r['module']}: logic ({r['logic_count']} x {r['logic_unit']})",
+                          r["logic_area28_mm2"], r["logic_power28_mw"]))
+        for m in r["srams"]:
+            parts.append((f"{r['module']}: {m['name']} (SRAM model)", m["area28_um2"] * 1e-6, m["power28_w"] * 1e3))
+        for k, (name, a, pw) in enumerate(parts):
+            L.append(f"  {name[:58]:<58}{a:>8.3f}{pw:>9.1f}   {paper if k == 0 else ''}")
+            tot_a += a
+            tot_p += pw
+    L.append(f"  {'sum (= Total)':<58}{tot_a:>8.3f}{tot_p:>9.1f}   "
+             f"paper {PAPER_TOTAL['area_mm2']:.2f} / {PAPER_TOTAL['power_mw']:.2f}: ratio "
+             f"{tot_a / PAPER_TOTAL['area_mm2']:.2f} / {tot_p / PAPER_TOTAL['power_mw']:.2f}")
+    return L
 
 
 def totals_of(rows):

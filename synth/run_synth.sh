@@ -6,8 +6,8 @@
 # mapping instead of -fast; SYNTH_SRAM_DUTY (default 1) scales SRAM accesses;
 # SYNTH_FRESH=1 re-runs Yosys on every unit (by default a unit whose script,
 # RTL files and liberty are unchanged since the last run keeps its netlist).
-# SYNTH_DONT_USE="pattern ..." keeps cells out of the mapping; SYNTH_TOP=1 also
-# synthesizes the whole accelerator top (optional unit, not in the table; long);
+# SYNTH_DONT_USE="pattern ..." keeps cells out of the mapping; SYNTH_TOP=0 skips
+# the whole accelerator top (optional unit, not in the table; the longest one);
 # SYNTH_CHECK=0 skips the small configurations (hierarchical scaling check).
 # Reports: BUILD_DIR/synth/synth_report.{txt,json}, per-unit files under
 # BUILD_DIR/synth/{default,small}/ for the shipped library; another library's
@@ -34,8 +34,8 @@ done
 mkdir -p "$out"
 t0=$(date +%s)
 echo "== synthesis, paper default parameters (liberty: $lib)"
-skip=(--skip specvla_top)
-[ "${SYNTH_TOP:-0}" = 1 ] && skip=()
+skip=()
+[ "${SYNTH_TOP:-1}" = 0 ] && skip=(--skip specvla_top)
 $py "$root/synth/flow.py" --config "$root/synth/config/default.json" --out "$out/default" \
     --liberty "$lib" --abc "$abc" $reuse "${skip[@]}"
 check=()
