@@ -13,7 +13,7 @@ CTEST  = ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 all: build ## same as build
 
 help: ## this list
-	@awk -F':.*## ' '/^[a-zA-Z_-]+:.*## / { printf "  make %-10s %s\n", $$1, $$2 }' $(firstword $(MAKEFILE_LIST))
+	@awk -F':.*## ' '/^[a-zA-Z0-9_-]+:.*## / { printf "  make %-10s %s\n", $$1, $$2 }' $(firstword $(MAKEFILE_LIST))
 
 setup: ## install the missing Debian packages (as root) or print the apt-get line
 	@bash scripts/setup.sh
