@@ -326,8 +326,8 @@ def compare(paths):
     w = max(12, max(len(n) for n in names) + 1)
     L = ["Per-library comparison (one column per library; '@node' at the library's own node and supply, "
          "'28' scaled by Stillmaker & Baas from that node and supply)"]
-    L.append(f"{'':<44}" + "".join(f"{n:>{w}}" for n in names) + f"{'paper':>9}")
-    L.append(f"{'node, supply':<44}" + "".join(
+    L.append(f"{'':<56}" + "".join(f"{n:>{w}}" for n in names) + f"{'paper':>9}")
+    L.append(f"{'node, supply':<56}" + "".join(
         f"{str(r['library']['node_nm']) + ' nm ' + str(r['library']['vdd']) + ' V':>{w}}" for r in reps))
     metrics = (("area_lib_mm2", "area @node mm2", "area_mm2", "{:.3f}"),
                ("area28_mm2", "area 28 nm mm2", "area_mm2", "{:.3f}"),
@@ -335,7 +335,7 @@ def compare(paths):
                ("power28_mw", "power 28 nm mW", "power_mw", "{:.1f}"),
                ("fmax_lib_mhz", "Fmax @node MHz", None, "{:.0f}"),
                ("fmax28_mhz", "Fmax 28 nm MHz", None, "{:.0f}"),
-               ("area_per_mac28_um2", "area per MAC 28 nm um2 (with buffer)", "per_mac", "{:.1f}"))
+               ("area_per_mac28_um2", "area/MAC 28 nm um2 (with buffer)", "per_mac", "{:.1f}"))
     modules = [row["module"] for row in reps[0]["rows"]]
     for m in modules:
         rows = [next((x for x in r["rows"] if x["module"] == m), None) for r in reps]
@@ -350,12 +350,12 @@ def compare(paths):
                 paper = f"{pv:.1f}" if pv else ""
             else:
                 paper = fmt.format(ref[pkey]) if pkey and ref.get(pkey) else ""
-            L.append(f"{(m[:22] + ': ' + label)[:44]:<44}" + "".join(f"{v:>{w}}" for v in vals) + f"{paper:>9}")
+            L.append(f"{(m[:22] + ': ' + label)[:56]:<56}" + "".join(f"{v:>{w}}" for v in vals) + f"{paper:>9}")
     for key, label in ((None, "Total"), ("paper_equivalent", "Total, paper-eq. PE")):
         for k, lab, pk in (("area28_mm2", "area 28 nm mm2", "area_mm2"), ("power28_mw", "power 28 nm mW", "power_mw")):
             tots = [(r["total"].get(key) if key else r["total"]) for r in reps]
             vals = [f"{t[k]:.3f}" if t and k in t else "-" for t in tots]
-            L.append(f"{(label + ': ' + lab):<44}" + "".join(f"{v:>{w}}" for v in vals)
+            L.append(f"{(label + ': ' + lab):<56}" + "".join(f"{v:>{w}}" for v in vals)
                      + f"{PAPER_TOTAL[pk]:>9}")
     return "\n".join(L) + "\n"
 
