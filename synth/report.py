@@ -329,9 +329,9 @@ def compare(paths):
     L.append(f"{'':<56}" + "".join(f"{n:>{w}}" for n in names) + f"{'paper':>9}")
     L.append(f"{'node, supply':<56}" + "".join(
         f"{str(r['library']['node_nm']) + ' nm ' + str(r['library']['vdd']) + ' V':>{w}}" for r in reps))
-    metrics = (("area_lib_mm2", "area @node mm2", "area_mm2", "{:.3f}"),
+    metrics = (("area_lib_mm2", "area @node mm2", None, "{:.3f}"),
                ("area28_mm2", "area 28 nm mm2", "area_mm2", "{:.3f}"),
-               ("power_lib_mw", "power @node mW", "power_mw", "{:.1f}"),
+               ("power_lib_mw", "power @node mW", None, "{:.1f}"),
                ("power28_mw", "power 28 nm mW", "power_mw", "{:.1f}"),
                ("fmax_lib_mhz", "Fmax @node MHz", None, "{:.0f}"),
                ("fmax28_mhz", "Fmax 28 nm MHz", None, "{:.0f}"),
