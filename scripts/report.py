@@ -186,8 +186,15 @@ def section_synth(synth, path):
     rows.append(["<b>total</b>", "", num(t.get("area28_mm2"), "%.3f"), num(pt.get("area_mm2")),
                  num(t.get("power28_mw"), "%.1f"), num(pt.get("power_mw")), ""])
     return (table(["module", "", "area 28 nm [mm²]", "paper", "power 28 nm [mW]", "paper", "Fmax 28 nm [MHz]"], rows) +
-            "<p>From %s (scaled from the 45 nm flow; docs/synth.md explains each difference to the paper).</p>"
-            % esc(path))
+            "<p>From %s: synthesized with %s, scaled to 28 nm; docs/synth.md explains each difference to the "
+            "paper.</p>" % (esc(path), esc(lib_name(synth))))
+
+
+def lib_name(synth):
+    lib = synth.get("library", synth.get("liberty", "the shipped generic 45 nm library"))
+    if isinstance(lib, dict):
+        lib = lib.get("name", lib.get("path", lib))
+    return lib
 
 
 def section_sweeps(res, out_dir):
