@@ -354,9 +354,9 @@ int run_golden(const wl::Workload& w, bool rtl) {
     for (const auto& s : rep.steps)
       worst = std::max(worst, std::abs(static_cast<double>(s.timing.cycles) - static_cast<double>(s.rtl_cycles)) /
                                   static_cast<double>(s.rtl_cycles));
-    const bool ok = worst <= 0.05;
+    const bool ok = worst == 0;  // the testbench memory is deterministic: the model is exact
     fmt::print("performance model vs RTL cycles: max |error| {:.2f} % over {} layer steps ({})\n", 100 * worst,
-               rep.steps.size(), ok ? "within 5 %" : "EXCEEDS the 5 % target");
+               rep.steps.size(), ok ? "exact, to the cycle" : "NOT EXACT");
     if (!ok) return 4;
   }
   return 0;

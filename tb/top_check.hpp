@@ -33,12 +33,14 @@ inline void check_counters(const RunResult& r, const StepResult& ref, const Laye
 
 // Relative error of the performance model (exact beat counts) vs the RTL's
 // CYCLES counter; asserts |error| <= tol and prints the comparison. With a
-// noisy memory (wait states) both sides are random variables: pass the mean
-// and spread of several RTL runs (rtl_sd > 0) and the model's Monte-Carlo
-// mean is compared with that mean.
+// deterministic memory (fixed latency, bandwidth limit) the model is exact:
+// tol = 0. With a noisy memory (wait states) both sides are random variables:
+// pass the mean and spread of several RTL runs (rtl_sd > 0); the model's
+// Monte-Carlo mean is compared with that mean within 2 % (the RTL mean is
+// sampled to a standard error of 0.5 %, sample_cycles).
 inline double check_perf_cycles(double rtl, double rtl_sd, const StepResult& ref, const LayerRegs& regs,
                                 const TopConfig& c, const MemTiming& mt, uint64_t seed, const std::string& tag,
-                                int64_t real_cols = -1, double tol = 0.05) {
+                                int64_t real_cols = -1, double tol = 0.02) {
   const perf::HwConfig hw = hw_of(c, mt);
   const perf::BeatCounts bc = perf::beat_counts(ref.streams, ref.qr, c.lanes);
   const perf::LayerTiming lt = perf::layer_timing(regs, real_cols > 0 ? real_cols : regs.tiles * c.pe_per_line, bc, hw);
@@ -53,14 +55,15 @@ inline double check_perf_cycles(double rtl, double rtl_sd, const StepResult& ref
 
 inline double check_perf(const RunResult& r, const StepResult& ref, const LayerRegs& regs,
                          const TopConfig& c, const MemTiming& mt, uint64_t seed, const std::string& tag,
-                         int64_t real_cols = -1, double tol = 0.05) {
+                         int64_t real_cols = -1, double tol = 0.0) {
   fmt::print("[perf] {} seed {}: rtl phases pre {} wload {} comp {}\n", tag, seed, r.cnt[PRE_CYC], r.cnt[WLOAD_CYC],
              r.cnt[COMP_CYC]);
   return check_perf_cycles(r.cnt[CYCLES], 0.0, ref, regs, c, mt, seed, tag, real_cols, tol);
 }
 
 // One random layer case on the RTL, checked completely: Y_t bit-exact and the
-// counters in every run, cycles within 5 % of the performance model. With a
+// counters in every run, cycles equal to the performance model's (deterministic
+// memory) or their mean within 2 % of its Monte-Carlo mean (wait states). With a
 // deterministic memory one run; with wait states (mt.stochastic) runs with
 // memory seeds seed*1000 + i until sample_cycles is satisfied, comparing means.
 template <class V>
@@ -80,7 +83,7 @@ void check_layer_case(TopHarness<V>& h, const LayerCase& lc, const StepResult& r
     check_counters(r, ref, lc.regs, c, seed);
     if (!noisy) {
       fmt::print("[perf] {} latency {} bandwidth {:.1f} B/cycle\n", name, mt.latency, mt.bytes_per_cycle);
-      check_perf(r, ref, lc.regs, c, mt, seed, name, lc.cols);
+      check_perf(r, ref, lc.regs, c, mt, seed, name, lc.cols);  // deterministic memory: to the cycle
     }
     return r.cnt[CYCLES];
   };

@@ -1,7 +1,7 @@
 // The Verilated top as a wl::Engine (the sequence runner's layer-step
 // callback): one harness reused for every layer step. With a noisy memory
 // every step runs with several memory seeds (Y_t must be the same each time)
-// until its mean cycles are known to 1 % (sample_cycles): the cycles are then
+// until its mean cycles are known to 0.5 % (sample_cycles): the cycles are then
 // a random variable and the performance model predicts their mean.
 #pragma once
 #include <cmath>
@@ -31,7 +31,7 @@ struct TopEngine {
       YMat y;
       auto run_once = [&](int i) -> double {
         MemTiming m = mt;
-        m.seed = mt.seed * 100000 + step * 128 + static_cast<uint64_t>(i);
+        m.seed = mt.seed * 1000000 + step * 1024 + static_cast<uint64_t>(i);  // 1024 > sample_cycles max_runs
         Memory mem(m);
         const RunResult res = h.run_layer(mem, cur, prev, wp, yp, r);
         if (res.err) throw std::runtime_error("RTL refused the registers: " + describe(r));

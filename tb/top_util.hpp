@@ -62,9 +62,9 @@ inline CycleStats stats_of(const std::vector<double>& v) {
 // Runs run_once() (one RTL run of a layer under a noisy memory, returning its
 // CYCLES) at least min_runs times and until the standard error of the mean is
 // at most rel_se of the mean (or max_runs, with a warning): the RTL's mean is
-// then known well enough to judge a 5 % model error.
+// then known well enough to judge a 2 % model error (4 standard errors).
 template <class F>
-CycleStats sample_cycles(F run_once, int min_runs = 16, int max_runs = 128, double rel_se = 0.01) {
+CycleStats sample_cycles(F run_once, int min_runs = 16, int max_runs = 512, double rel_se = 0.005) {
   std::vector<double> v;
   for (int i = 0; i < max_runs; ++i) {
     v.push_back(run_once(i));

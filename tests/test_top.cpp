@@ -47,10 +47,11 @@ TYPED_TEST_SUITE(Top, Configs);
 // Random layers under three memories: ideal (latency 1..12), bandwidth
 // limited (8..64 bytes per cycle, latency 1..40: the performance model's DRAM
 // model), noisy (random wait states on every channel). Y_t bit-exact in every
-// run; the performance model's cycles within 5 % of the RTL's. Under the
-// noisy memory a layer's cycles are a random variable: the layer runs with
-// different memory seeds until the mean is known to 1 % (sample_cycles) and
-// that mean is compared with the model's Monte-Carlo mean.
+// run; the performance model's cycles equal to the RTL's on the deterministic
+// memories. Under the noisy memory a layer's cycles are a random variable:
+// the layer runs with different memory seeds until the mean is known to
+// 0.5 % (sample_cycles) and that mean is within 2 % of the model's
+// Monte-Carlo mean.
 enum class Mem { Ideal, Bandwidth, Noisy };
 
 template <class V>

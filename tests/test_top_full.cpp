@@ -58,7 +58,7 @@ TEST(TopFull, RandomLayersNoisyMemory) { random_layers(9200, 3, Mem::Noisy); }
 // outputs: one row needs more than the 8 KB block buffer holds in the worst
 // case (8 x 28 = 224 blocks), so the host runs two K slices of 172 blocks.
 // Three frames (a refresh, then two steady ones), every pass bit-exact, the
-// summed cycles within 5 % of the model.
+// summed cycles equal to the model's.
 TEST(TopFull, DownProjKSplit) {
   wl::Workload w = wl::parse_workload(
       R"({"name": "downproj_slice", "tokens": 2, "layers": [{"name": "down_proj", "k": 11008, "m": 64}],
@@ -80,6 +80,6 @@ TEST(TopFull, DownProjKSplit) {
     const double err = (static_cast<double>(s.timing.cycles) - s.rtl_cycles) / s.rtl_cycles;
     fmt::print("[perf] down_proj K split frame {}{}: rtl {} model {} err {:+.2f}%; blocks zero {} low {} high {}\n",
                s.frame, s.refresh ? " (refresh)" : "", s.rtl_cycles, s.timing.cycles, 100 * err, s.zero, s.low, s.high);
-    EXPECT_LE(std::abs(err), 0.05) << "frame " << s.frame;
+    EXPECT_EQ(err, 0.0) << "frame " << s.frame;
   }
 }

@@ -4,6 +4,8 @@
 // without periodic refresh frames (docs/numerics.md §10).
 #include <random>
 
+#include <cstdlib>
+
 #include <gtest/gtest.h>
 
 #include "Vtop_l2p4.h"
@@ -56,7 +58,13 @@ void run(uint64_t seed, bool noisy, bool ksplit = false) {
     high += s.high;
     const double err = (static_cast<double>(s.timing.cycles) - s.rtl_cycles) / s.rtl_cycles;
     worst = std::max(worst, std::abs(err));
-    EXPECT_LE(std::abs(err), 0.05) << "frame " << s.frame << " layer " << s.layer << " seed " << seed
+    if (std::getenv("SPECVLA_VERBOSE"))
+      fmt::print("[seq] frame {} layer {}{}: rtl {} model {} err {:+.2f}%\n", s.frame, s.layer, s.refresh ? " (refresh)" : "",
+                 s.rtl_cycles, s.timing.cycles, 100 * err);
+    // Deterministic memory: to the cycle. Noisy: the RTL's mean over memory
+    // seeds (TopEngine, standard error 0.5 %) within 2 % of the model's
+    // Monte-Carlo mean (both rounded to whole cycles: 1 cycle is ~1 % here).
+    EXPECT_LE(std::abs(err), noisy ? 0.02 : 0.0) << "frame " << s.frame << " layer " << s.layer << " seed " << seed
                                    << ": rtl " << s.rtl_cycles << " model " << s.timing.cycles;
   }
   fmt::print("[seq] seed {} {} memory{}: {} frames x {} layers bit-exact ({} RTL layer runs); blocks zero {} low {} "
@@ -71,7 +79,7 @@ TEST(TopSequence, BitExactIdealMemory) {
   for (uint64_t seed : stb::seeds(11, 2)) run(seed, false);
 }
 // The host's K split through the RTL: every pass bit-exact with the model,
-// cycles summed over the passes within 5 % of the model.
+// cycles summed over the passes equal to the model's.
 TEST(TopSequence, KSplitBitExact) {
   for (uint64_t seed : stb::seeds(31, 2)) run(seed, false, true);
 }

@@ -41,11 +41,32 @@ double accept(BandwidthGate& g, double ready, Waits& w) {
   return c;
 }
 
-// One read stream of n words, requested from cycle 1, at most max_out in
-// flight (a slot frees with its response): the cycle of the last response.
-double stream_end_draw(int64_t n, const DramConfig& d, int max_out, Waits& w) {
+// One phase's view of the memory port's bandwidth gate. The testbench's gate
+// runs on across phases; a phase sees the previous one's state through
+// `gate_in` = the gate's `next` relative to this phase's cycle 0 (<= 0: it
+// cannot delay any request of this phase, which then behaves as with a fresh
+// gate) and hands its own on in `gate_out`, relative to the next phase's cycle 0.
+struct PhaseIo {
+  double cycles = 0;
+  double gate_out = -1;
+};
+BandwidthGate phase_gate(const DramConfig& d, double gate_in) {
+  BandwidthGate g(d.bytes_per_cycle, WORD_BYTES);
+  if (gate_in > 0) g.resume(gate_in);
+  return g;
+}
+PhaseIo phase_end(const BandwidthGate& g, double cycles, double gate_in) {
+  const double next = g.started() ? g.next() : gate_in;
+  return {cycles, next - cycles};
+}
+
+// A read stream of n words requested from cycle 1, at most max_out in flight
+// (a slot frees with its response). `hold(i, due)` returns the cycle from
+// which word i's response can be taken (the consumer's ready), `took(i, t)`
+// is told the cycle it was. Returns the cycle of the last response.
+template <class Hold, class Took>
+double stream_draw(int64_t n, const DramConfig& d, int max_out, BandwidthGate& gate, Waits& w, Hold hold, Took took) {
   if (n <= 0) return 0;
-  BandwidthGate gate(d.bytes_per_cycle, WORD_BYTES);
   std::vector<double> rsp(static_cast<size_t>(std::min<int64_t>(max_out, n)), 0.0);  // ring: response of i - max_out
   double req_prev = 0, rsp_prev = 0;
   for (int64_t i = 0; i < n; ++i) {
@@ -53,16 +74,20 @@ double stream_end_draw(int64_t n, const DramConfig& d, int max_out, Waits& w) {
     const size_t slot = static_cast<size_t>(i % max_out);
     if (i >= max_out) ready = std::max(ready, rsp[slot] + 1);
     req_prev = accept(gate, ready, w);
-    rsp_prev = std::max(req_prev + d.latency, rsp_prev + 1) + w.rsp();
+    rsp_prev = hold(i, std::max(req_prev + d.latency, rsp_prev + 1)) + w.rsp();
+    took(i, rsp_prev);
     rsp[slot] = rsp_prev;
   }
   return rsp_prev;
 }
+double stream_end_draw(int64_t n, const DramConfig& d, int max_out, BandwidthGate& gate, Waits& w) {
+  return stream_draw(n, d, max_out, gate, w, [](int64_t, double t) { return t; }, [](int64_t, double) {});
+}
 
 // The per-(group, tile) part of the model, from per-row per-lane beats
 // beats[r][l]. Returns the COMP cycles.
-double comp_cycles(const std::vector<std::vector<double>>& beats, const top::TopConfig& c,
-                   const DramConfig& d, bool refresh, Waits& wt) {
+PhaseIo comp_cycles(const std::vector<std::vector<double>>& beats, const top::TopConfig& c, const DramConfig& d,
+                    bool refresh, Waits& wt, double gate_in) {
   const int rows = static_cast<int>(beats.size());
   const int lanes = c.lanes, wpt = c.words_per_tile();
   const double P = c.pe_per_line;
@@ -74,7 +99,7 @@ double comp_cycles(const std::vector<std::vector<double>>& beats, const top::Top
   // RTL issues while outstanding + FIFO count < yf_depth), subject to the
   // bandwidth gate; it is usable the cycle after its response.
   const int yslots = std::min(c.yf_depth, c.max_out);
-  BandwidthGate gate(d.bytes_per_cycle, WORD_BYTES);
+  BandwidthGate gate = phase_gate(d, gate_in);
   std::vector<double> wtime;
   double yreq_prev = 0, yrsp_prev = 0;
   int64_t yi = 0;
@@ -110,18 +135,82 @@ double comp_cycles(const std::vector<std::vector<double>>& beats, const top::Top
     }
     wlast[r] = w;
   }
-  return std::ceil(wlast.back()) + 1;
+  return phase_end(gate, std::ceil(wlast.back()) + 1, gate_in);
 }
 
-double pre_cycles(int64_t words, double p_last_high, const DramConfig& d, int max_out, Waits& w) {
-  // Last response at R; the pair enters the preprocessing at R + 1, its last
-  // beat leaves 4 (5 for a high block) cycles later, the row count is
-  // updated on that edge and PRE ends one cycle after.
-  return stream_end_draw(words, d, max_out, w) + 7 + std::round(p_last_high);
+// PRE from the block mix (analytic model): last response at R; the pair
+// enters the preprocessing at R + 1, its last beat leaves 4 (5 for a high
+// block) cycles later, the row count is updated on that edge and PRE ends one
+// cycle after. The preprocessing's flow control is not modelled here (it
+// matters only when a lane receives blocks faster than one per two cycles:
+// refresh frames with fewer blocks per row than 2 x lanes).
+PhaseIo pre_cycles(int64_t words, double p_last_high, const DramConfig& d, int max_out, Waits& w, double gate_in) {
+  BandwidthGate gate = phase_gate(d, gate_in);
+  const double r = stream_end_draw(words, d, max_out, gate, w);
+  return phase_end(gate, r + 7 + std::round(p_last_high), gate_in);
 }
 
-double wload_cycles(int64_t words, const DramConfig& d, int max_out, Waits& w) {
-  return stream_end_draw(words, d, max_out, w) + 2;
+// PRE of one group exactly as the RTL runs it, from the group's block classes
+// (cls: rows x kb, row-major). Word i of the stream is X_t or X_{t-1} of block
+// i / wpb; the block's pair enters the pair register with the X_{t-1} word
+// (every word in a refresh frame), which the response channel accepts only
+// once the previous pair has left (rd_rsp_ready_o). The pair goes to lane
+// b mod lanes when the lane has a credit: a lane holds at most 5 blocks in its
+// three pipeline stages and its buffer (preproc_lane.v); a block is in S1..S3
+// the 3 cycles after it was taken, then (unless it is a zero block that is
+// not the lane's last of the row) in the buffer until its last beat (a high
+// block has two, one per cycle, in order) has left. PRE ends 2 cycles after
+// the last row-closing beat of every lane.
+PhaseIo pre_exact(const uint8_t* cls, int64_t rows, int kb, int lanes, bool refresh, const DramConfig& d, int max_out,
+                  Waits& w, double gate_in) {
+  constexpr size_t CREDITS = 5;
+  const int wpb = refresh ? 1 : 2;
+  struct Lane {
+    std::vector<double> busy;  // the cycle up to which each block in the lane holds a credit
+    double last_beat = -1e300, close = 0;
+  };
+  std::vector<Lane> ln(static_cast<size_t>(lanes));
+  double fire_prev = 0;  // the previous pair left the pair register in this cycle
+  BandwidthGate gate = phase_gate(d, gate_in);
+  auto hold = [&](int64_t i, double due) { return (i % wpb == wpb - 1) ? std::max(due, fire_prev) : due; };
+  auto took = [&](int64_t i, double t) {
+    if (i % wpb != wpb - 1) return;
+    const int64_t j = i / wpb;
+    const int b = static_cast<int>(j % kb);
+    Lane& L = ln[static_cast<size_t>(b % lanes)];
+    double x = t + 1;  // the pair register holds the block from the cycle after its response
+    auto drop = [&]() {
+      L.busy.erase(std::remove_if(L.busy.begin(), L.busy.end(), [&](double e) { return e < x; }), L.busy.end());
+    };
+    drop();
+    if (L.busy.size() >= CREDITS) {  // wait until fewer than 5 blocks hold a credit
+      std::vector<double> e = L.busy;
+      std::sort(e.begin(), e.end(), std::greater<double>());
+      x = e[CREDITS - 1] + 1;
+      drop();
+    }
+    fire_prev = x;
+    const auto c = static_cast<BlockClass>(cls[j]);
+    const bool last = b + lanes >= kb;
+    if (c == BlockClass::Zero && !last) {
+      L.busy.push_back(x + 3);  // dropped at S3
+      return;
+    }
+    const double o = std::max(x + 4, L.last_beat + 1);
+    L.last_beat = o + (c == BlockClass::High ? 1 : 0);
+    L.busy.push_back(L.last_beat);
+    if (last) L.close = L.last_beat;
+  };
+  stream_draw(rows * kb * wpb, d, max_out, gate, w, hold, took);
+  double end = 0;
+  for (const Lane& L : ln) end = std::max(end, L.close);
+  return phase_end(gate, end + 2, gate_in);
+}
+
+PhaseIo wload_cycles(int64_t words, const DramConfig& d, int max_out, Waits& w, double gate_in) {
+  BandwidthGate gate = phase_gate(d, gate_in);
+  const double r = stream_end_draw(words, d, max_out, gate, w);
+  return phase_end(gate, r + 2, gate_in);
 }
 
 struct Plan {
@@ -147,58 +236,72 @@ struct PhaseSums {
 // Sums the phases in the RTL's loop order (docs/arch.md):
 //   group outer: for g { PRE(g); for t { WLOAD (not again if one tile); COMP(g) } }
 //   tile outer:  for t { WLOAD; for g { PRE(g) (not again if one group); COMP(g) } }
-// pre(g, w), comp(g, w), wl(w) give one phase's cycles. With a deterministic
-// DRAM a phase's length depends only on its key (key(g) for PRE and COMP:
-// equal keys have equal timing), so each distinct one is evaluated once.
+// pre(g, w, gate), comp(g, w, gate), wl(w, gate) give one phase (PhaseIo).
+// With a deterministic DRAM a phase depends only on its key (key(g) for PRE
+// and COMP) and the gate state it inherits, so each distinct one is evaluated
+// once; when no phase hands a gate state on (the usual case: a phase ends
+// more than one bandwidth interval after its last request) the loops are
+// counted instead of run.
 template <class Key, class Pre, class Comp, class Wl>
 PhaseSums sum_phases(const Plan& p, bool stochastic, Waits& w, Key key, Pre pre, Comp comp, Wl wl) {
-  std::map<int64_t, double> pre_memo, comp_memo;
-  double wl_memo = -1;
-  auto memo = [&](std::map<int64_t, double>& m, int64_t g, auto f) {
-    if (stochastic) return f(g, w);
-    const int64_t k = key(g);
-    auto it = m.find(k);
+  using Memo = std::map<std::pair<int64_t, double>, PhaseIo>;
+  Memo pre_memo, comp_memo, wl_memo;
+  auto run = [&](Memo& m, int64_t k, double gate, auto f) {
+    if (stochastic) return f(w, gate);
+    const auto mk = std::make_pair(k, gate > 0 ? gate : -1.0);
+    auto it = m.find(mk);
     if (it != m.end()) return it->second;
-    return m[k] = f(g, w);
+    return m[mk] = f(w, gate);
   };
-  auto wload = [&]() {
-    if (stochastic) return wl(w);
-    if (wl_memo < 0) wl_memo = wl(w);
-    return wl_memo;
-  };
+  auto pre_of = [&](int64_t g, double gate) { return run(pre_memo, key(g), gate, [&](Waits& ww, double gi) { return pre(g, ww, gi); }); };
+  auto comp_of = [&](int64_t g, double gate) { return run(comp_memo, key(g), gate, [&](Waits& ww, double gi) { return comp(g, ww, gi); }); };
+  auto wl_of = [&](double gate) { return run(wl_memo, 0, gate, [&](Waits& ww, double gi) { return wl(ww, gi); }); };
   PhaseSums s;
   if (!stochastic) {
-    // Same loops, counted: every tile replays the same groups.
+    // Every phase from a fresh gate: if none hands a state on, the order
+    // does not matter and every tile replays the same groups.
+    bool carry = false;
     double pre_sum = 0, comp_sum = 0;
     for (int64_t g = 0; g < p.groups; ++g) {
-      pre_sum += memo(pre_memo, g, pre);
-      comp_sum += memo(comp_memo, g, comp);
+      const PhaseIo a = pre_of(g, -1), b = comp_of(g, -1);
+      pre_sum += a.cycles;
+      comp_sum += b.cycles;
+      carry = carry || a.gate_out > 0 || b.gate_out > 0;
     }
-    const double t = static_cast<double>(p.tiles);
-    s.comp = t * comp_sum;
-    if (p.tile_outer) {
-      s.wload = t * wload();
-      s.pre = (p.groups > 1 ? t : 1.0) * pre_sum;
-    } else {
-      s.wload = (p.tiles > 1 ? t * static_cast<double>(p.groups) : 1.0) * wload();
-      s.pre = pre_sum;
+    const PhaseIo wv = wl_of(-1);
+    carry = carry || wv.gate_out > 0;
+    if (!carry) {
+      const double t = static_cast<double>(p.tiles);
+      s.comp = t * comp_sum;
+      if (p.tile_outer) {
+        s.wload = t * wv.cycles;
+        s.pre = (p.groups > 1 ? t : 1.0) * pre_sum;
+      } else {
+        s.wload = (p.tiles > 1 ? t * static_cast<double>(p.groups) : 1.0) * wv.cycles;
+        s.pre = pre_sum;
+      }
+      return s;
     }
-    return s;
   }
+  double gate = -1;
+  auto add = [&](double& sum, const PhaseIo& io) {
+    sum += io.cycles;
+    gate = io.gate_out;
+  };
   if (p.tile_outer) {
     for (int64_t t = 0; t < p.tiles; ++t) {
-      s.wload += wload();
+      add(s.wload, wl_of(gate));
       for (int64_t g = 0; g < p.groups; ++g) {
-        if (t == 0 || p.groups > 1) s.pre += memo(pre_memo, g, pre);
-        s.comp += memo(comp_memo, g, comp);
+        if (t == 0 || p.groups > 1) add(s.pre, pre_of(g, gate));
+        add(s.comp, comp_of(g, gate));
       }
     }
   } else {
     for (int64_t g = 0; g < p.groups; ++g) {
-      s.pre += memo(pre_memo, g, pre);
+      add(s.pre, pre_of(g, gate));
       for (int64_t t = 0; t < p.tiles; ++t) {
-        if (g == 0 || p.tiles > 1) s.wload += wload();
-        s.comp += memo(comp_memo, g, comp);
+        if (g == 0 || p.tiles > 1) add(s.wload, wl_of(gate));
+        add(s.comp, comp_of(g, gate));
       }
     }
   }
@@ -480,7 +583,8 @@ int64_t stream_end(int64_t n, const DramConfig& d, int max_out) {
   DramConfig det = d;
   det.req_stall = det.rsp_gap = det.wr_stall = 0;
   Waits none(det, 0);
-  return std::llround(stream_end_draw(n, det, max_out, none));
+  BandwidthGate gate(det.bytes_per_cycle, WORD_BYTES);
+  return std::llround(stream_end_draw(n, det, max_out, gate, none));
 }
 
 namespace {
@@ -505,12 +609,14 @@ LayerTiming layer_timing_one(const LayerShape& s, const BlockMix& mix, const HwC
   }
   const int wpb = refresh ? 1 : 2;
   auto rows_of = [&](int64_t g) { return std::min<int64_t>(p.grp_rows, s.rows - g * p.grp_rows); };
-  auto comp = [&](int64_t g, Waits& w) {
+  auto comp = [&](int64_t g, Waits& w, double gate) {
     std::vector<std::vector<double>> b(static_cast<size_t>(rows_of(g)), lane_beats);
-    return comp_cycles(b, c, hw.dram, refresh, w);
+    return comp_cycles(b, c, hw.dram, refresh, w, gate);
   };
-  auto pre = [&](int64_t g, Waits& w) { return pre_cycles(rows_of(g) * kb * wpb, mix.high, hw.dram, c.max_out, w); };
-  auto wl = [&](Waits& w) { return wload_cycles(int64_t{kb} * c.pe_per_line, hw.dram, c.max_out, w); };
+  auto pre = [&](int64_t g, Waits& w, double gate) {
+    return pre_cycles(rows_of(g) * kb * wpb, mix.high, hw.dram, c.max_out, w, gate);
+  };
+  auto wl = [&](Waits& w, double gate) { return wload_cycles(int64_t{kb} * c.pe_per_line, hw.dram, c.max_out, w, gate); };
   LayerTiming total;
   // Groups of equal size have equal timing (key = rows of the group).
   evaluate(hw.dram, total, [&](Waits& w) { return sum_phases(p, hw.dram.stochastic(), w, rows_of, pre, comp, wl); });
@@ -581,9 +687,12 @@ BeatCounts beat_counts(const pe::Streams& streams, const QuantizedResidual& qr, 
     }
   }
   const int kb = qr.blocks_per_row();
+  bc.kb = kb;
+  bc.cls.assign(static_cast<size_t>(qr.rows) * kb, 0);
   for (int n = 0; n < qr.rows; ++n) {
     for (int b = 0; b < kb; ++b) {
       const auto cls = static_cast<BlockClass>(qr.cls(n, b));
+      bc.cls[static_cast<size_t>(n) * kb + b] = static_cast<uint8_t>(cls);
       if (cls == BlockClass::Zero) ++bc.zero;
       else if (cls == BlockClass::Low) ++bc.low;
       else ++bc.high;
@@ -600,7 +709,9 @@ LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatC
   const top::TopConfig& c = hw.top;
   c.check();
   if (!top::regs_valid(r, c)) throw std::invalid_argument("layer_timing: registers rejected by the RTL");
-  if (bc.rows != r.rows || bc.lanes != c.lanes) throw std::invalid_argument("layer_timing: beat counts do not match the layer");
+  if (bc.rows != r.rows || bc.lanes != c.lanes || bc.kb != r.k_blocks ||
+      bc.cls.size() != static_cast<size_t>(r.rows) * r.k_blocks)
+    throw std::invalid_argument("layer_timing: beat counts do not match the layer");
   const Plan p = plan_of(r);
   const int wpb = r.refresh ? 1 : 2;
   LayerTiming lt;
@@ -608,18 +719,18 @@ LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatC
     const int64_t g0 = g * p.grp_rows;
     return std::make_pair(g0, std::min<int64_t>(p.grp_rows, r.rows - g0));
   };
-  auto comp = [&](int64_t g, Waits& w) {
+  auto comp = [&](int64_t g, Waits& w, double gate) {
     const auto [g0, gn] = rows_of(g);
     std::vector<std::vector<double>> b(static_cast<size_t>(gn), std::vector<double>(c.lanes));
     for (int64_t n = 0; n < gn; ++n)
       for (int l = 0; l < c.lanes; ++l) b[n][l] = static_cast<double>(bc.at(static_cast<int>(g0 + n), l));
-    return comp_cycles(b, c, hw.dram, r.refresh, w);
+    return comp_cycles(b, c, hw.dram, r.refresh, w, gate);
   };
-  auto pre = [&](int64_t g, Waits& w) {
+  auto pre = [&](int64_t g, Waits& w, double gate) {
     const auto [g0, gn] = rows_of(g);
-    return pre_cycles(gn * p.kb * wpb, bc.last_high[static_cast<size_t>(g0 + gn - 1)], hw.dram, c.max_out, w);
+    return pre_exact(bc.cls.data() + g0 * p.kb, gn, static_cast<int>(p.kb), c.lanes, r.refresh, hw.dram, c.max_out, w, gate);
   };
-  auto wl = [&](Waits& w) { return wload_cycles(p.kb * c.pe_per_line, hw.dram, c.max_out, w); };
+  auto wl = [&](Waits& w, double gate) { return wload_cycles(p.kb * c.pe_per_line, hw.dram, c.max_out, w, gate); };
   evaluate(hw.dram, lt, [&](Waits& w) {
     return sum_phases(p, hw.dram.stochastic(), w, [](int64_t g) { return g; }, pre, comp, wl);
   });

@@ -28,9 +28,9 @@ add_test(NAME workload_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_workloa
          ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(workload_cli PROPERTIES LABELS "quick;top")
 add_test(NAME workload_rtl_small COMMAND specvla_workload rtl_small --rtl)
-set_tests_properties(workload_rtl_small PROPERTIES LABELS "quick;rtl;top" PASS_REGULAR_EXPRESSION "bit-exact with the golden model.*within 5 %")
+set_tests_properties(workload_rtl_small PROPERTIES LABELS "quick;rtl;top" PASS_REGULAR_EXPRESSION "bit-exact with the golden model.*exact, to the cycle")
 add_test(NAME workload_rtl_ksplit COMMAND specvla_workload rtl_ksplit --rtl)
-set_tests_properties(workload_rtl_ksplit PROPERTIES LABELS "quick;rtl;top" PASS_REGULAR_EXPRESSION "fc1 +1 +300 +12 +2 .*bit-exact with the golden model.*within 5 %")
+set_tests_properties(workload_rtl_ksplit PROPERTIES LABELS "quick;rtl;top" PASS_REGULAR_EXPRESSION "fc1 +1 +300 +12 +2 .*bit-exact with the golden model.*exact, to the cycle")
 add_test(NAME workload_openvla7b COMMAND specvla_workload openvla7b)
 set_tests_properties(workload_openvla7b PROPERTIES LABELS "quick;top" PASS_REGULAR_EXPRESSION "TOTAL")
 

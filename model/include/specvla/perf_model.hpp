@@ -63,6 +63,15 @@ class BandwidthGate {
   int64_t earliest() const;
   bool open(int64_t cycle) const { return cycle >= earliest(); }
   void take(int64_t cycle);
+  // The gate's state, for carrying it from one phase of the model to the
+  // next (the testbench's gate runs on across phases): `next` and whether a
+  // word was taken.
+  bool started() const { return started_; }
+  double next() const { return next_; }
+  void resume(double next) {
+    next_ = next;
+    started_ = true;
+  }
 
  private:
   double iv_ = 1.0;
@@ -162,6 +171,8 @@ struct BeatCounts {
   int rows = 0, lanes = 0;
   std::vector<int64_t> beats;     // rows x lanes
   std::vector<uint8_t> last_high; // per row: the lane-(kb-1 mod lanes) last block is high
+  int kb = 0;                     // blocks per row
+  std::vector<uint8_t> cls;       // rows x kb block classes (BlockClass), for the PRE flow control
   int64_t zero = 0, low = 0, high = 0, payload = 0;
   int64_t at(int n, int l) const { return beats[static_cast<size_t>(n) * lanes + l]; }
 };
