@@ -114,14 +114,15 @@ module specvla_top #(
   wire [`SPECVLA_SP_DIMS*`SPECVLA_SP_COEF_W-1:0] sp_coef;
   wire [`SPECVLA_SP_THR_W-1:0] sp_ts, sp_td;
   reg  [1:0]       state_q;
-  reg              done_q, err_q;
+  reg              done_q;
+  reg  [3:0]       err_q;
   reg  [NCnt*32-1:0] cnt_q;         // counter k at [32k +: 32]
   wire [NCnt*32-1:0] cnt_flat = cnt_q;
 
   top_regfile #(.TileW(TileW), .NCnt(NCnt)) u_regs (
     .clk_i(clk_i), .rst_ni(rst_ni), .reg_we_i(reg_we_i), .reg_addr_i(reg_addr_i),
     .reg_wdata_i(reg_wdata_i), .reg_rdata_o(reg_rdata_o),
-    .busy_i(state_q != SIdle), .done_i(done_q), .err_i(err_q), .cnt_i(cnt_flat),
+    .busy_i(state_q != SIdle), .done_i(done_q), .err_code_i(err_q), .cnt_i(cnt_flat),
     .start_o(start), .refresh_o(refresh), .tile_outer_o(tile_outer), .tz_o(tz), .th_o(th), .qm_o(qm), .qsh_o(qsh),
     .dy_shift_o(dy_shift), .rows_o(rows), .kblk_o(kblk), .tiles_o(tiles), .grp_rows_o(grp_rows),
     .xcur_base_o(xcur_base), .xprev_base_o(xprev_base), .w_base_o(w_base),
@@ -136,9 +137,13 @@ module specvla_top #(
   wire [31:0] tiles32 = {{(32-TileW){1'b0}}, tiles};
   wire [31:0] kb_lane = (kb32 + Lanes - 1) >> LogL;            // blocks per lane, rounded up
   wire [31:0] pk      = kb32 * PePerLine;                       // words of one weight tile
-  wire        cfg_bad = (kblk == 0) || (rows == 0) || (tiles == 0) || (grp_rows == 0) ||
-                        (kb_lane > WbDepth) ||
-                        ({{(32-BidxW){1'b0}}, grp_rows} * kb_lane * 2 > BbDepth);
+  // STATUS.ERR_CODE of a refused START (docs/arch.md register map): the
+  // first limit the registers violate.
+  localparam [3:0] ErrNone = 4'd0, ErrShape = 4'd1, ErrWbuf = 4'd2, ErrBbuf = 4'd3;
+  wire [3:0]  cfg_err = ((kblk == 0) || (rows == 0) || (tiles == 0) || (grp_rows == 0)) ? ErrShape :
+                        (kb_lane > WbDepth) ? ErrWbuf :
+                        ({{(32-BidxW){1'b0}}, grp_rows} * kb_lane * 2 > BbDepth) ? ErrBbuf : ErrNone;
+  wire        cfg_bad = (cfg_err != ErrNone);
 
   // ---- Control state ----------------------------------------------------------------
   reg  [BidxW-1:0] g0_q, gn_q;        // first row and rows of the current group
@@ -298,7 +303,7 @@ module specvla_top #(
   integer ci;
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      state_q <= SIdle;  done_q <= 1'b0;  err_q <= 1'b0;  enter_q <= 1'b0;
+      state_q <= SIdle;  done_q <= 1'b0;  err_q <= ErrNone;  enter_q <= 1'b0;
       g0_q <= {BidxW{1'b0}};  gn_q <= {BidxW{1'b0}};  tile_q <= {TileW{1'b0}};  wloaded_q <= 1'b0;
       ploaded_q <= 1'b0;
       os_q <= {OsW{1'b0}};
@@ -397,7 +402,7 @@ module specvla_top #(
         SIdle: begin
           if (start) begin
             done_q <= 1'b0;
-            err_q  <= cfg_bad;
+            err_q  <= cfg_err;
             if (!cfg_bad) begin
               enter_q <= 1'b1;
               g0_q <= {BidxW{1'b0}};

@@ -25,7 +25,7 @@ module top_regfile #(
   // status and counters from the top
   input  wire                 busy_i,
   input  wire                 done_i,
-  input  wire                 err_i,
+  input  wire [3:0]           err_code_i,    // 0: the last START ran; else the limit it violated
   input  wire [NCnt*32-1:0]   cnt_i,
   // configuration
   output wire                 start_o,
@@ -105,7 +105,7 @@ module top_regfile #(
     reg_rdata_o = 32'd0;
     case (reg_addr_i)
       ACtrl:   reg_rdata_o = {29'd0, tile_outer_o, refresh_o, 1'b0};
-      AStatus: reg_rdata_o = {29'd0, err_i, done_i, busy_i};
+      AStatus: reg_rdata_o = {24'd0, err_code_i, 1'b0, (err_code_i != 4'd0), done_i, busy_i};
       ATz:     reg_rdata_o = {{(32-ThrW){1'b0}}, tz_o};
       ATh:     reg_rdata_o = {{(32-ThrW){1'b0}}, th_o};
       AQm:     reg_rdata_o = {{(32-QmW){1'b0}}, qm_o};

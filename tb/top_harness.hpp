@@ -36,6 +36,7 @@ struct RunResult {
   YMat y;
   std::array<uint32_t, NCOUNTERS> cnt{};
   bool err = false;        // STATUS.ERR: the top refused the registers
+  uint32_t err_code = 0;   // STATUS.ERR_CODE: the limit it violated (top::RegsError)
   uint64_t sim_cycles = 0; // clock cycles from START to done (harness view)
 };
 
@@ -109,6 +110,7 @@ class TopHarness {
         r.sim_cycles = dut_.cycle() - t0;
         const uint32_t st = reg_read(reg::STATUS);
         r.err = (st >> 2) & 1u;
+        r.err_code = (st >> 4) & 0xfu;
         for (int k = 0; k < NCOUNTERS; ++k) r.cnt[k] = reg_read(reg::CNT0 + k);
         return true;
       }

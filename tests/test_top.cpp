@@ -204,12 +204,17 @@ TYPED_TEST(Top, RegistersAndBadConfig) {
   add("group 0", [](LayerRegs& r) { r.grp_rows = 0; });
   add("K beyond weight buffer", [&](LayerRegs& r) { r.k_blocks = c.max_k_blocks() + 1; });
   add("group beyond block buffer", [&](LayerRegs& r) { r.grp_rows = max_group_rows(r.k_blocks, c) + 1; });
+  const RegsError want[] = {RegsError::Shape, RegsError::Shape, RegsError::Shape, RegsError::Shape,
+                           RegsError::WeightBuffer, RegsError::BlockBuffer};
+  for (size_t i = 0; i < bad.size(); ++i) EXPECT_EQ(regs_error(bad[i].r, c), want[i]) << bad[i].what;
   for (const auto& b : bad) {
     EXPECT_FALSE(regs_valid(b.r, c)) << b.what;
     h.program(b.r, Bases{});
     RunResult res;
     ASSERT_TRUE(h.start_and_run(mem, res, 100)) << b.what;
     EXPECT_TRUE(res.err) << b.what;
+    EXPECT_EQ(res.err_code, static_cast<uint32_t>(regs_error(b.r, c))) << b.what << ": " << regs_error_text(b.r, c);
+    EXPECT_NE(regs_error(b.r, c), RegsError::None) << b.what;
     EXPECT_EQ(res.cnt[CYCLES], 0u) << b.what;
     EXPECT_EQ(mem.writes(), 0u) << b.what;
   }
@@ -219,6 +224,7 @@ TYPED_TEST(Top, RegistersAndBadConfig) {
   RunResult res;
   ASSERT_TRUE(h.start_and_run(mem, res, 100000));
   EXPECT_FALSE(res.err);
+  EXPECT_EQ(res.err_code, 0u);
   const FeatMat zx = FeatMat::Zero(ok.rows, ok.k_blocks * param::BLOCK);
   const auto zref = layer_step(zx, zx, pe::WeightMat::Zero(ok.k_blocks * param::BLOCK, ok.tiles * c.pe_per_line),
                                YMat::Zero(ok.rows, ok.tiles * c.pe_per_line), ok, c);

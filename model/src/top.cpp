@@ -104,12 +104,33 @@ Traffic traffic(const LayerRegs& r, const TopConfig& c) {
   return t;
 }
 
+RegsError regs_error(const LayerRegs& r, const TopConfig& c) {
+  if (r.rows <= 0 || r.k_blocks <= 0 || r.tiles <= 0 || r.grp_rows <= 0) return RegsError::Shape;
+  if (blocks_per_lane(r.k_blocks, c) > c.wb_depth) return RegsError::WeightBuffer;
+  if (int64_t{r.grp_rows} * blocks_per_lane(r.k_blocks, c) * 2 > c.bb_depth) return RegsError::BlockBuffer;
+  return RegsError::None;
+}
+
+std::string regs_error_text(const LayerRegs& r, const TopConfig& c) {
+  switch (regs_error(r, c)) {
+    case RegsError::Shape:
+      return fmt::format("zero shape (ROWS {}, KBLK {}, TILES {}, GRP_ROWS {})", r.rows, r.k_blocks, r.tiles, r.grp_rows);
+    case RegsError::WeightBuffer:
+      return fmt::format("KBLK {} needs {} blocks per lane, the weight buffer holds {} per PE", r.k_blocks,
+                         blocks_per_lane(r.k_blocks, c), c.wb_depth);
+    case RegsError::BlockBuffer:
+      return fmt::format("GRP_ROWS {} x 2 x {} blocks per lane = {} beats exceed the block buffer's {} entries per lane",
+                         r.grp_rows, blocks_per_lane(r.k_blocks, c),
+                         int64_t{r.grp_rows} * 2 * blocks_per_lane(r.k_blocks, c), c.bb_depth);
+    default:
+      return {};
+  }
+}
+
 bool regs_valid(const LayerRegs& r, const TopConfig& c) {
   const int64_t lim = (int64_t{1} << param::BIDX_W);
-  if (r.rows <= 0 || r.k_blocks <= 0 || r.tiles <= 0 || r.grp_rows <= 0) return false;
+  if (regs_error(r, c) != RegsError::None) return false;
   if (r.rows >= lim || r.k_blocks >= lim || r.grp_rows >= lim || r.tiles >= 4096) return false;
-  if (blocks_per_lane(r.k_blocks, c) > c.wb_depth) return false;
-  if (int64_t{r.grp_rows} * blocks_per_lane(r.k_blocks, c) * 2 > c.bb_depth) return false;
   return r.dy_shift >= 0 && r.dy_shift <= MAX_DY_SHIFT;
 }
 
@@ -128,7 +149,8 @@ pe::WeightMat pad_weights(const pe::WeightMat& w, int k_blocks, int tiles, const
 StepResult layer_step(const FeatMat& cur, const FeatMat& prev, const pe::WeightMat& w_padded,
                       const YMat& yprev, const LayerRegs& regs, const TopConfig& c) {
   c.check();
-  if (!regs_valid(regs, c)) throw std::invalid_argument("top: registers rejected by the RTL start check");
+  if (!regs_valid(regs, c))
+    throw std::invalid_argument("top: registers rejected by the RTL start check: " + regs_error_text(regs, c));
   const int mp = regs.tiles * c.pe_per_line;
   if (cur.rows() != regs.rows || cur.cols() > regs.k_blocks * param::BLOCK ||
       padded_cols(static_cast<int>(cur.cols())) != regs.k_blocks * param::BLOCK)

@@ -6,6 +6,7 @@
 // nonlinearity).
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -73,6 +74,18 @@ struct Traffic {
 Traffic traffic(const LayerRegs& r, const TopConfig& c);
 // The RTL's start check (STATUS.ERR): false when the RTL refuses to run.
 bool regs_valid(const LayerRegs& r, const TopConfig& c);
+// Which limit a refused START violates: STATUS.ERR_CODE (bits 7:4), the first
+// that applies in this order. None for registers the RTL runs (the register
+// widths make rows, KBLK, GRP_ROWS < 65536 and TILES < 4096 hold by themselves).
+enum class RegsError : uint32_t {
+  None = 0,
+  Shape = 1,         // ROWS, KBLK, TILES or GRP_ROWS is 0
+  WeightBuffer = 2,  // ceil(KBLK / lanes) > wb_depth: a row's weights do not fit a PE's bank
+  BlockBuffer = 3,   // GRP_ROWS x 2 ceil(KBLK / lanes) > bb_depth: the group does not fit the block buffer
+};
+RegsError regs_error(const LayerRegs& r, const TopConfig& c);
+// A sentence naming the limit and the values (empty for None).
+std::string regs_error_text(const LayerRegs& r, const TopConfig& c);
 
 // Host K split (docs/numerics.md §10.3): a layer whose K needs more blocks
 // than one row can have (the block buffer's worst case, lanes x
