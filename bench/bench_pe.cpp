@@ -1,10 +1,12 @@
-// bench_pe: PE array utilization (useful MACs / (multipliers x cycles)) and
-// cycles vs the analytic lower bound, on long condensed streams with the paper's
-// block mix (35.8 % zero, 59.3 % low, 4.9 % high) and all-low, all-high and
-// mostly-zero mixes, for the full configuration (8 lines x 32 PEs x 32).
-// Cycles come from specvla::pe::cycles(), which the RTL tests check to be
-// cycle-exact against rtl/pe_array.v. Then the Verilator speed of the RTL
-// (median of --rtl-reps runs). Prints figures, asserts nothing.
+// bench_pe: PE array utilization (useful MACs / (multipliers x cycles)),
+// cycles vs the analytic lower bound and weight bits read per PE per cycle, on
+// long condensed streams with the paper's block mix (35.8 % zero, 59.3 % low,
+// 4.9 % high), 60 % and 90 % zero mixes and all-low / all-high, for the full
+// configuration (8 lines x 32 PEs x 32), with three feeds (§6 row markers or
+// ridden row ends; fixed or rotating lanes), a ResDepth sweep and OpenVLA-7B
+// layer shapes. Cycles come from specvla::pe::cycles(), which the RTL tests
+// check to be cycle-exact against rtl/pe_array.v. Then the Verilator speed of
+// the RTL (median of --rtl-reps runs, CPU time). Prints figures, asserts nothing.
 #include <algorithm>
 #include <ctime>
 #include <random>
@@ -30,35 +32,48 @@ namespace {
 struct Mix {
   const char* name;
   double zero, low;  // high = 1 - zero - low
+  double target;     // utilization target (0: none)
 };
 
 // Streams of a layer whose blocks are drawn i.i.d. from the mix (no forced
 // all-zero / all-high rows).
-Streams mix_streams(const Mix& mix, int rows, int k_blocks, int lanes, uint64_t seed) {
+Streams mix_streams(const Mix& mix, int rows, int k_blocks, int lanes, uint64_t seed, RowEnd re) {
   std::mt19937_64 rng(seed);
   LayerGen g;
   g.rows = rows; g.k_blocks = k_blocks; g.cols = 1;
   g.zero = mix.zero; g.low = mix.low; g.zero_row = 0; g.high_row = 0;
-  return streams_of(random_layer(rng, g), lanes);
+  return streams_of(random_layer(rng, g), lanes, re);
 }
 
-void row(const std::string& name, const Streams& st, const LayerShape& s, const ArrayConfig& c) {
+// One stream format / feeder policy.
+struct Feed {
+  const char* name;
+  RowEnd re;
+  bool rotate;
+};
+constexpr Feed kFeeds[] = {{"markers, fixed", RowEnd::Marker, false},
+                           {"ride, fixed", RowEnd::Ride, false},
+                           {"ride, rotate", RowEnd::Ride, true}};
+
+double row(const std::string& name, const Streams& st, const LayerShape& s, const ArrayConfig& c) {
   const CycleReport r = cycles(st, s, c);
   const int act = active_lines(s, c);
   const double mean = static_cast<double>(r.beats_total) / act;
-  fmt::print("{:<22} {:>7.2f} {:>11} {:>11} {:>7.4f} {:>7.2f}% | {:>7.2f}% {:>7.2f}% {:>7.2f}% {:>7.2f}%\n", name,
-             mean / r.rows_out, r.cycles, r.lower_bound(), static_cast<double>(r.cycles) / r.lower_bound(),
+  fmt::print("{:<30} {:>6.2f} {:>10} {:>10} {:>6.4f} {:>7.2f}% | {:>7.2f}% {:>7.2f}% {:>7.2f}% {:>7.2f}% | {:>5.0f}\n",
+             name, mean / r.rows_out, r.cycles, r.lower_bound(), static_cast<double>(r.cycles) / r.lower_bound(),
              100 * r.utilization(c), 100.0 * r.payload_beats / r.beats_total, 100 * mean / r.beats_max,
-             100.0 * r.beats_max / r.lower_bound(), 100.0 * r.lower_bound() / r.cycles);
+             100.0 * r.beats_max / r.lower_bound(), 100.0 * r.lower_bound() / r.cycles,
+             r.weight_bits_per_pe_cycle(c));
+  return r.utilization(c);
 }
 
 void header() {
-  fmt::print("{:<22} {:>7} {:>11} {:>11} {:>7} {:>8} | {:>8} {:>8} {:>8} {:>8}\n", "stream", "b/l/row", "cycles",
-             "lower bnd", "cyc/LB", "util", "payload", "balance", "fill", "coupling");
+  fmt::print("{:<30} {:>6} {:>10} {:>10} {:>6} {:>8} | {:>8} {:>8} {:>8} {:>8} | {:>5}\n", "stream / feed", "b/l/r",
+             "cycles", "lower bnd", "cyc/LB", "util", "payload", "balance", "fill", "coupling", "wbits");
 }
 
 template <class V>
-void rtl_speed(const char* name, const ArrayConfig& cfg, int rows, int k_blocks, int cols, int reps) {
+void rtl_speed(const char* name, const ArrayConfig& cfg, int rows, int k_blocks, int cols, int reps, double target) {
   std::mt19937_64 rng(9);
   LayerGen g;
   g.rows = rows; g.k_blocks = k_blocks; g.cols = cols;
@@ -79,16 +94,19 @@ void rtl_speed(const char* name, const ArrayConfig& cfg, int rows, int k_blocks,
     bad += !(r.out == want);
   }
   std::sort(cps.begin(), cps.end());
+  const double med = cps[cps.size() / 2];
   fmt::print("RTL {:<10} {} rows x {} blocks x {} cols: {} cycles, median {:.0f} cycles/s over {} runs "
-             "(CPU time, harness included, no trace), result mismatches {}\n",
-             name, rows, k_blocks, cols, cyc, cps[cps.size() / 2], reps, bad);
+             "(CPU time, harness included, no trace), result mismatches {}",
+             name, rows, k_blocks, cols, cyc, med, reps, bad);
+  if (target > 0) fmt::print("; target {:.0f}: {:.2f}x", target, med / target);
+  fmt::print("\n");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"PE array utilization and cycle bound (figures only)"};
-  int rows = 256, k = 4096, cols = 4096, rtl_reps = 3;
+  int rows = 256, k = 4096, cols = 4096, rtl_reps = 9;
   app.add_option("--rows", rows, "rows (tokens) per layer")->check(CLI::Range(1, 1 << 16));
   app.add_option("--k", k, "input channels (multiple of 32)")->check(CLI::Range(32, 131040));
   app.add_option("--cols", cols, "output columns")->check(CLI::Range(1, 1 << 17));
@@ -101,34 +119,60 @@ int main(int argc, char** argv) {
   const int nb = k / param::BLOCK;
   const ArrayConfig full;  // 8 x 32 x 32, ResDepth 16
   const LayerShape shape{rows, nb, cols};
-  const Mix mixes[] = {{"paper 35.8/59.3/4.9", 0.358, 0.593}, {"all low", 0.0, 1.0}, {"all high", 0.0, 0.0},
-                       {"mostly zero 90/10/0", 0.9, 0.1}};
+  // The issue-12 targets (paper mix >= 98 %, 60 % zero >= 97 %, 90 % zero >=
+  // 85 %); the 60 % and 90 % zero mixes are assumptions of this benchmark
+  // (the paper's high share 4.9 % resp. no high blocks).
+  const Mix mixes[] = {{"paper 35.8/59.3/4.9", 0.358, 0.593, 0.98}, {"zero 60/35.1/4.9", 0.60, 0.351, 0.97},
+                       {"zero 90/10/0", 0.9, 0.1, 0.85}, {"all low", 0.0, 1.0, 0}, {"all high", 0.0, 0.0, 0}};
 
   fmt::print("PE array {} lines x {} PEs x {} multipliers, ResDepth {}; layer {} rows x K {} x {} cols ({} tiles)\n",
              full.lines, full.pe_per_line, full.g, full.res_depth, rows, k, cols, tiles(shape, full));
   fmt::print("cycles: exact RTL cycle model; lower bnd = busiest line's beats + fill/drain (P + 3)\n");
   fmt::print("util = useful MACs / (multipliers x cycles) = payload x balance x fill x coupling x column use\n");
+  fmt::print("wbits = weight bank bits read per PE per cycle (bound 128: {} = {:.2f}x the bound at 1 beat/cycle)\n",
+             full.g * param::W_W, full.g * param::W_W / 128.0);
+  fmt::print("feeds: markers = numerics §6 row markers; ride = row_last on the last payload beat;\n"
+             "       fixed = line l gets lane l; rotate = line l gets lane (l + tile) mod lines\n");
   header();
-  for (const Mix& m : mixes) row(m.name, mix_streams(m, rows, nb, full.lines, 1), shape, full);
+  std::vector<std::string> verdicts;
+  for (const Mix& m : mixes) {
+    double u = 0;
+    for (const Feed& f : kFeeds) {
+      ArrayConfig c = full;
+      c.rotate = f.rotate;
+      u = row(fmt::format("{} | {}", m.name, f.name), mix_streams(m, rows, nb, full.lines, 1, f.re), shape, c);
+    }
+    if (m.target > 0)
+      verdicts.push_back(fmt::format("{}: {:.2f} % (target >= {:.0f} %: {:.3f}x)", m.name, 100 * u, 100 * m.target,
+                                     u / m.target));
+  }
+  fmt::print("utilization with ride + rotate vs the issue-12 targets:\n");
+  for (const auto& v : verdicts) fmt::print("  {}\n", v);
 
-  for (int mi : {0, 3}) {
-    fmt::print("\nResult-FIFO depth (ResDepth) sweep, {}:\n", mixes[mi].name);
+  for (int mi : {0, 1, 2}) {
+    fmt::print("\nResult-FIFO depth (ResDepth) sweep, {}, ride + rotate (storage = P x ResDepth x {} bit per line):\n",
+               mixes[mi].name, full.acc_w);
     header();
-    const Streams st = mix_streams(mixes[mi], rows, nb, full.lines, 1);
-    for (int d : {2, 4, 8, 16, 32}) {
+    const Streams st = mix_streams(mixes[mi], rows, nb, full.lines, 1, RowEnd::Ride);
+    for (int d : {2, 4, 8, 16, 32, 64}) {
       ArrayConfig c = full;
       c.res_depth = d;
-      row(fmt::format("depth {}", d), st, shape, c);
+      c.rotate = true;
+      row(fmt::format("depth {} ({} KiB array)", d, int64_t{c.lines} * c.pe_per_line * d * c.acc_w / 8192), st, shape,
+          c);
     }
   }
 
-  fmt::print("\nLayer shapes, paper mix (OpenVLA-7B: hidden 4096, MLP 11008):\n");
+  fmt::print("\nLayer shapes, paper mix, ride + rotate (OpenVLA-7B: hidden 4096, MLP 11008):\n");
   header();
+  ArrayConfig rot = full;
+  rot.rotate = true;
   for (const auto& [kk, mm, nn] : {std::tuple{4096, 4096, 256}, std::tuple{4096, 11008, 256},
                                    std::tuple{11008, 4096, 256}, std::tuple{4096, 4096, 8},
                                    std::tuple{4096, 32, 256}}) {
     const LayerShape s{nn, kk / param::BLOCK, mm};
-    row(fmt::format("K{} M{} N{}", kk, mm, nn), mix_streams(mixes[0], nn, s.k_blocks, full.lines, 2), s, full);
+    row(fmt::format("K{} M{} N{}", kk, mm, nn), mix_streams(mixes[0], nn, s.k_blocks, full.lines, 2, RowEnd::Ride),
+        s, rot);
   }
 
   fmt::print("\n");
@@ -136,9 +180,9 @@ int main(int argc, char** argv) {
   small.lines = 3;
   small.pe_per_line = 8;
   small.res_depth = 2;
-  rtl_speed<Vpe_array_l3p8>("3x8x32", small, 64, 48, 24, rtl_reps);
+  rtl_speed<Vpe_array_l3p8>("3x8x32", small, 64, 48, 24, rtl_reps, 250000);  // issue-12 target
 #ifdef SPECVLA_BENCH_PE_FULL
-  rtl_speed<Vpe_array_full>("8x32x32", full, 16, 128, 64, rtl_reps);
+  rtl_speed<Vpe_array_full>("8x32x32", full, 16, 128, 64, rtl_reps, 0);
 #else
   fmt::print("(full-configuration Verilator speed: configure with -DSPECVLA_LONG=ON)\n");
 #endif

@@ -1,8 +1,16 @@
-# specvla_verilate(<target> TOP <module> SOURCES <files...> [PARAMS -GX=1 ...] [PREFIX V...])
+# specvla_verilate(<target> TOP <module> SOURCES <files...> [PARAMS -GX=1 ...] [PREFIX V...] [PAPER_SIZE])
 # Verilates one RTL configuration into a static library target that harnesses link.
 # FST tracing is always compiled in, so any failing test can dump a waveform.
+# The eval ("fast") files are compiled at -O2: -O1 ran the PE array ~1.5x slower
+# and -O3 built slower for no further gain (README performance table).
+# PAPER_SIZE marks the paper's configurations: they get SPECVLA_VERILATOR_THREADS threads.
+set(SPECVLA_VERILATOR_THREADS 1 CACHE STRING "Verilator --threads for the paper-size configurations (1 = single-threaded)")
 function(specvla_verilate target)
-  cmake_parse_arguments(A "" "TOP;PREFIX" "SOURCES;PARAMS" ${ARGN})
+  cmake_parse_arguments(A "PAPER_SIZE" "TOP;PREFIX" "SOURCES;PARAMS" ${ARGN})
+  set(_threads)
+  if(A_PAPER_SIZE AND SPECVLA_VERILATOR_THREADS GREATER 1)
+    set(_threads THREADS ${SPECVLA_VERILATOR_THREADS})
+  endif()
   if(NOT A_PREFIX)
     set(A_PREFIX "V${A_TOP}")
   endif()
@@ -15,6 +23,7 @@ function(specvla_verilate target)
     INCLUDE_DIRS "${PROJECT_SOURCE_DIR}/rtl"
     TRACE_FST
     VERILATOR_ARGS -Wall -Wno-fatal --x-assign unique --x-initial unique -O3 ${A_PARAMS}
-    OPT_FAST -O1)
+    OPT_FAST -O2
+    ${_threads})
   target_link_libraries(${target} PUBLIC Threads::Threads)
 endfunction()

@@ -80,21 +80,24 @@ module pe_array #(
   endgenerate
 
   // ---- Cross-line reduction ----------------------------------------------------
+  // One AccW-bit adder chain per column, evaluated only when a row is popped
+  // (the sums are don't care otherwise); columns are unpacked so a simulator
+  // does not rewrite a PePerLine*AccW-bit vector per addition.
   reg             out_v_q;
-  reg [RowW-1:0]  out_q;
+  (* mem2reg *) reg [AccW-1:0] out_q [0:PePerLine-1];
+  (* mem2reg *) reg [AccW-1:0] sum [0:PePerLine-1];
   wire            all_done = &(res_valid | ~line_en_i);
   wire            any_en   = |line_en_i;
   assign pop = all_done & any_en & (~out_v_q | out_ready_i);
 
-  reg [RowW-1:0] sum;
-  integer        i;
-  integer        c;
+  integer i;
+  integer c;
   always @* begin
-    sum = {RowW{1'b0}};
-    for (i = 0; i < Lines; i = i + 1) begin
-      if (line_en_i[i]) begin
-        for (c = 0; c < PePerLine; c = c + 1)
-          sum[c*AccW +: AccW] = sum[c*AccW +: AccW] + res_data[i*RowW + c*AccW +: AccW];
+    for (c = 0; c < PePerLine; c = c + 1) begin
+      sum[c] = {AccW{1'b0}};
+      if (pop) begin
+        for (i = 0; i < Lines; i = i + 1)
+          if (line_en_i[i]) sum[c] = sum[c] + res_data[i*RowW + c*AccW +: AccW];
       end
     end
   end
@@ -102,11 +105,11 @@ module pe_array #(
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       out_v_q <= 1'b0;
-      out_q   <= {RowW{1'b0}};
+      for (c = 0; c < PePerLine; c = c + 1) out_q[c] <= {AccW{1'b0}};
     end else begin
       if (pop) begin
         out_v_q <= 1'b1;
-        out_q   <= sum;
+        for (c = 0; c < PePerLine; c = c + 1) out_q[c] <= sum[c];
       end else if (out_ready_i) begin
         out_v_q <= 1'b0;
       end
@@ -114,5 +117,10 @@ module pe_array #(
   end
 
   assign out_valid_o = out_v_q;
-  assign out_data_o  = out_q;
+  genvar oc;
+  generate
+    for (oc = 0; oc < PePerLine; oc = oc + 1) begin : g_out
+      assign out_data_o[oc*AccW +: AccW] = out_q[oc];
+    end
+  endgenerate
 endmodule

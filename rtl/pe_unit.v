@@ -25,6 +25,8 @@
 // ignored. pe_line needs ResDepth >= 1.
 `include "specvla_params.vh"
 
+// mem2reg: block_sum's tree array is a set of wires to Yosys (told, not warned).
+(* mem2reg *)
 module pe_unit #(
   parameter integer G        = `SPECVLA_PE_G,      // multipliers per PE (= BLOCK)
   parameter integer LpW      = `SPECVLA_LP_W,      // activation code width
@@ -81,11 +83,15 @@ module pe_unit #(
       addr_q  <= {AddrW{1'b0}};
       last_q  <= 1'b0;
     end else begin
-      v_q     <= in_valid_i;
-      label_q <= in_label_i;
-      code_q  <= in_code_i;
-      addr_q  <= in_addr_i;
-      last_q  <= in_valid_i & in_last_i;
+      v_q    <= in_valid_i;
+      last_q <= in_valid_i & in_last_i;
+      // The payload is loaded only with a beat: an empty slot leaves it (and
+      // everything computed from it) unchanged.
+      if (in_valid_i) begin
+        label_q <= in_label_i;
+        code_q  <= in_code_i;
+        addr_q  <= in_addr_i;
+      end
     end
   end
 
@@ -100,24 +106,34 @@ module pe_unit #(
   assign w_addr_o = in_addr_i;
 
   // ---- Stage 1 datapath: G multipliers and the adder tree ------------------
-  reg [G*PsW-1:0] t;  // tree nodes, t[i] = t[i*PsW +: PsW]
-  reg [PsW-1:0]   psum;
-  reg [LpW:0]     act;
-  reg [ProdW-1:0] prod;
-  integer         e;
-  integer         w;
+  // block_sum() is the combinational multiplier array and adder tree; it is
+  // only used where ps_q loads it, so ps_q is an enable register that loads a
+  // payload beat's sum (v_q and not a marker) and holds otherwise. For
+  // simulation this means the datapath is evaluated once per clock edge and
+  // only for a payload beat; the tree nodes are an unpacked array, so each
+  // node is updated on its own instead of a G*PsW-bit vector by
+  // read-modify-write (docs/arch.md "Simulation speed").
+  function automatic [PsW-1:0] block_sum(input [LabelW-1:0] label, input [G*LpW-1:0] code,
+                                         input [G*WW-1:0] wdata);
+    reg [PsW-1:0]   t [0:G-1];  // tree nodes; level by level, node i in t[i]
+    reg [LpW:0]     act;
+    reg [ProdW-1:0] prod;
+    integer         e;
+    integer         w;
+    begin
+      for (e = 0; e < G; e = e + 1) begin
+        act  = {(label != LabelHiLo) & code[e*LpW + LpW-1], code[e*LpW +: LpW]};
+        prod = $signed(act) * $signed(wdata[e*WW +: WW]);
+        t[e] = {{LogG{prod[ProdW-1]}}, prod};
+      end
+      for (w = G / 2; w >= 1; w = w / 2) begin
+        for (e = 0; e < w; e = e + 1) t[e] = t[2*e] + t[2*e + 1];
+      end
+      block_sum = t[0];
+    end
+  endfunction
 
-  always @* begin
-    for (e = 0; e < G; e = e + 1) begin
-      act  = {(label_q != LabelHiLo) & code_q[e*LpW + LpW-1], code_q[e*LpW +: LpW]};
-      prod = $signed(act) * $signed(w_data_i[e*WW +: WW]);
-      t[e*PsW +: PsW] = {{LogG{prod[ProdW-1]}}, prod};
-    end
-    for (w = G / 2; w >= 1; w = w / 2) begin
-      for (e = 0; e < w; e = e + 1) t[e*PsW +: PsW] = t[2*e*PsW +: PsW] + t[(2*e + 1)*PsW +: PsW];
-    end
-    psum = t[0 +: PsW];
-  end
+  wire ps_en = v_q & (label_q != LabelMark);
 
   // ---- Stage 2: partial-sum register ---------------------------------------
   reg           ps_add_q;   // contributes (label 0, 1, 2)
@@ -132,10 +148,10 @@ module pe_unit #(
       ps_last_q <= 1'b0;
       ps_q      <= {PsW{1'b0}};
     end else begin
-      ps_add_q  <= v_q & (label_q != LabelMark);
+      ps_add_q  <= ps_en;
       ps_hi_q   <= label_q == LabelHiHi;
       ps_last_q <= last_q;
-      ps_q      <= psum;
+      if (ps_en) ps_q <= block_sum(label_q, code_q, w_data_i);
     end
   end
 

@@ -16,6 +16,6 @@ specvla_verilate(vpe_array_l2p3a32 TOP pe_array PREFIX Vpe_array_l2p3a32 SOURCES
   PARAMS -DSPECVLA_ASSERT -GLines=2 -GPePerLine=3 -GAccW=32)
 # Full paper configuration (long tests and bench only: its build takes minutes).
 if(SPECVLA_LONG)
-  specvla_verilate(vpe_array_full TOP pe_array PREFIX Vpe_array_full SOURCES ${SPECVLA_PE_RTL}
+  specvla_verilate(vpe_array_full TOP pe_array PREFIX Vpe_array_full SOURCES ${SPECVLA_PE_RTL} PAPER_SIZE
     PARAMS -DSPECVLA_ASSERT)
 endif()

@@ -1,6 +1,7 @@
 // Verilator harness of rtl/pe_array.v, templated on the Verilated class so one
 // harness serves every configuration (tb/pe.cmake). It drives the lines'
-// streams (one replay per tile, tile index attached), serves the weight bank
+// streams (one replay per tile, tile index attached; with cfg.rotate line l
+// replays lane (l + tile) mod active lines), serves the weight bank
 // read ports (1-cycle synchronous read straight from W; garbage when a PE does
 // not request), applies random input bubbles and output backpressure, and
 // collects the row results.
@@ -18,10 +19,9 @@
 
 namespace specvla::pe::tb {
 
-// Port bit access: specvla::tb::set_bits / get_bits / set16 (tb_bits.hpp,
+// Port bit access: specvla::tb::set_bits / get_bits (tb_bits.hpp,
 // generic over plain integers and VlWide).
 using specvla::tb::get_bits;
-using specvla::tb::set16;
 using specvla::tb::set_bits;
 
 struct RunOptions {
@@ -36,6 +36,7 @@ struct RunResult {
   OutMat out;            // rows x cols (the harness drops columns of a partial tile beyond cols)
   int64_t outputs = 0;   // row results received (more than expected is an error)
   int64_t cycles = 0;    // first cycle after reset .. last output handshake, inclusive
+  int64_t weight_reads = 0;  // w_req_o asserted (PE-cycles), counted from the last reset
   bool timeout = false;
 };
 
@@ -87,7 +88,7 @@ class PeArrayTb {
     std::vector<std::deque<Item>> q(L);
     for (int l = 0; l < act; ++l)
       for (int t = 0; t < nt; ++t)
-        for (const Beat& b : st[l]) q[l].push_back({&b, t});
+        for (const Beat& b : st[lane_of(l, t, s, cfg_)]) q[l].push_back({&b, t});
     size_t longest = 0;
     for (auto& d : q) longest = std::max(longest, d.size());
 
@@ -106,6 +107,19 @@ class PeArrayTb {
     std::vector<bool> presenting(L, false);
     std::vector<uint64_t> req_addr(size_t(L) * P);
     std::vector<bool> req(size_t(L) * P);
+    // Weight words by (column, block) as 32-bit words of the bus, so a read is
+    // one copy (columns past s.cols and rows past K are 0, like padding).
+    constexpr int WordsPerW = B * 16 / 32;
+    const int ncol = nt * P;
+    std::vector<uint32_t> wtab(size_t(ncol) * s.k_blocks * WordsPerW, 0);
+    for (int col = 0; col < std::min(ncol, s.cols); ++col)
+      for (int b = 0; b < s.k_blocks; ++b)
+        for (int e = 0; e < B; ++e) {
+          const int64_t k = int64_t{b} * B + e;
+          const uint32_t v = k < w.rows() ? static_cast<uint16_t>(w(k, col)) : 0;
+          wtab[(size_t(col) * s.k_blocks + b) * WordsPerW + e / 2] |= v << (16 * (e % 2));
+        }
+    uint64_t garbage = o.seed * 0x9E3779B97F4A7C15ull + 1;  // xorshift state for unrequested reads
     for (int64_t cyc = 0;; ++cyc) {
       if (stop_after >= 0 && cyc >= stop_after) return r;
       // After the last expected row, keep clocking for a while: a spurious
@@ -125,7 +139,11 @@ class PeArrayTb {
           set_bits(m.in_bidx_i, l * param::BIDX_W, param::BIDX_W, it.beat->bidx);
           set_bits(m.in_tile_i, l * cfg_.tile_w, cfg_.tile_w, static_cast<uint64_t>(it.tile));
           set_bits(m.in_last_i, l, 1, it.beat->row_last);
-          for (int e = 0; e < B; ++e) set_bits(m.in_code_i, (l * B + e) * 4, 4, it.beat->code[e]);
+          for (int wd = 0; wd < B / 8; ++wd) {  // 8 four-bit codes per bus word
+            uint32_t v = 0;
+            for (int j = 0; j < 8; ++j) v |= static_cast<uint32_t>(it.beat->code[wd * 8 + j] & 0xF) << (4 * j);
+            set_bits(m.in_code_i, (l * B + wd * 8) * 4, 32, v);
+          }
         } else {
           set_bits(m.in_last_i, l, 1, rng() & 1);  // garbage while not valid
           set_bits(m.in_label_i, l * 2, 2, rng() & 3);
@@ -153,24 +171,32 @@ class PeArrayTb {
       }
       for (int i = 0; i < L * P; ++i) {
         req[i] = get_bits(m.w_req_o, i, 1);
+        r.weight_reads += req[i];
         if (req[i]) req_addr[i] = get_bits(m.w_addr_o, i * addr_w, addr_w);
       }
       dut_.tick();
-      // Synchronous read data for the beats now in the stage registers.
+      // Synchronous read data for the beats now in the stage registers
+      // (garbage where nothing was requested: the PE must not use it).
+      uint32_t* wbus = &m.w_data_i[0];
       for (int i = 0; i < L * P; ++i) {
-        const int p = i % P;
+        uint32_t* dst = wbus + size_t(i) * WordsPerW;
         if (!req[i]) {
-          for (int e = 0; e < B; ++e) set16(m.w_data_i, (i * B + e) * 16, static_cast<uint16_t>(rng()));
+          for (int j = 0; j < WordsPerW; ++j) {
+            garbage ^= garbage << 13;
+            garbage ^= garbage >> 7;
+            garbage ^= garbage << 17;
+            dst[j] = static_cast<uint32_t>(garbage);
+          }
           continue;
         }
         const uint64_t bidx = req_addr[i] & ((uint64_t{1} << param::BIDX_W) - 1);
         const int t = static_cast<int>(req_addr[i] >> param::BIDX_W);
-        const int col = t * P + p;
-        for (int e = 0; e < B; ++e) {
-          const int64_t k = static_cast<int64_t>(bidx) * B + e;
-          const uint16_t v = (col < s.cols && k < w.rows()) ? static_cast<uint16_t>(w(k, col)) : 0;
-          set16(m.w_data_i, (i * B + e) * 16, v);
+        const int col = t * P + i % P;
+        if (t >= nt || bidx >= static_cast<uint64_t>(s.k_blocks)) {
+          std::fill(dst, dst + WordsPerW, 0u);  // out of range: the checks against the model will fail
+          continue;
         }
+        std::copy_n(&wtab[(size_t(col) * s.k_blocks + bidx) * WordsPerW], WordsPerW, dst);
       }
     }
   }

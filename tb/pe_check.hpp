@@ -67,11 +67,12 @@ CheckStats check_layer_streams(const std::string& name, const ArrayConfig& cfg, 
   if (err.empty() && r.outputs != expect) err = fmt::format("{} row results, expected {}", r.outputs, expect);
   if (err.empty()) err = first_mismatch(model, r.out, "RTL vs model");
   if (err.empty() && within_bound(plain, cfg.acc_w)) err = first_mismatch(plain, r.out, "RTL vs plain int64");
-  int64_t want_cycles = -1;
-  if (err.empty() && exact_cycles) {
-    want_cycles = cycles(st, ly.shape, cfg).cycles;
-    if (want_cycles != r.cycles) err = fmt::format("cycles: model {} RTL {}", want_cycles, r.cycles);
-  }
+  const CycleReport cr = cycles(st, ly.shape, cfg);
+  // Every payload beat reads one weight word in each PE of its line, a marker none.
+  if (err.empty() && r.weight_reads != cr.payload_beats * cfg.pe_per_line)
+    err = fmt::format("weight reads: model {} RTL {}", cr.payload_beats * cfg.pe_per_line, r.weight_reads);
+  if (err.empty() && exact_cycles && cr.cycles != r.cycles)
+    err = fmt::format("cycles: model {} RTL {}", cr.cycles, r.cycles);
   if (!err.empty()) {
     PeArrayTb<V> tb(name, cfg, true);  // deterministic replay with the waveform
     tb.run(st, ly.w, ly.shape, o);
@@ -83,8 +84,15 @@ CheckStats check_layer_streams(const std::string& name, const ArrayConfig& cfg, 
 
 template <class V>
 CheckStats check_layer(const std::string& name, const ArrayConfig& cfg, const Layer& ly, const RunOptions& o,
-                       bool exact_cycles) {
-  return check_layer_streams<V>(name, cfg, ly, streams_of(ly, cfg.lines), o, exact_cycles);
+                       bool exact_cycles, RowEnd re = RowEnd::Marker) {
+  return check_layer_streams<V>(name, cfg, ly, streams_of(ly, cfg.lines, re), o, exact_cycles);
+}
+
+// The feed of a randomized test run, from its seed: both row-end forms, with
+// and without lane rotation, over the seeds.
+inline RowEnd feed_of(uint64_t seed, ArrayConfig* cfg) {
+  cfg->rotate = (seed >> 1) & 1;
+  return (seed & 1) ? RowEnd::Ride : RowEnd::Marker;
 }
 
 // A random layer shape around the configuration: partial tiles in both

@@ -25,19 +25,32 @@ struct Layer {
   WeightMat w;   // K x cols
 };
 
-// §6 rules, striping block b to lane b % lanes.
-inline Streams streams_of(const Layer& ly, int lanes) {
+// Where a lane's row ends (docs/arch.md "Row ends"):
+//   Marker: the §6 stream: row_last on the lane's last block of the row, a
+//           label-3 marker when that block is zero;
+//   Ride:   row_last on the lane's last payload beat of the row, a marker only
+//           when the lane has no payload in the row.
+enum class RowEnd { Marker, Ride };
+
+// Striping block b to lane b % lanes.
+inline Streams streams_of(const Layer& ly, int lanes, RowEnd re = RowEnd::Marker) {
   constexpr int B = param::BLOCK;
   Streams out(lanes);
   const int nb = ly.shape.k_blocks;
+  std::vector<int> last_nz(lanes);
   for (int n = 0; n < ly.shape.rows; ++n) {
+    std::fill(last_nz.begin(), last_nz.end(), -1);
+    for (int b = 0; b < nb; ++b)
+      if (ly.cls(n, b) != kZero) last_nz[b % lanes] = b;
     for (int b = 0; b < nb; ++b) {
-      const bool last = b + lanes >= nb;  // no later block of this row in this lane
+      const bool lane_end = b + lanes >= nb;  // no later block of this row in this lane
+      const bool last = re == RowEnd::Marker ? lane_end : b == last_nz[b % lanes];
+      const bool marker = lane_end && (re == RowEnd::Marker || last_nz[b % lanes] < 0);
       Beat bt;
       bt.bidx = static_cast<uint32_t>(b);
       switch (ly.cls(n, b)) {
         case kZero:
-          if (last) {
+          if (marker) {
             bt.label = LABEL_MARKER;
             bt.row_last = true;
             out[b % lanes].push_back(bt);

@@ -69,13 +69,20 @@ class Dut {
   void eval() { m_->eval(); }
   // One full clock cycle: rising edge, then falling edge. Inputs must be set
   // before calling; outputs sampled after it reflect the new state.
+  // Without a waveform the falling edge is not evaluated: the RTL has no
+  // negedge-clock or clock-level logic, and the next eval() (after the
+  // harness has set the inputs) sees the falling edge anyway. That saves one
+  // of the three evaluations per cycle (Verilator evaluates the logic that
+  // depends on inputs at every eval() call).
   void tick() {
     m_->clk_i = 1;
     m_->eval();
     dump(2 * cycle_ + 1);
     m_->clk_i = 0;
-    m_->eval();
-    dump(2 * cycle_ + 2);
+    if (fst_) {
+      m_->eval();
+      dump(2 * cycle_ + 2);
+    }
     ++cycle_;
   }
   // Asynchronous active-low reset held for `cycles` clock cycles.

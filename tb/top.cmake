@@ -23,7 +23,7 @@ specvla_verilate(specvla_vtop_l2p10 TOP specvla_top PREFIX Vtop_l2p10 SOURCES ${
   +define+SPECVLA_ASSERT)
 if(SPECVLA_LONG)
   # The paper's configuration: 8 lanes x 32 PEs, 8 KB block buffer, 688 KiB weight buffer.
-  specvla_verilate(specvla_vtop_full TOP specvla_top PREFIX Vtop_full SOURCES ${SPECVLA_TOP_RTL}
+  specvla_verilate(specvla_vtop_full TOP specvla_top PREFIX Vtop_full SOURCES ${SPECVLA_TOP_RTL} PAPER_SIZE
     PARAMS +define+SPECVLA_ASSERT)
 endif()
 

@@ -55,8 +55,9 @@ TYPED_TEST_SUITE(PeArray, Configs);
 // backpressure.
 template <class V>
 void random_layers(const char* tag, uint64_t base, bool noisy) {
-  const ArrayConfig cfg = Cfg<V>::get();
   for (uint64_t seed : stb::seeds(base, 80)) {
+    ArrayConfig cfg = Cfg<V>::get();
+    const RowEnd re = feed_of(seed, &cfg);
     std::mt19937_64 rng(seed);
     const Layer ly = random_layer(rng, random_gen(rng, cfg, 10));
     RunOptions o;
@@ -65,7 +66,7 @@ void random_layers(const char* tag, uint64_t base, bool noisy) {
       o.bubble = std::uniform_real_distribution<double>(0, 0.6)(rng);
       o.backpressure = std::uniform_real_distribution<double>(0, 0.8)(rng);
     }
-    check_layer<V>(fmt::format("{}_{}_{}", Cfg<V>::name, tag, seed), cfg, ly, o, !noisy);
+    check_layer<V>(fmt::format("{}_{}_{}", Cfg<V>::name, tag, seed), cfg, ly, o, !noisy, re);
   }
 }
 
@@ -74,21 +75,23 @@ TYPED_TEST(PeArray, RandomLayersBubblesBackpressure) { random_layers<TypeParam>(
 
 // Reset in the middle of a layer, then the whole layer again.
 TYPED_TEST(PeArray, ResetMidLayer) {
-  const ArrayConfig cfg = Cfg<TypeParam>::get();
   for (uint64_t seed : stb::seeds(3000, 40)) {
+    ArrayConfig cfg = Cfg<TypeParam>::get();
+    const RowEnd re = feed_of(seed, &cfg);
     std::mt19937_64 rng(seed);
     const Layer ly = random_layer(rng, random_gen(rng, cfg, 8));
-    const int64_t full = cycles(streams_of(ly, cfg.lines), ly.shape, cfg).cycles;
+    const int64_t full = cycles(streams_of(ly, cfg.lines, re), ly.shape, cfg).cycles;
     RunOptions o;
     o.seed = seed;
     o.reset_after = std::uniform_int_distribution<int64_t>(1, std::max<int64_t>(1, full - 1))(rng);
     o.bubble = 0.2;
     o.backpressure = 0.3;
-    check_layer<TypeParam>(fmt::format("{}_reset_{}", Cfg<TypeParam>::name, seed), cfg, ly, o, false);
+    check_layer<TypeParam>(fmt::format("{}_reset_{}", Cfg<TypeParam>::name, seed), cfg, ly, o, false, re);
   }
 }
 
-// Directed: all-zero rows only (row markers), all-high rows, one row, one block.
+// Directed: all-zero rows only (row markers), all-high rows, one row, one block;
+// each with §6 markers on fixed lanes and with ridden row ends on rotating lanes.
 TYPED_TEST(PeArray, DirectedEdgeCases) {
   const ArrayConfig cfg = Cfg<TypeParam>::get();
   std::mt19937_64 rng(77);
@@ -109,18 +112,24 @@ TYPED_TEST(PeArray, DirectedEdgeCases) {
   g.w_extreme = 1.0; g.q_extreme = 1.0;
   cases.push_back({"extremes", g});
   for (const Case& c : cases) {
-    RunOptions o;
-    o.seed = 77;
-    check_layer<TypeParam>(fmt::format("{}_{}", Cfg<TypeParam>::name, c.what), cfg, random_layer(rng, c.g), o,
-                           true);
+    const Layer ly = random_layer(rng, c.g);
+    for (const RowEnd re : {RowEnd::Marker, RowEnd::Ride}) {
+      ArrayConfig fc = cfg;
+      fc.rotate = re == RowEnd::Ride;
+      RunOptions o;
+      o.seed = 77;
+      check_layer<TypeParam>(fmt::format("{}_{}_{}", Cfg<TypeParam>::name, c.what, fc.rotate ? "ride" : "marker"), fc,
+                             ly, o, true, re);
+    }
   }
 }
 
 // End to end with the preprocessing model: random frames -> quantize_residual()
 // -> condense() -> RTL, against the plain product of the model's codes.
 TYPED_TEST(PeArray, StreamsFromPreprocModel) {
-  const ArrayConfig cfg = Cfg<TypeParam>::get();
   for (uint64_t seed : stb::seeds(4000, 20)) {
+    ArrayConfig cfg = Cfg<TypeParam>::get();
+    const bool ride = feed_of(seed, &cfg) == RowEnd::Ride;
     std::mt19937_64 rng(seed);
     const int rows = 1 + static_cast<int>(rng() % 8), nb = 1 + static_cast<int>(rng() % (3 * cfg.lines));
     const int cols = 1 + static_cast<int>(rng() % (2 * cfg.pe_per_line + 2));
@@ -148,7 +157,9 @@ TYPED_TEST(PeArray, StreamsFromPreprocModel) {
     o.bubble = 0.1;
     o.backpressure = 0.2;
     check_layer_streams<TypeParam>(fmt::format("{}_preproc_{}", Cfg<TypeParam>::name, seed), cfg, ly,
-                                   specvla::condense(qr, cfg.lines), o, false);
+                                   ride ? ride_row_ends(specvla::condense(qr, cfg.lines))
+                                        : specvla::condense(qr, cfg.lines),
+                                   o, false);
   }
 }
 

@@ -10,6 +10,7 @@
 #include "pe_stream.hpp"
 #include "specvla/pe_array.hpp"
 #include "specvla/preproc.hpp"
+#include "tb_bits.hpp"
 #include "tb_seeds.hpp"
 
 using namespace specvla;
@@ -88,6 +89,64 @@ TEST(PeModel, MatchesPlainProductOnCondenseStreams) {
     ASSERT_EQ(st, streams_of(ly, cfg.lines)) << "seed " << seed;
     EXPECT_TRUE(layer_output(st, ly.w, ly.shape, cfg) == plain_product(ly)) << "seed " << seed;
   }
+}
+
+// ride_row_ends() of the §6 streams is the independently written ridden form;
+// it has markers only in empty lane rows, and neither the row-end form nor
+// lane rotation changes the result.
+TEST(PeModel, RiddenRowEndsAndRotation) {
+  for (uint64_t seed : specvla::tb::seeds(700, 100)) {
+    std::mt19937_64 rng(seed);
+    LayerGen g;
+    g.rows = 1 + static_cast<int>(rng() % 9);
+    g.k_blocks = 1 + static_cast<int>(rng() % 20);
+    g.cols = 1 + static_cast<int>(rng() % 30);
+    g.zero = (rng() % 100) / 100.0;
+    g.low = (1 - g.zero) * ((rng() % 100) / 100.0);
+    const Layer ly = random_layer(rng, g);
+    ArrayConfig cfg = small_cfg(1 + static_cast<int>(seed % 8), 1 + static_cast<int>(seed % 9));
+    const Streams marked = streams_of(ly, cfg.lines), ridden = streams_of(ly, cfg.lines, RowEnd::Ride);
+    ASSERT_EQ(ride_row_ends(marked), ridden) << "seed " << seed;
+    for (size_t l = 0; l < ridden.size(); ++l) {
+      size_t rows = 0, markers = 0;
+      for (const Beat& b : ridden[l]) {
+        rows += b.row_last;
+        markers += b.label == LABEL_MARKER;
+      }
+      // A marker is a whole row of the lane: it follows a row end (or opens the stream).
+      for (size_t j = 0; j < ridden[l].size(); ++j)
+        if (ridden[l][j].label == LABEL_MARKER) ASSERT_TRUE(j == 0 || ridden[l][j - 1].row_last) << "seed " << seed;
+      ASSERT_LE(markers, rows);
+    }
+    const OutMat want = plain_product(ly);
+    EXPECT_TRUE(layer_output(ridden, ly.w, ly.shape, cfg) == want) << "seed " << seed;
+    cfg.rotate = true;
+    EXPECT_TRUE(layer_output(ridden, ly.w, ly.shape, cfg) == want) << "seed " << seed;
+    const CycleReport r = cycles(ridden, ly.shape, cfg);
+    EXPECT_GE(r.cycles, r.lower_bound()) << "seed " << seed;
+    // Ridden streams drop markers only: same payload, fewer beats.
+    const CycleReport rm = cycles(marked, ly.shape, cfg);
+    EXPECT_EQ(r.payload_beats, rm.payload_beats) << "seed " << seed;
+    int64_t dropped = 0;
+    for (size_t l = 0; l < marked.size(); ++l) dropped += static_cast<int64_t>(marked[l].size() - ridden[l].size());
+    EXPECT_EQ(rm.beats_total - r.beats_total, dropped * tiles(ly.shape, cfg))
+        << "seed " << seed;
+  }
+  // Rotation: line l gets lane (l + t) mod lines, so with as many tiles as
+  // lines every line carries every lane once and the lines are balanced.
+  std::mt19937_64 rng(4);
+  LayerGen g;
+  g.rows = 40; g.k_blocks = 4; g.cols = 4 * 8;
+  const Layer ly = random_layer(rng, g);
+  ArrayConfig cfg = small_cfg(4, 8, 64);
+  const Streams st = streams_of(ly, 4, RowEnd::Ride);
+  cfg.rotate = true;
+  const CycleReport r = cycles(st, ly.shape, cfg);
+  EXPECT_EQ(r.beats_max * 4, r.beats_total);
+  EXPECT_EQ(lane_of(3, 1, ly.shape, cfg), 0);
+  LayerShape two = ly.shape;
+  two.k_blocks = 2;  // two active lines: rotation among them only
+  EXPECT_EQ(lane_of(1, 3, two, cfg), 0);
 }
 
 TEST(PeModel, RejectsMalformedStreams) {
@@ -170,6 +229,26 @@ TEST(PeModel, CyclesBoundsAndBalance) {
   // every row costs at least P + 3 cycles.
   const ArrayConfig d1 = small_cfg(4, 32, 1);
   EXPECT_GE(cycles(streams_of(ly, 4), ly.shape, d1).cycles, int64_t{2} * 50 * (32 + 3));
+}
+
+// The harnesses' word-wise port access against a bit-by-bit reference, at
+// every offset and width on a 4-word bus.
+TEST(TbBits, WordAccessMatchesBitwise) {
+  std::mt19937_64 rng(11);
+  for (int off = 0; off < 64; ++off)
+    for (int width = 1; width <= 64; ++width) {
+      uint32_t bus[4], ref[4];
+      for (int i = 0; i < 4; ++i) bus[i] = ref[i] = static_cast<uint32_t>(rng());
+      const uint64_t v = rng();
+      specvla::tb::set_bits(bus, off, width, v);
+      for (int i = 0; i < width; ++i) {
+        const int b = off + i;
+        ref[b / 32] = (ref[b / 32] & ~(uint32_t{1} << (b % 32))) | (static_cast<uint32_t>((v >> i) & 1) << (b % 32));
+      }
+      for (int i = 0; i < 4; ++i) ASSERT_EQ(bus[i], ref[i]) << "off " << off << " width " << width;
+      const uint64_t want = width == 64 ? v : (v & ((uint64_t{1} << width) - 1));
+      ASSERT_EQ(specvla::tb::get_bits(bus, off, width), want) << "off " << off << " width " << width;
+    }
 }
 
 }  // namespace

@@ -76,11 +76,43 @@ int tiles(const LayerShape& s, const ArrayConfig& c) { return (s.cols + c.pe_per
 
 int active_lines(const LayerShape& s, const ArrayConfig& c) { return std::min(c.lines, s.k_blocks); }
 
+int lane_of(int line, int tile, const LayerShape& s, const ArrayConfig& c) {
+  return c.rotate ? (line + tile) % active_lines(s, c) : line;
+}
+
 int64_t wrap(int64_t v, int bits) {
   const uint64_t mask = (uint64_t{1} << bits) - 1;
   uint64_t u = static_cast<uint64_t>(v) & mask;
   if (u >> (bits - 1)) u |= ~mask;
   return static_cast<int64_t>(u);
+}
+
+std::vector<Beat> ride_row_ends(const std::vector<Beat>& lane) {
+  std::vector<Beat> out;
+  out.reserve(lane.size());
+  bool open = false;  // the last beat in `out` is payload of a row not yet closed
+  for (const Beat& b : lane) {
+    if (b.label == LABEL_MARKER) {
+      if (!b.row_last) throw std::invalid_argument("pe: row marker without row_last");
+      if (open) {
+        out.back().row_last = true;
+        open = false;
+        continue;
+      }
+      out.push_back(b);
+      continue;
+    }
+    out.push_back(b);
+    open = !b.row_last;
+  }
+  return out;
+}
+
+Streams ride_row_ends(const Streams& streams) {
+  Streams out;
+  out.reserve(streams.size());
+  for (const auto& lane : streams) out.push_back(ride_row_ends(lane));
+  return out;
 }
 
 int64_t beat_term(const Beat& b, const WeightMat& w, int m) {
@@ -120,6 +152,11 @@ double CycleReport::utilization(const ArrayConfig& c) const {
   return cycles ? static_cast<double>(useful_macs) / (static_cast<double>(c.multipliers()) * cycles) : 0.0;
 }
 
+double CycleReport::weight_bits_per_pe_cycle(const ArrayConfig& c) const {
+  return cycles ? static_cast<double>(payload_beats) * c.g * param::W_W / (static_cast<double>(c.lines) * cycles)
+                : 0.0;
+}
+
 CycleReport cycles(const Streams& streams, const LayerShape& s, const ArrayConfig& c) {
   std::vector<std::vector<size_t>> ends;
   check_streams(streams, s, c, &ends);
@@ -132,11 +169,12 @@ CycleReport cycles(const Streams& streams, const LayerShape& s, const ArrayConfi
   for (int l = 0; l < act; ++l) {
     int64_t payload = 0;
     for (const Beat& b : streams[l]) payload += b.label != LABEL_MARKER;
-    const int64_t beats = static_cast<int64_t>(streams[l].size()) * nt;
-    r.beats_total += beats;
-    r.beats_max = std::max(r.beats_max, beats);
     r.payload_beats += payload * nt;
     r.useful_macs += payload * int64_t{c.g} * s.cols;  // every column of every tile once
+    r.beats_total += static_cast<int64_t>(streams[l].size()) * nt;
+    int64_t beats = 0;  // line l over all tiles
+    for (int t = 0; t < nt; ++t) beats += static_cast<int64_t>(streams[lane_of(l, t, s, c)].size());
+    r.beats_max = std::max(r.beats_max, beats);
   }
   if (r.rows_out == 0 || act == 0) return r;
 
@@ -145,10 +183,12 @@ CycleReport cycles(const Streams& streams, const LayerShape& s, const ArrayConfi
   std::vector<int64_t> last_accept(act, -1);  // accept cycle of each line's previous beat
   for (int64_t row = 0; row < r.rows_out; ++row) {
     const int n = static_cast<int>(row % s.rows);
+    const int t = static_cast<int>(row / s.rows);
     int64_t ready = row > 0 ? pop[row - 1] + 1 : 0;
     for (int l = 0; l < act; ++l) {
-      const size_t first = n == 0 ? 0 : ends[l][n - 1] + 1;
-      const size_t nbeats = ends[l][n] - first + 1;
+      const std::vector<size_t>& e = ends[lane_of(l, t, s, c)];
+      const size_t first = n == 0 ? 0 : e[n - 1] + 1;
+      const size_t nbeats = e[n] - first + 1;
       // Beats before the row's last one enter back to back.
       int64_t a = last_accept[l] + static_cast<int64_t>(nbeats);
       if (row >= c.res_depth) a = std::max(a, pop[row - c.res_depth] + 1);

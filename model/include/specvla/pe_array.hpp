@@ -34,6 +34,12 @@ struct ArrayConfig {
   int res_depth = 16;
   int acc_w = param::ACC_W;
   int tile_w = 12;  // RTL TileW: tile index width
+  // Feeder policy (no RTL parameter): false = line l gets lane l's stream in
+  // every tile; true = lanes rotate across tiles, line l gets lane
+  // (l + tile) mod active_lines() in each tile (docs/arch.md "Lane rotation").
+  // Outputs are identical (the cross-line sum is order-free mod 2^ACC_W); the
+  // busiest line's load averages over the lanes.
+  bool rotate = false;
   // Throws std::invalid_argument unless g == BLOCK, sizes >= 1, acc_w in [31, 63].
   void check() const;
   int64_t multipliers() const { return int64_t{lines} * pe_per_line * g; }
@@ -47,10 +53,23 @@ struct LayerShape {
 
 // Number of tiles of pe_per_line output columns (the last may be partial).
 int tiles(const LayerShape& s, const ArrayConfig& c);
+// Lane whose stream line `line` gets during tile `tile` (c.rotate, above).
+int lane_of(int line, int tile, const LayerShape& s, const ArrayConfig& c);
 // Lines that receive blocks: min(lines, k_blocks) (stripe b -> lane b % lines).
 int active_lines(const LayerShape& s, const ArrayConfig& c);
 // v as a `bits`-bit two's complement register holds it.
 int64_t wrap(int64_t v, int bits);
+
+// One lane's stream with the row ends moved onto payload (docs/arch.md "Row
+// ends"): a row marker (label 3) that follows a payload beat of the same row
+// is dropped and that beat carries row_last instead; a marker stays only where
+// the lane has no payload in the row. The array computes the same result from
+// either form; the ridden one has no marker beats in rows with payload (what
+// a feeder gets by setting the row_last bit of its last stored entry instead
+// of storing a marker). Throws std::invalid_argument on a label-3 beat without
+// row_last.
+std::vector<Beat> ride_row_ends(const std::vector<Beat>& lane);
+Streams ride_row_ends(const Streams& streams);
 
 // Value one beat adds to the accumulator of column m (numerics §7, before the
 // ACC_W wrap): label 0 sext codes, 1 zext, 2 sext << LP_W, 3 nothing.
@@ -67,7 +86,8 @@ OutMat layer_output(const Streams& streams, const WeightMat& w, const LayerShape
                     const ArrayConfig& c);
 
 // Cycle count of the RTL (exact, not an estimate) when every line's input is
-// valid whenever it has a beat left and the output is always ready. Cycle 0 is
+// valid whenever it has a beat left and the output is always ready; line l
+// replays lane lane_of(l, t)'s stream in tile t. Cycle 0 is
 // the first cycle after reset release; `cycles` counts up to and including the
 // cycle of the last output handshake. The recurrence (docs/arch.md):
 //   accept a_l(j) = a_l(j-1) + 1, and for the last beat of the line's r-th row
@@ -87,6 +107,9 @@ struct CycleReport {
   int64_t lower_bound() const { return beats_max + latency; }
   // useful MACs / (multipliers x cycles)
   double utilization(const ArrayConfig& c) const;
+  // Weight bank bits read per PE per cycle: every payload beat reads one
+  // g x W_W-bit word in each PE of its line (a marker reads nothing).
+  double weight_bits_per_pe_cycle(const ArrayConfig& c) const;
 };
 CycleReport cycles(const Streams& streams, const LayerShape& s, const ArrayConfig& c);
 
