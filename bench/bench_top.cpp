@@ -67,9 +67,11 @@ void speed(const char* name, const TopConfig& c, int layers, int max_rows, int r
     cps.push_back(static_cast<double>(cycles) / sec);
   }
   const double med = bench::median(cps);
-  fmt::print("RTL top {:<8} {} layers, {} cycles (ddr4-3200 bandwidth): median {:.0f} cycles per CPU-second over {} runs "
-             "(target {:.0f}: {:.2f}x), Y_t mismatches {}\n",
-             name, layers, cycles, med, reps, target, med / target, bad);
+  fmt::print("RTL top {:<8} {} layers, {} cycles (ddr4-3200 bandwidth): median {:.0f} cycles per CPU-second over {} runs, "
+             "Y_t mismatches {}",
+             name, layers, cycles, med, reps, bad);
+  if (target > 0) fmt::print(" (target {:.0f}: {:.2f}x)", target, med / target);
+  fmt::print("\n");
 }
 
 }  // namespace
@@ -83,8 +85,7 @@ int main(int argc, char** argv) {
   TopConfig small;  // the quick test configuration of tests/test_top.cpp
   small.lanes = 2; small.pe_per_line = 4; small.bb_depth = 16; small.wb_depth = 4; small.max_out = 8;
   small.yf_depth = 4;
-  // No target for the quick configuration: printed against the paper-size one.
-  speed<Vtop_l2p4>("2x4", small, 8 * layers, 6, reps, 20000);
+  speed<Vtop_l2p4>("2x4", small, 8 * layers, 6, reps, 0);  // no target for the quick configuration
 #ifdef SPECVLA_BENCH_TOP_FULL
   const TopConfig full;
   speed<Vtop_full>("8x32x32", full, layers, 4, reps, 20000);  // issue 12 target: >= 20 k
