@@ -1,8 +1,8 @@
 # specvla_verilate(<target> TOP <module> SOURCES <files...> [PARAMS -GX=1 ...] [PREFIX V...] [PAPER_SIZE])
 # Verilates one RTL configuration into a static library target that harnesses link.
 # FST tracing is always compiled in, so any failing test can dump a waveform.
-# The eval ("fast") files are compiled at -O2: -O1 ran the PE array ~1.5x slower
-# and -O3 built slower for no further gain (README performance table).
+# The eval ("fast") files are compiled at -O2 (was -O1; the README performance
+# table has the speed before and after, together with the RTL changes).
 # PAPER_SIZE marks the paper's configurations: they get SPECVLA_VERILATOR_THREADS threads.
 set(SPECVLA_VERILATOR_THREADS 1 CACHE STRING "Verilator --threads for the paper-size configurations (1 = single-threaded)")
 function(specvla_verilate target)
