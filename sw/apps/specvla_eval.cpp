@@ -20,6 +20,7 @@
 #include "specvla/sw/env.hpp"
 #include "specvla/sw/hw_perf_model.hpp"
 #include "specvla/sw/policy.hpp"
+#include "specvla/sw/policy_net.hpp"
 #include "specvla/sw/report.hpp"
 #include "specvla/sw/trace.hpp"
 
@@ -44,12 +45,27 @@ class Policies {
     const std::string key = fmt::format("{}|{}|{}", suite, p.t_z, p.t_h);
     auto it = weights_.find(key);
     if (it == weights_.end()) {
-      auto demo_env = make_env(suite, env_options(cfg_));
+      auto demo_env = make_env(suite, env_options(cfg_, suite));
       it = weights_.emplace(key, fit_svla(*demo_env, svla_config(p), kFitEpisodes, 0, cfg_.seed + 7000001ULL)).first;
     }
     return it->second;
   }
+  // The learned policy of a suite (loaded once; PolicyFileError names the file
+  // and the command that regenerates it).
+  std::shared_ptr<const PolicyWeights> learned(const std::string& suite) {
+    if (!file_) file_ = std::make_unique<PolicyFile>(load_policy_file(policy_path()));
+    const auto it = file_->suites.find(suite);
+    if (it == file_->suites.end())
+      throw PolicyFileError(fmt::format("policy weights '{}' have no network for suite '{}'; regenerate them with '{}'",
+                                        policy_path(), suite, policy_regen_command()));
+    return it->second;
+  }
+  std::string policy_path() const { return cfg_.policy.empty() ? default_policy_path() : cfg_.policy; }
+  bool is_learned() const { return cfg_.vla_model == "learned"; }
+  const PolicyFile* file() const { return file_.get(); }
+
   PolicySet make(TaskEnv& env, const PolicyParams& p) {
+    if (is_learned()) return make_learned(env, p);
     PolicySet ps;
     ps.vla = std::make_unique<ChunkVla>(p.seed * 2654435761ULL + 17);
     auto q = std::make_unique<QuantSVla>(weights(env.suite(), p), svla_config(p));
@@ -69,11 +85,66 @@ class Policies {
     ps.svla = std::move(q);
     return ps;
   }
-  static EnvOptions env_options(const EvalConfig& c) {
+  PolicySet make_learned(TaskEnv& env, const PolicyParams& p) {
+    const auto w = learned(env.suite());
+    PolicySet ps;
+    auto vla = std::make_unique<LearnedVla>(w);
+    const LearnedVla* vp = vla.get();
+    ps.fresh_action = [vp](const TaskEnv& e) { return vp->fresh_action(e); };
+    ps.vla = std::move(vla);
+    auto sv = std::make_unique<LearnedSVla>(w, DiffConfig{p.t_z, p.t_h, 1.0 / 32});
+    const LearnedSVla* sp = sv.get();
+    // Per-layer block statistics of the frame the sVLA just ran on (t1, t2, h1, h2, out).
+    ps.svla_stats = [sp](std::vector<BlockStats>& out) {
+      const DiffFrameStats& s = sp->last_stats();
+      if (s.dense) return false;
+      out.clear();
+      for (int l = 0; l < POLICY_LAYERS; ++l) {
+        const double n = double(s.zero[l] + s.low[l] + s.high[l]);
+        if (!(n > 0)) return false;
+        out.push_back({s.zero[l] / n, s.low[l] / n, s.high[l] / n});
+      }
+      return true;
+    };
+    ps.svla = std::move(sv);
+    return ps;
+  }
+  // sigma of the verification weights from the learned policy's own actions: every
+  // action of the chunks it predicts (L per call, executed open loop) over
+  // sigma_episodes closed-loop episodes on seeds disjoint from the evaluation's;
+  // no floor (only the raise that fits the UQ12.12 coefficient register).
+  std::array<double, ACTION_DIMS> policy_sigma(TaskEnv& env) {
+    const auto w = learned(env.suite());
+    std::vector<Action> acts;
+    for (int e = 0; e < cfg_.sigma_episodes; ++e) {
+      env.reset(cfg_.seed + 1000003ULL * (e + 1));
+      std::vector<Action> chunk;
+      size_t idx = 0;
+      while (!env.done()) {
+        if (idx >= chunk.size()) {
+          chunk = policy_chunk(*w, env.features(), env.policy_state(env.observe()), std::min(cfg_.L, w->shape.L));
+          acts.insert(acts.end(), chunk.begin(), chunk.end());
+          idx = 0;
+        }
+        env.step(chunk[idx++]);
+      }
+    }
+    return action_sigma(acts, env.bounds(), 0.0);
+  }
+  // The suite's step cap: --step-cap, else derived from the paper's path length
+  // (expert_noise keeps the environment's own caps, as before issue 13).
+  static int cap_for(const EvalConfig& c, const std::string& suite) {
+    if (c.step_cap > 0) return c.step_cap;
+    return c.vla_model == "learned" ? paper_step_cap(suite) : 0;
+  }
+  // The environment's cap is 3x the suite's so that episodes can continue while
+  // rollbacks are not counted (DataflowParams::action_cap ends them).
+  static EnvOptions env_options(const EvalConfig& c, const std::string& suite = "") {
     EnvOptions o;
     o.noise = parse_noise(c.noise);
     o.perturb_count = c.perturb;
-    o.step_cap = c.step_cap;
+    const int cap = suite.empty() ? c.step_cap : cap_for(c, suite);
+    o.step_cap = cap > 0 ? 3 * cap : 0;
     o.control_period_s = c.period_s;
     o.backend = c.env;
     o.validate();
@@ -84,10 +155,16 @@ class Policies {
  private:
   EvalConfig cfg_;
   std::map<std::string, std::shared_ptr<SvlaWeights>> weights_;
+  std::unique_ptr<PolicyFile> file_;
 };
 
-EvalSettings settings_for(const EvalConfig& cfg, const std::string& suite, const GpuModel& gpu, const HwTiming& hw) {
+EvalSettings settings_for(const EvalConfig& cfg, const std::string& suite, const GpuModel& gpu, const HwTiming& hw,
+                          Policies* pol = nullptr, const std::vector<std::pair<std::string, const HwTiming*>>& hwv = {}) {
   EvalSettings s;
+  s.cap = Policies::cap_for(cfg, suite);
+  s.dp.action_cap = s.cap;
+  s.hw_variants = hwv;
+  if (pol && pol->is_learned()) s.sigma_fn = [pol](TaskEnv& e) { return pol->policy_sigma(e); };
   s.modes.clear();
   for (const auto& m : cfg.modes) s.modes.push_back(parse_mode(m));
   s.episodes = cfg.episodes;
@@ -148,10 +225,15 @@ fs::path plot_script() {
 // One v5 episode of `suite` (seed cfg.seed) written as a co-simulation trace
 // (sw/include/specvla/sw/trace.hpp, docs/trace_format.md) through a temporary
 // file renamed into place when complete.
-void write_trace(const EvalConfig& cfg, const std::string& suite, const GpuModel& gpu, const HwTiming& hw,
-                 Policies& pol, int rows, int cols) {
+void write_trace(const EvalConfig& cfg_in, const std::string& suite, const GpuModel& gpu, const HwTiming& hw,
+                 int rows, int cols) {
+  // The trace format carries the random-feature sVLA's two layers: the traced
+  // episode runs the expert_noise policies (docs/sw.md "Traces").
+  EvalConfig cfg = cfg_in;
+  cfg.vla_model = "expert_noise";
+  Policies pol(cfg);
   EvalSettings es = settings_for(cfg, suite, gpu, hw);
-  auto env = make_env(suite, Policies::env_options(cfg));
+  auto env = make_env(suite, Policies::env_options(cfg, suite));
   const auto sigma = expert_sigma(*env, es);
   const StatePredictorAdapter sp(SpSettings{env->bounds(), sigma, cfg.ts, cfg.td});
   Platform pf = platform_for(es);
@@ -235,6 +317,14 @@ int main(int argc, char** argv) {
   app.add_option("--hw-model", cfg.hw_model,
                  "hardware timing: 'analytic' (stand-in) or 'perf' (the accelerator top's cycle-level model, "
                  "validated against the RTL; docs/perf_model.md)");
+  bool no_host = false;
+  app.add_option("--vla-model", cfg.vla_model,
+                 "learned (the trained network: VLA float, sVLA differential quantized; default) or expert_noise "
+                 "(perturbation experiment: expert plan + Gaussian error, random-feature sVLA)");
+  app.add_option("--policy", cfg.policy, "learned policy weights file (default: $SPECVLA_POLICY or sw/data/policy.bin)");
+  app.add_flag("--no-host-term", no_host, "GPU timing without the calibrated host/framework term (bare roofline)");
+  app.add_option("--hw-scenarios", cfg.hw_scenarios, "v5 hardware scenarios: paper_array, dse_27ms (comma list)");
+  app.add_option("--step-cap", cfg.step_cap, "step cap per episode (0: derived from the paper's path length)");
   app.add_option("--out", cfg.out_dir, "write results.json, CSV files and PNG plots into this directory");
   int trace_rows = 0, trace_cols = 0;
   app.add_option("--trace", cfg.trace_file,
@@ -273,6 +363,10 @@ int main(int argc, char** argv) {
       if (given("--svla-timing")) merged.svla_timing = cfg.svla_timing;
       if (given("--hw-dram-gbps")) merged.hw_dram_gbps = cfg.hw_dram_gbps;
       if (given("--hw-model")) merged.hw_model = cfg.hw_model;
+      if (given("--vla-model")) merged.vla_model = cfg.vla_model;
+      if (given("--policy")) merged.policy = cfg.policy;
+      if (given("--hw-scenarios")) merged.hw_scenarios = cfg.hw_scenarios;
+      if (given("--step-cap")) merged.step_cap = cfg.step_cap;
       merged.out_dir = cfg.out_dir;
       merged.trace_file = cfg.trace_file;
       merged.sweep = cfg.sweep;
@@ -286,6 +380,7 @@ int main(int argc, char** argv) {
         if (!x.empty()) v.push_back(x);
       return v;
     };
+    if (no_host) cfg.host_term = false;
     if (!suite_opt.empty()) cfg.suites = suite_opt == "all" ? suites_of_env(cfg.env) : split(suite_opt);
     if (!mode_opt.empty()) cfg.modes = split(mode_opt);
     validate(cfg);
@@ -298,12 +393,33 @@ int main(int argc, char** argv) {
     }
     if (!cfg.out_dir.empty()) check_out_dir(cfg.out_dir);
 
-    const GpuModel gpu(device_profile(cfg.device));
+    GpuAssumptions ga;
+    if (cfg.host_term) ga.host_pass_s = calibrated_host_pass_s(ga);
+    const GpuModel gpu(device_profile(cfg.device), ga);
+    fmt::print("GPU host/framework term: {:.1f} ms per forward pass ({}; the roofline alone is the lower bound)\n",
+               1e3 * ga.host_pass_s,
+               cfg.host_term ? "calibrated: OpenVLA 0.240 s on the A100 (OpenVLA-OFT paper) minus its roofline, over 7 passes"
+                             : "off, --no-host-term");
     std::unique_ptr<HwTiming> hw_ptr;
+    std::vector<std::unique_ptr<HwTiming>> scen_hw;
+    std::vector<std::pair<std::string, const HwTiming*>> hwv;
     if (cfg.hw_model == "perf") {
-      PerfHwParams pp;
-      pp.dram_gbps = cfg.hw_dram_gbps;
-      hw_ptr = std::make_unique<PerfModelHwTiming>(pp);
+      // Named hardware scenarios for v5 (docs/sw.md "Hardware scenarios"), sized on the paper-size sVLA.
+      const auto scen = hw_scenarios(openvla_svla_layers());
+      std::stringstream ss(cfg.hw_scenarios);
+      for (std::string k; std::getline(ss, k, ',');)
+        for (const auto& sc : scen)
+          if (sc.key == k) {
+            PerfHwParams pp = sc.params;
+            if (cfg.hw_dram_gbps != 25.6) pp.dram_gbps = cfg.hw_dram_gbps;  // explicit override only
+            scen_hw.push_back(std::make_unique<PerfModelHwTiming>(pp));
+            hwv.emplace_back(sc.key, scen_hw.back().get());
+            fmt::print("hardware scenario {}: {}; {:.0f} multipliers; sVLA call at OpenVLA-7B size with the paper's "
+                       "block mix {:.1f} ms (paper ~27 ms); busy power {:.0f} mW; source: {}\n",
+                       sc.key, sc.label, double(sc.multipliers), 1e3 * sc.svla_call_s, 1e3 * pp.busy_power_w,
+                       sc.source);
+          }
+      hw_ptr = std::make_unique<PerfModelHwTiming>(hwv.empty() ? PerfHwParams{} : scen.front().params);
     } else {
       AnalyticHwParams hp;
       hp.dram_gbps = cfg.hw_dram_gbps;
@@ -317,7 +433,17 @@ int main(int argc, char** argv) {
     print_calibration(std::cout, cal);
     if (list) return 0;
     Policies pol(cfg);
-    if (!cfg.trace_file.empty()) write_trace(cfg, cfg.suites.front(), gpu, hw, pol, trace_rows, trace_cols);
+    if (pol.is_learned()) {
+      for (const auto& st : cfg.full ? known_suites() : cfg.suites) pol.learned(st);  // fail early on a bad file
+      fmt::print("policy: learned network from {} (made by: {})\n", pol.policy_path(), pol.file()->command);
+      for (const auto& [name, w] : pol.file()->suites)
+        fmt::print("  {:<22} closed-loop success at training {:.0f} % ({} episodes), step cap {}\n", name,
+                   w->info.value("closed_loop_success_pct", -1.0), w->info.value("eval_episodes", 0),
+                   Policies::cap_for(cfg, name));
+    } else {
+      fmt::print("policy: expert_noise perturbation experiment (expert plan + Gaussian error, random-feature sVLA)\n");
+    }
+    if (!cfg.trace_file.empty()) write_trace(cfg, cfg.suites.front(), gpu, hw, trace_rows, trace_cols);
 
     const std::vector<std::string> table_suites = cfg.full ? suites_of_env(cfg.env) : cfg.suites;
     std::vector<std::string> sweeps;
@@ -325,7 +451,7 @@ int main(int argc, char** argv) {
     else if (!cfg.sweep.empty()) sweeps = {cfg.sweep};
     const bool run_table = cfg.full || cfg.sweep.empty();
 
-    const EnvFactory envs = [&](const std::string& s) { return make_env(s, Policies::env_options(cfg)); };
+    const EnvFactory envs = [&](const std::string& s) { return make_env(s, Policies::env_options(cfg, s)); };
     const PolicyFactory pf = [&](TaskEnv& e, const PolicyParams& p) { return pol.make(e, p); };
 
     Progress prog;
@@ -337,7 +463,7 @@ int main(int argc, char** argv) {
     std::vector<SuiteResult> results;
     if (run_table) {
       for (const auto& s : table_suites) {
-        EvalSettings es = settings_for(cfg, s, gpu, hw);
+        EvalSettings es = settings_for(cfg, s, gpu, hw, &pol, hwv);
         es.progress = progress;
         results.push_back(evaluate_suite(s, es, envs, pf));
       }
@@ -345,11 +471,12 @@ int main(int argc, char** argv) {
       print_summaries(std::cout, results);
       print_speculation_table(std::cout, results);
       print_ablation(std::cout, results);
+      print_discrimination(std::cout, results);
     }
     std::map<std::string, std::vector<SweepPoint>> sweep_pts;
     for (const auto& p : sweeps) {
       for (const auto& s : cfg.suites) {
-        EvalSettings base = settings_for(cfg, s, gpu, hw);
+        EvalSettings base = settings_for(cfg, s, gpu, hw, &pol, hwv);
         base.progress = progress;
         base.modes = {Mode::V1};
         const double v1_ms = evaluate_suite(s, base, envs, pf).summaries.at(0).per_action_ms;
@@ -360,11 +487,13 @@ int main(int argc, char** argv) {
           if (p == "tz") c.tz = std::min(v, c.th);
           if (p == "th") c.th = std::max(v, c.tz);
           if (p == "L") c.L = static_cast<int>(v);
-          EvalSettings es = settings_for(c, s, gpu, hw);
+          EvalSettings es = settings_for(c, s, gpu, hw, &pol, hwv);
           es.progress = progress;
           es.modes = {Mode::V5};
           const auto r = evaluate_suite(s, es, envs, pf);
-          sweep_pts[p].push_back({p, v, s, r.summaries.at(0), v1_ms});
+          SweepPoint sp{p, v, s, r.summaries.at(0), v1_ms, {}};
+          sp.v5_other.assign(r.summaries.begin() + 1, r.summaries.end());
+          sweep_pts[p].push_back(sp);
         }
       }
       prog.end_line();
@@ -382,6 +511,7 @@ int main(int argc, char** argv) {
         write_file_atomic((dir / "timeline.csv").string(), timeline_csv(results.front().timeline));
       }
       for (const auto& [p, v] : sweep_pts) write_file_atomic((dir / ("sweep_" + p + ".csv")).string(), sweep_csv(v));
+      if (!results.empty()) write_file_atomic((dir / "verifications.csv").string(), verifications_csv(results));
       fmt::print("\nwrote results.json and CSV files to {}\n", dir.string());
       if (!no_plots) {
         const fs::path script = plot_script();
@@ -398,6 +528,9 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const ConfigError& e) {
+    fmt::print(stderr, "specvla_eval: error: {}\n", e.what());
+    return 2;
+  } catch (const PolicyFileError& e) {
     fmt::print(stderr, "specvla_eval: error: {}\n", e.what());
     return 2;
   } catch (const std::exception& e) {

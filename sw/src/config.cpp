@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -50,6 +52,17 @@ std::vector<std::string> suites_of_env(const std::string& env) {
   return env == "mujoco" ? mujoco_suites() : suite_names();
 }
 
+int paper_step_cap(const std::string& suite) {
+  // Non-speculative path lengths of the paper's speculation table (steps).
+  static const std::map<std::string, int> path{{"libero_spatial", 148},   {"libero_object", 174},
+                                               {"libero_goal", 226},      {"libero_10", 492},
+                                               {"maniskill_pickcube", 508}, {"maniskill_pushcube", 374},
+                                               {"maniskill_plugcharger", 990}};
+  const auto it = path.find(suite);
+  if (it == path.end()) throw ConfigError(fmt::format("no paper path length for suite '{}'", suite));
+  return static_cast<int>(std::lround(1.5 * it->second));
+}
+
 void load_config_file(const std::string& path, EvalConfig& cfg) {
   std::ifstream in(path);
   if (!in) throw ConfigError(fmt::format("cannot read config file '{}'", path));
@@ -88,6 +101,10 @@ void load_config_file(const std::string& path, EvalConfig& cfg) {
     else if (k == "perturb") cfg.perturb = get<int>(v, k, path);
     else if (k == "step_cap") cfg.step_cap = get<int>(v, k, path);
     else if (k == "env") cfg.env = get<std::string>(v, k, path);
+    else if (k == "vla_model") cfg.vla_model = get<std::string>(v, k, path);
+    else if (k == "policy") cfg.policy = get<std::string>(v, k, path);
+    else if (k == "host_term") cfg.host_term = get<bool>(v, k, path);
+    else if (k == "hw_scenarios") cfg.hw_scenarios = get<std::string>(v, k, path);
     else
       throw ConfigError(fmt::format("{}: unknown key '{}'", path, k));
   }
@@ -143,6 +160,19 @@ void validate(const EvalConfig& cfg, bool have_mujoco) {
     throw ConfigError(fmt::format("unknown decoding '{}' (known: autoregressive, parallel)", cfg.decoding));
   if (cfg.hw_model != "analytic" && cfg.hw_model != "perf")
     throw ConfigError(fmt::format("unknown hw_model '{}' (known: analytic, perf)", cfg.hw_model));
+  if (cfg.vla_model != "learned" && cfg.vla_model != "expert_noise")
+    throw ConfigError(fmt::format("unknown vla_model '{}' (known: learned, expert_noise)", cfg.vla_model));
+  {
+    std::stringstream ss(cfg.hw_scenarios);
+    int n = 0;
+    for (std::string x; std::getline(ss, x, ',');) {
+      if (x.empty()) continue;
+      if (x != "paper_array" && x != "dse_27ms")
+        throw ConfigError(fmt::format("unknown hw scenario '{}' (known: paper_array, dse_27ms)", x));
+      ++n;
+    }
+    if (n == 0) throw ConfigError("--hw-scenarios: give at least one of paper_array, dse_27ms");
+  }
   if (cfg.svla_timing != "policy" && cfg.svla_timing != "openvla")
     throw ConfigError(fmt::format("unknown svla_timing '{}' (known: policy, openvla)", cfg.svla_timing));
   if (cfg.modes.empty()) throw ConfigError("no mode given");

@@ -179,7 +179,7 @@ struct Sim {
     bool fresh = false;  // chunk[idx] was predicted from the current state
     const long guard = 8L * std::max(1, env.step_cap()) + 64;
     long iters = 0;
-    while (!env.done()) {
+    while (!env.done() && !(dp.action_cap > 0 && st.committed >= dp.action_cap)) {
       if (++iters > guard) throw std::runtime_error("dataflow: episode did not terminate (step cap ignored by env?)");
       if (idx >= chunk.size() && !pending.empty()) {  // corki: the streamed inference's chunk
         chunk = std::move(pending);
@@ -224,6 +224,19 @@ struct Sim {
       const Action expected = svla.expected_action(env);
       const double t_sv = svla_time();
       const auto verdict = sp.verify(a, expected);
+      if (pf.fresh_action) {
+        const Action fresh = pf.fresh_action(env);
+        VerifyRecord vr;
+        vr.step = obs.step;
+        vr.chunk_index = static_cast<int>(idx);
+        const auto ref = sp.verify(a, fresh);  // the verdict a float sVLA (= the VLA now) would give
+        vr.staleness = ref.dist;
+        vr.quant_error = sp.verify(fresh, expected).dist;
+        vr.dist = verdict.dist;
+        vr.accept = verdict.accept;
+        vr.bad = !ref.accept;
+        st.verifications.push_back(vr);
+      }
       const double t_dec = t0 + t_sv + verify_time();
       tl.add(side(), t0, t0 + t_sv, "sVLA");
       tl.add(side(), t0 + t_sv, t_dec, verdict.accept ? "verify (accept)" : "verify (reject)");
@@ -349,6 +362,7 @@ EpisodeStats run_episode(Mode mode, TaskEnv& env, Vla& vla, SVla& svla, const St
   sim.run();
   EpisodeStats st = sim.st;
   st.success = env.success();
+  st.success_in_cap = st.success && (dp.action_cap <= 0 || st.env_steps <= dp.action_cap);
   st.path_m = env.path_length();
   st.stages = env.stages();
   st.busy = tl.busy;

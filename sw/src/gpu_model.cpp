@@ -19,7 +19,7 @@ GpuModel::GpuModel(DeviceProfile dev, GpuAssumptions a) : dev_(std::move(dev)), 
   if (!(dev_.peak_tflops > 0) || !(dev_.dram_gbps > 0) || !(dev_.tdp_w > 0))
     throw std::invalid_argument("GPU profile '" + dev_.name + "' needs positive peak, bandwidth and TDP");
   if (!(a_.compute_eff > 0 && a_.compute_eff <= 1) || !(a_.bw_eff > 0 && a_.bw_eff <= 1) ||
-      !(a_.launch_us >= 0) || !(a_.sync_us >= 0) || !(a_.busy_power_frac > 0))
+      !(a_.launch_us >= 0) || !(a_.sync_us >= 0) || !(a_.busy_power_frac > 0) || !(a_.host_pass_s >= 0))
     throw std::invalid_argument("GPU assumptions out of range (efficiencies in (0,1], overheads >= 0)");
 }
 
@@ -32,12 +32,14 @@ double GpuModel::layer_seconds(const GpuLayer& l) const {
 GpuPlan GpuModel::plan(const GpuWorkload& w) const {
   GpuPlan p;
   p.layer_end.reserve(w.layers.size());
-  double t = 0;
+  p.host_s = std::max(0, w.passes) * a_.host_pass_s;
+  double t = p.host_s;
   for (const auto& l : w.layers) {
     t += layer_seconds(l);
     p.layer_end.push_back(t);
   }
   p.total_s = t + a_.sync_us * 1e-6;
+  p.roofline_s = p.total_s - p.host_s;
   p.energy_j = p.total_s * busy_power_w();
   return p;
 }
@@ -111,6 +113,7 @@ GpuWorkload openvla_7b(int actions, ChunkDecoding decoding) {
       w.layers.push_back(linear(fmt::format("lm_head.dec{}", t), 1, D, VOCAB, 3));
     }
   }
+  w.passes = decoding == ChunkDecoding::Autoregressive ? tokens : 1;
   const double vit = 24 * (4.0 * 1024 * 1024 + 2.0 * 1024 * 4096) + 27 * (4.0 * 1152 * 1152 + 2.0 * 1152 * 4304);
   const double proj = 2176.0 * 8704 + 8704.0 * 4096 + 4096.0 * 4096;
   const double llm = LAYERS * (4.0 * D * D + 3.0 * D * F) + 2.0 * VOCAB * D;
@@ -152,6 +155,7 @@ GpuWorkload rdt_1b(int steps) {
     }
     w.layers.push_back(linear(fmt::format("dit.step{}.final", s), X, D, 128, 2));
   }
+  w.passes = steps + 1;  // image encoder + one DiT pass per denoising step
   w.params = IMAGES ? 27 * (4.0 * 1152 * 1152 + 2.0 * 1152 * 4304) + dit_params : dit_params;
   return w;
 }
@@ -220,7 +224,9 @@ std::vector<CalibrationPoint> calibration(const GpuAssumptions& a) {
   const auto rdt = rdt_1b(5);
   for (const auto& dev : device_names()) {
     GpuModel g(device_profile(dev), a);
-    CalibrationPoint p{dev, "openvla_7b", "1 action, 7 autoregressive tokens", g.plan(ov1).total_s, -1, "none published here"};
+    const GpuPlan po = g.plan(ov1), pr = g.plan(rdt);
+    CalibrationPoint p{dev, "openvla_7b", "1 action, 7 autoregressive tokens", po.total_s, -1, "none published here",
+                       po.roofline_s, po.host_s};
     if (dev == "a100_pcie_80gb") {
       p.published_s = 0.240;
       p.source = "OpenVLA-OFT (Kim et al. 2025, arXiv:2502.19645): OpenVLA 4.2 Hz / 0.240 s on A100";
@@ -229,9 +235,18 @@ std::vector<CalibrationPoint> calibration(const GpuAssumptions& a) {
       p.source = "OpenVLA (Kim et al. 2024, arXiv:2406.09246): ~6 Hz in bfloat16 on an RTX 4090";
     }
     out.push_back(p);
-    out.push_back({dev, "rdt_1b", "64-action chunk, 5 denoising steps", g.plan(rdt).total_s, -1, "none published here"});
+    out.push_back({dev, "rdt_1b", "64-action chunk, 5 denoising steps", pr.total_s, -1, "none published here",
+                   pr.roofline_s, pr.host_s});
   }
   return out;
+}
+
+double calibrated_host_pass_s(const GpuAssumptions& a) {
+  GpuAssumptions bare = a;
+  bare.host_pass_s = 0;
+  const GpuWorkload w = openvla_7b(1, ChunkDecoding::Autoregressive);
+  const double roof = GpuModel(device_profile("a100_pcie_80gb"), bare).plan(w).total_s;
+  return std::max(0.0, (0.240 - roof) / w.passes);  // 0.240 s: OpenVLA-OFT paper, OpenVLA on an A100
 }
 
 }  // namespace specvla::sw

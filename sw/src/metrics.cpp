@@ -1,6 +1,8 @@
 #include "specvla/sw/metrics.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <tuple>
 #include <stdexcept>
 
 namespace specvla::sw {
@@ -13,10 +15,19 @@ Summary summarize(const std::string& suite, Mode mode, const std::vector<Episode
   if (eps.empty()) return s;
   double wall = 0, committed = 0, calls = 0, rb = 0, verified = 0, rejected = 0, act = 0, inact = 0, energy = 0;
   double zf = 0, lf = 0, hf = 0, frames = 0;
-  int succ = 0;
+  int succ = 0, succ_any = 0;
   std::array<double, NUM_RESOURCES> busy{}, wasted{};
+  double stale = 0, quant = 0, nver = 0;
   for (const auto& e : eps) {
-    succ += e.success;
+    succ += e.success_in_cap;
+    succ_any += e.success;
+    for (const auto& v : e.verifications) {
+      (v.bad ? s.verify_bad : s.verify_good) += 1;
+      if (!v.accept) (v.bad ? s.reject_bad : s.reject_good) += 1;
+      stale += v.staleness;
+      quant += v.quant_error;
+      nver += 1;
+    }
     wall += e.wall_s;
     committed += e.committed;
     calls += e.vla_calls;
@@ -40,6 +51,15 @@ Summary summarize(const std::string& suite, Mode mode, const std::vector<Episode
   }
   const double n = static_cast<double>(eps.size());
   s.success_rate = 100.0 * succ / n;
+  s.success_uncounted_pct = 100.0 * succ_any / n;
+  std::tie(s.success_ci_lo, s.success_ci_hi) = wilson95(succ, static_cast<int>(eps.size()));
+  std::tie(s.success_uncounted_ci_lo, s.success_uncounted_ci_hi) = wilson95(succ_any, static_cast<int>(eps.size()));
+  if (nver > 0) {
+    s.mean_staleness = stale / nver;
+    s.mean_quant_error = quant / nver;
+  }
+  s.reject_bad_pct = s.verify_bad > 0 ? 100.0 * s.reject_bad / s.verify_bad : 0;
+  s.reject_good_pct = s.verify_good > 0 ? 100.0 * s.reject_good / s.verify_good : 0;
   s.per_action_ms = committed > 0 ? 1e3 * wall / committed : 0;
   s.eff_action_len = calls > 0 ? committed / calls : 0;
   s.rollback_pct = committed > 0 ? 100.0 * rb / committed : 0;
@@ -81,6 +101,13 @@ Summary summarize(const std::string& suite, Mode mode, const std::vector<Episode
     }
   s.rollback_complex_pct = c_committed > 0 ? 100.0 * c_rb / c_committed : 0;
   return s;
+}
+
+std::pair<double, double> wilson95(int k, int n) {
+  if (n <= 0) return {0.0, 0.0};
+  const double z = 1.959963984540054, p = static_cast<double>(k) / n, z2 = z * z / n;
+  const double c = (p + z2 / 2) / (1 + z2), h = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n)) / (1 + z2);
+  return {100.0 * std::max(0.0, c - h), 100.0 * std::min(1.0, c + h)};
 }
 
 void add_speedups(std::vector<Summary>& all) {

@@ -50,31 +50,56 @@ SuiteResult evaluate_suite(const std::string& suite, const EvalSettings& s, cons
   res.workload = s.workload;
   auto env = envs(suite);
   if (!env) throw std::runtime_error("evaluate_suite: environment factory returned nothing for " + suite);
-  res.sigma = expert_sigma(*env, s);
+  res.sigma = s.sigma_fn ? s.sigma_fn(*env) : expert_sigma(*env, s);
+  res.cap = s.cap;
   SpSettings sps{env->bounds(), res.sigma, s.t_s, s.t_d};
   const StatePredictorAdapter sp(sps);
   const Platform pf = platform_for(s);
   res.vla_chunk_s = s.gpu->plan(pf.vla_chunk).total_s;
   res.vla_single_s = s.gpu->plan(pf.vla_single).total_s;
+  res.vla_chunk_roofline_s = s.gpu->plan(pf.vla_chunk).roofline_s;
+  res.vla_single_roofline_s = s.gpu->plan(pf.vla_single).roofline_s;
+  struct Run {
+    Mode m;
+    std::string key;
+    const HwTiming* hw;
+  };
+  std::vector<Run> runs;
   for (Mode m : s.modes) {
+    if (m == Mode::V5 && !s.hw_variants.empty())
+      for (const auto& [k, h] : s.hw_variants) runs.push_back({m, k, h});
+    else
+      runs.push_back({m, "", s.hw});
+  }
+  for (const Run& run : runs) {
+    const Mode m = run.m;
+    const bool first_variant = run.key.empty() || run.key == s.hw_variants.front().first;
+    const std::string label = first_variant ? mode_name(m) : mode_name(m) + "@" + run.key;
     std::vector<EpisodeStats> eps;
     for (int e = 0; e < s.episodes; ++e) {
       const uint64_t seed = s.seed + static_cast<uint64_t>(e);
       env->reset(seed);
       PolicySet ps = policies(*env, PolicyParams{seed, s.t_z, s.t_h, s.dp.L});
       if (!ps.vla || !ps.svla) throw std::runtime_error("evaluate_suite: policy factory returned no VLA/sVLA");
-      const bool keep = (m == s.timeline_mode && e == 0);
+      const bool keep = (m == s.timeline_mode && e == 0 && first_variant);
       Timeline tl;
       tl.keep = keep;
       Platform pe = pf;
+      pe.hw = run.hw;
       pe.svla_stats = ps.svla_stats;
+      pe.fresh_action = ps.fresh_action;
       eps.push_back(run_episode(m, *env, *ps.vla, *ps.svla, sp, pe, s.dp, &tl));
+      if (first_variant)
+        for (const auto& v : eps.back().verifications) res.verifications.push_back({mode_name(m), e, v});
       if (keep) res.timeline = std::move(tl);
       if (s.progress)
-        s.progress(fmt::format("{} {} episode {}/{}: {} in {} actions", suite, mode_name(m), e + 1, s.episodes,
+        s.progress(fmt::format("{} {} episode {}/{}: {} in {} actions", suite, label, e + 1, s.episodes,
                                eps.back().success ? "success" : "failure", eps.back().committed));
     }
     res.summaries.push_back(summarize(suite, m, eps));
+    res.summaries.back().mode = label;
+    res.summaries.back().cap = s.cap;
+    res.summaries.back().hw_scenario = m == Mode::V5 ? run.key : "";
   }
   add_speedups(res.summaries);
   return res;

@@ -74,25 +74,30 @@ json paper_reference() {
 }
 
 void print_calibration(std::ostream& os, const std::vector<CalibrationPoint>& c) {
-  fmt::print(os, "\nGPU model calibration (model predictions beside published measurements; not fitted)\n");
-  fmt::print(os, "{:<16} {:<11} {:<36} {:>10} {:>10}  {}\n", "device", "workload", "setting", "model [s]",
-             "published", "source");
+  fmt::print(os, "\nGPU model calibration (roofline = lower bound; host = labelled framework term per forward pass, "
+                 "calibrated on the A100 OpenVLA point only)\n");
+  fmt::print(os, "{:<16} {:<11} {:<36} {:>10} {:>9} {:>10} {:>10}  {}\n", "device", "workload", "setting",
+             "roofline", "host", "model [s]", "published", "source");
   for (const auto& p : c)
-    fmt::print(os, "{:<16} {:<11} {:<36} {:>10.3f} {:>10}  {}\n", p.device, p.workload, p.setting, p.predicted_s,
-               p.published_s > 0 ? fmt::format("{:.3f}", p.published_s) : "-", p.source);
+    fmt::print(os, "{:<16} {:<11} {:<36} {:>10.3f} {:>9.3f} {:>10.3f} {:>10}  {}\n", p.device, p.workload, p.setting,
+               p.roofline_s, p.host_s, p.predicted_s, p.published_s > 0 ? fmt::format("{:.3f}", p.published_s) : "-",
+               p.source);
 }
 
 void print_summaries(std::ostream& os, const std::vector<SuiteResult>& r) {
-  fmt::print(os, "\nPer configuration (modeled time; success and motion from the simulated episodes)\n");
-  fmt::print(os, "{:<22} {:<5} {:>3} {:>7} {:>9} {:>7} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>8} {:>16} {:>7} {:>7}\n",
-             "suite", "mode", "ep", "succ%", "ms/act", "speedup", "effL", "rollb%", "reject%", "active%", "path_m",
+  fmt::print(os, "\nPer configuration (modeled time; success and motion from the simulated episodes; succ% counts "
+                 "reverse motions against the step cap, [95 % Wilson interval], 'no-rb' counts only committed actions)\n");
+  fmt::print(os, "{:<22} {:<16} {:>3} {:>5} {:>7} {:>13} {:>6} {:>9} {:>7} {:>6} {:>7} {:>7} {:>7} {:>7} {:>6} {:>8} {:>16} {:>7} {:>7}\n",
+             "suite", "mode", "ep", "cap", "succ%", "[95% CI]", "no-rb", "ms/act", "speedup", "effL", "rollb%", "reject%", "active%", "path_m",
              "steps", "J/act", "GPU1 busy/wasted", "GPU2 %", "HW %");
   for (const auto& sr : r)
     for (const auto& s : sr.summaries)
       fmt::print(os,
-                 "{:<22} {:<5} {:>3} {:>7.1f} {:>9.1f} {:>7.2f} {:>6.2f} {:>7.2f} {:>7.2f} {:>7.2f} {:>7.3f} {:>6.0f} "
+                 "{:<22} {:<16} {:>3} {:>5.0f} {:>7.1f} {:>13} {:>6.1f} {:>9.1f} {:>7.2f} {:>6.2f} {:>7.2f} {:>7.2f} {:>7.2f} {:>7.3f} {:>6.0f} "
                  "{:>8.2f} {:>8.1f}/{:<7.1f} {:>7} {:>7}\n",
-                 s.suite, s.mode, s.episodes, s.success_rate, s.per_action_ms, s.speedup_vs_v1, s.eff_action_len,
+                 s.suite, s.mode, s.episodes, s.cap, s.success_rate,
+                 fmt::format("[{:.0f},{:.0f}]", s.success_ci_lo, s.success_ci_hi), s.success_uncounted_pct,
+                 s.per_action_ms, s.speedup_vs_v1, s.eff_action_len,
                  s.rollback_pct, s.reject_pct, s.active_pct, s.path_m, s.steps, s.energy_per_action_j,
                  s.busy_pct[GPU1], s.wasted_pct[GPU1],
                  s.present[GPU2] ? fmt::format("{:.1f}", s.busy_pct[GPU2]) : "-",
@@ -141,6 +146,15 @@ void print_ablation(std::ostream& os, const std::vector<SuiteResult>& r) {
                v5 ? v5->speedup_vs_v1 : 0.0, a["specvla_speedup_vs_gpu"].get<double>(), vs_ck,
                a["specvla_speedup_vs_dadu_corki"].get<double>());
   }
+  for (const auto& sr : r)
+    for (const auto& x : sr.summaries)
+      if (x.mode.rfind("v5@", 0) == 0) {
+        const Summary *v4 = find(sr, "v4"), *v1 = find(sr, "v1");
+        fmt::print(os, "{:<22} {} (HW scenario {}): {:.1f} ms/action, vs v4 {}, speedup over v1 {:.2f}x\n", sr.suite, x.mode,
+                   x.hw_scenario, x.per_action_ms,
+                   v4 && v4->per_action_ms > 0 ? fmt::format("{:+.1f}%", latency_change_pct(*v4, x)) : "-",
+                   v1 && x.per_action_ms > 0 ? v1->per_action_ms / x.per_action_ms : 0.0);
+      }
   fmt::print(os, "(paper: SpecVLA generates an action every ~{:.0f} ms)\n", a["specvla_per_action_ms"].get<double>());
   fmt::print(os,
              "(v4/v5 execute an action while verifying it, so each reject costs a reverse motion of one control "
@@ -148,16 +162,45 @@ void print_ablation(std::ostream& os, const std::vector<SuiteResult>& r) {
              "busy columns.)\n");
 }
 
+void print_discrimination(std::ostream& os, const std::vector<SuiteResult>& r) {
+  fmt::print(os, "\nVerifier discrimination (truly bad = rejected by the verifier against the float VLA on the current "
+                 "frame; target: reject rate of bad >= 3x that of good)\n");
+  fmt::print(os, "{:<22} {:<5} {:>9} {:>9} {:>9} {:>9} {:>8} {:>11} {:>11}\n", "suite", "mode", "verified", "bad",
+             "rej bad%", "rej good%", "ratio", "staleness", "quant err");
+  for (const auto& sr : r)
+    for (const auto& s : sr.summaries) {
+      if (s.verify_bad + s.verify_good == 0) continue;
+      const std::string ratio = s.reject_good_pct > 0 ? fmt::format("{:.1f}x", s.reject_bad_pct / s.reject_good_pct)
+                                : s.reject_bad_pct > 0 ? "inf" : "-";
+      fmt::print(os, "{:<22} {:<5} {:>9} {:>9} {:>9.1f} {:>9.1f} {:>8} {:>11.3f} {:>11.3f}\n", s.suite, s.mode,
+                 s.verify_bad + s.verify_good, s.verify_bad, s.reject_bad_pct, s.reject_good_pct, ratio,
+                 s.mean_staleness, s.mean_quant_error);
+    }
+  fmt::print(os, "(staleness: weighted L1 between the stale predicted action and the float VLA's action on the current "
+                 "frame; quant err: float VLA vs quantized sVLA on the same frame; both in T_s units, T_s = 5)\n");
+}
+
+std::string verifications_csv(const std::vector<SuiteResult>& r) {
+  std::string s = "suite,mode,episode,step,chunk_index,staleness,quant_error,dist,accept,bad\n";
+  for (const auto& sr : r)
+    for (const auto& v : sr.verifications)
+      s += fmt::format("{},{},{},{},{},{:.5f},{:.5f},{:.5f},{},{}\n", sr.suite, v.mode, v.episode, v.r.step,
+                       v.r.chunk_index, v.r.staleness, v.r.quant_error, v.r.dist, v.r.accept ? 1 : 0, v.r.bad ? 1 : 0);
+  return s;
+}
+
 void print_sweep(std::ostream& os, const std::vector<SweepPoint>& pts) {
   if (pts.empty()) return;
   const json chosen = paper_reference()["chosen"];
   fmt::print(os, "\nSweep of {} (v5; speedup = v1 latency / v5 latency on the same episodes; paper chose {} = {})\n",
              pts[0].param, pts[0].param, chosen[pts[0].param].dump());
-  fmt::print(os, "{:<22} {:>8} {:>8} {:>9} {:>8} {:>7} {:>8} {:>8} {:>7}\n", "suite", "value", "succ%", "ms/act",
-             "speedup", "effL", "rollb%", "active%", "zero%");
+  fmt::print(os, "{:<22} {:>8} {:>8} {:>13} {:>9} {:>11} {:>8} {:>7} {:>8} {:>8} {:>7}\n", "suite", "value", "succ%",
+             "[95% CI]", "ms/act", "ms/act dse", "speedup", "effL", "rollb%", "active%", "zero%");
   for (const auto& p : pts)
-    fmt::print(os, "{:<22} {:>8.3g} {:>8.1f} {:>9.1f} {:>8.2f} {:>7.2f} {:>8.2f} {:>8.2f} {:>7.1f}\n", p.suite, p.value,
-               p.v5.success_rate, p.v5.per_action_ms, p.v5.per_action_ms > 0 ? p.v1_ms / p.v5.per_action_ms : 0.0,
+    fmt::print(os, "{:<22} {:>8.3g} {:>8.1f} {:>13} {:>9.1f} {:>11} {:>8.2f} {:>7.2f} {:>8.2f} {:>8.2f} {:>7.1f}\n", p.suite,
+               p.value, p.v5.success_rate, fmt::format("[{:.0f},{:.0f}]", p.v5.success_ci_lo, p.v5.success_ci_hi),
+               p.v5.per_action_ms,
+               p.v5_other.empty() ? std::string("-") : fmt::format("{:.1f}", p.v5_other.front().per_action_ms), p.v5.per_action_ms > 0 ? p.v1_ms / p.v5.per_action_ms : 0.0,
                p.v5.eff_action_len, p.v5.rollback_pct, p.v5.active_pct, 100 * p.v5.block_zero);
 }
 
@@ -179,7 +222,15 @@ json to_json(const Summary& s) {
          {"actions", s.actions},
          {"vla_calls", s.vla_calls},
          {"energy_per_action_j", s.energy_per_action_j},
-         {"blocks", {{"zero", s.block_zero}, {"low", s.block_low}, {"high", s.block_high}}}};
+         {"blocks", {{"zero", s.block_zero}, {"low", s.block_low}, {"high", s.block_high}}},
+         {"success_ci95_pct", {s.success_ci_lo, s.success_ci_hi}},
+         {"success_uncounted_pct", s.success_uncounted_pct},
+         {"success_uncounted_ci95_pct", {s.success_uncounted_ci_lo, s.success_uncounted_ci_hi}},
+         {"step_cap", s.cap},
+         {"hw_scenario", s.hw_scenario},
+         {"verification", {{"bad", s.verify_bad}, {"good", s.verify_good}, {"reject_bad_pct", s.reject_bad_pct},
+                           {"reject_good_pct", s.reject_good_pct}, {"mean_staleness", s.mean_staleness},
+                           {"mean_quant_error", s.mean_quant_error}}}};
   json res = json::object();
   for (int r = 0; r < NUM_RESOURCES; ++r)
     if (s.present[r])
@@ -199,16 +250,19 @@ json results_json(const EvalConfig& cfg, const std::vector<CalibrationPoint>& ca
                  {"rdt_steps", cfg.rdt_steps}, {"svla_hidden", cfg.svla_hidden}, {"svla_timing", cfg.svla_timing}, {"hw_dram_gbps", cfg.hw_dram_gbps}, {"hw_model", cfg.hw_model},
                  {"sigma_floor", cfg.sigma_floor}, {"sigma_episodes", cfg.sigma_episodes},
                  {"corki_angle_deg", cfg.corki_angle_deg}, {"noise", cfg.noise}, {"perturb", cfg.perturb},
-                 {"step_cap", cfg.step_cap}, {"env", cfg.env}};
+                 {"step_cap", cfg.step_cap}, {"env", cfg.env}, {"vla_model", cfg.vla_model}, {"policy", cfg.policy},
+                 {"host_term", cfg.host_term}, {"hw_scenarios", cfg.hw_scenarios}};
   json c = json::array();
   for (const auto& p : cal)
     c.push_back({{"device", p.device}, {"workload", p.workload}, {"setting", p.setting}, {"predicted_s", p.predicted_s},
-                 {"published_s", p.published_s > 0 ? json(p.published_s) : json()}, {"source", p.source}});
+                 {"published_s", p.published_s > 0 ? json(p.published_s) : json()}, {"source", p.source},
+                 {"roofline_s", p.roofline_s}, {"host_s", p.host_s}});
   j["calibration"] = c;
   json suites = json::array();
   for (const auto& sr : r) {
     json s{{"suite", sr.suite}, {"workload", sr.workload}, {"sigma", sr.sigma}, {"vla_chunk_s", sr.vla_chunk_s},
-           {"vla_single_s", sr.vla_single_s}};
+           {"vla_single_s", sr.vla_single_s}, {"vla_chunk_roofline_s", sr.vla_chunk_roofline_s},
+           {"vla_single_roofline_s", sr.vla_single_roofline_s}, {"step_cap", sr.cap}};
     json sums = json::array();
     for (const auto& x : sr.summaries) sums.push_back(to_json(x));
     s["summaries"] = sums;

@@ -474,3 +474,73 @@ void world_step(World& w, const Action& a_in) {
 }
 
 }  // namespace specvla::sw
+
+namespace specvla::sw {
+
+std::vector<double> policy_state(const World& w, const Observation& from) {
+  if (from.objects.size() != w.bodies.size())
+    throw std::invalid_argument(fmt::format("policy_state: observation has {} objects, the scene {}",
+                                            from.objects.size(), w.bodies.size()));
+  std::vector<double> s(POLICY_STATE_DIMS, 0.0);
+  // Scales (assumptions): coarse positions in 5 cm units, fine ones as tanh of 1 cm
+  // units (the expert's decisions use 4-12 mm windows), angles in 0.1 rad units.
+  constexpr double C = 0.05, F = 0.01, A = 0.1;
+  auto clip = [](double v) { return std::clamp(v, -20.0, 20.0); };
+  const Vec3 G = from.gripper_pos;
+  const Vec3 rpy = from.gripper_rpy;
+  size_t i = 0;
+  auto put = [&](double v) { s.at(i++) = clip(v); };
+  auto put3 = [&](const Vec3& a, const Vec3& b, double scale, bool fine) {
+    for (int k = 0; k < 3; ++k) put(fine ? std::tanh((a[k] - b[k]) / scale) : (a[k] - b[k]) / scale);
+  };
+  const Vec3 zero{};
+  put3(G, zero, C, false);                                     // 0-2
+  put(static_cast<double>(w.grip_cmd));                        // 3
+  put(w.aperture);                                             // 4
+  put(wrap(PI - rpy[0]) / A);                                  // 5
+  put(-wrap(rpy[1]) / A);                                      // 6
+  put(w.jammed ? 1.0 : 0.0);                                   // 7
+  if (!world_success(w)) {
+    const SubTask& t = w.tasks[static_cast<size_t>(w.stage)];
+    const Body& b = w.bodies[static_cast<size_t>(t.obj)];
+    const Vec3 o = static_cast<int>(t.obj) == w.held ? G : from.objects[static_cast<size_t>(t.obj)].pos;
+    Vec3 tgt = task_target(w, t);
+    if (t.support >= 0) {  // the support as perceived
+      const Vec3& sp = from.objects[static_cast<size_t>(t.support)].pos;
+      tgt = {sp[0] + t.target[0], sp[1] + t.target[1], sp[2] + t.target[2]};
+    }
+    put3(o, G, C, false);                                      // 8-10
+    put3(o, G, F, true);                                       // 11-13
+    put3(tgt, G, C, false);                                    // 14-16
+    put3(tgt, G, F, true);                                     // 17-19
+    put3(tgt, o, C, false);                                    // 20-22
+    put3(tgt, o, F, true);                                     // 23-25
+    put(w.held == t.obj ? 1.0 : 0.0);                          // 26
+    put(w.held >= 0 && w.held != t.obj ? 1.0 : 0.0);           // 27
+    for (int k = 0; k < 4; ++k) put(static_cast<int>(t.kind) == k ? 1.0 : 0.0);  // 28-31
+    // Orientation: the body's yaw relative to the TCP (boxes modulo 90 degrees,
+    // as grasp_yaw), and to the target yaw (insertion).
+    put(wrap(grasp_yaw(b, rpy[2]) - rpy[2]) / A);             // 32
+    put(t.kind == SubKind::Insert ? wrap(t.target_yaw - b.yaw) / A : 0.0);  // 33
+    // Line coordinates: the push line (object -> target) for the TCP, the insertion axis for the object.
+    double ax = tgt[0] - o[0], ay = tgt[1] - o[1];
+    if (t.kind == SubKind::Insert) ax = std::cos(t.target_yaw), ay = std::sin(t.target_yaw);
+    const double n = std::max(hypot2(ax, ay), 1e-9);
+    ax /= n, ay /= n;
+    const Vec3& p = t.kind == SubKind::Insert ? o : G;
+    const Vec3& q = t.kind == SubKind::Insert ? tgt : o;
+    const double sa = ax * (p[0] - q[0]) + ay * (p[1] - q[1]);
+    const double la = -ay * (p[0] - q[0]) + ax * (p[1] - q[1]);
+    put(sa / C);                                               // 34
+    put(std::tanh(sa / F));                                    // 35
+    put(la / C);                                               // 36
+    put(std::tanh(la / 0.004));                                // 37
+    put(std::tanh((p[2] - q[2]) / 0.004));                     // 38
+    put3(b.half, zero, C, false);                              // 39-41
+    put(o[2] / C);                                             // 42
+    put(static_cast<double>(w.stage) / std::max<size_t>(1, w.tasks.size()));  // 43
+  }
+  return s;
+}
+
+}  // namespace specvla::sw

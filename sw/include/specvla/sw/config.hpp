@@ -28,7 +28,7 @@ struct EvalConfig {
   std::string decoding = "parallel";  // OpenVLA chunk decoding: parallel (OpenVLA-OFT) | autoregressive
   int rdt_steps = 5;               // RDT-1B denoising steps (RDT paper: DPM-Solver++, 5 steps)
   int svla_hidden = 256;           // assumption (sVLA layer shapes, docs/sw.md)
-  std::string svla_timing = "policy";  // sVLA timed as: policy (the network that runs) | openvla (paper scale)
+  std::string svla_timing = "openvla";  // sVLA timed as: openvla (the paper-size workload, default) | policy (the network that runs)
   double hw_dram_gbps = 25.6;      // assumption (HW module DRAM peak; JEDEC DDR4-3200 x64)
   std::string hw_model = "perf";   // HW timing: perf (the top's RTL-validated model) | analytic (stand-in)
   double sigma_floor = 0.05;       // assumption (verification weights)
@@ -42,7 +42,19 @@ struct EvalConfig {
   std::string trace_file;          // empty: no trace
   std::string sweep;               // "", ts, td, tz, th, L
   bool full = false;
+  // Policies: learned (the trained network from `policy`, VLA float / sVLA
+  // differential quantized) | expert_noise (perturbation experiment: the expert's
+  // plan plus Gaussian error, random-feature sVLA; the models before issue 13).
+  std::string vla_model = "learned";
+  std::string policy;              // weights file; empty: default_policy_path()
+  bool host_term = true;           // GPU host / framework term (calibrated); false = bare roofline
+  std::string hw_scenarios = "paper_array,dse_27ms";  // v5 runs once per scenario (hw_scenarios())
 };
+
+// Step cap of a suite derived from the paper's non-speculative path length:
+// round(1.5 x path), 1.5 = the ratio of OpenVLA's LIBERO max_steps to the paper's
+// LIBERO path lengths (1.06-1.61, mean 1.37, rounded up). docs/sw.md lists the numbers.
+int paper_step_cap(const std::string& suite);
 
 // Merges the keys of a JSON object file into cfg. Unknown key, wrong type,
 // unreadable or malformed file -> ConfigError naming the file and the key.

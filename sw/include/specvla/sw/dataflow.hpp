@@ -59,6 +59,21 @@ struct Platform {
   // refresh frame), then the frame's own statistics are used for every layer.
   std::function<bool(std::vector<BlockStats>& per_layer)> svla_stats;
   double t_z = 0.2, t_h = 2.0;       // block thresholds (feature units) for the block statistics
+  // Optional: the VLA's float pass on the current frame (first action), for the
+  // per-verification log (staleness, quantization error, truly bad actions).
+  std::function<Action(const TaskEnv&)> fresh_action;
+};
+
+// One verification as logged (docs/sw.md "Verification log"). Distances are the
+// verifier's weighted L1 (sp::verify), so they compare directly with T_s.
+struct VerifyRecord {
+  int64_t step = 0;
+  int chunk_index = 0;     // index of the verified action in its chunk
+  double staleness = 0;    // stale predicted action vs the float VLA on the current frame
+  double quant_error = 0;  // float VLA vs the quantized sVLA, same frame
+  double dist = 0;         // predicted vs sVLA: what the decision used
+  bool accept = false;
+  bool bad = false;        // truly bad: the verifier rejects it against the float VLA on the current frame (staleness >= T_s)
 };
 
 // sVLA layer shapes for a frame of rows x cols features (docs/sw.md): rows x cols
@@ -74,6 +89,11 @@ struct DataflowParams {
   int L = 8;
   double period_s = 0.05;        // robot control period (LIBERO / ManiSkill run at 20 Hz)
   double corki_angle_deg = 30;   // waypoint turn angle (assumption)
+  // > 0: the episode also ends after this many committed actions (rollbacks not
+  // counted); the environment's own step cap (which counts every robot step)
+  // should then be larger. EpisodeStats::success_in_cap says whether the success
+  // also came within `action_cap` robot steps including reverse motions.
+  int action_cap = 0;
 };
 
 struct EpisodeStats {
@@ -92,6 +112,8 @@ struct EpisodeStats {
   double energy_j = 0;
   double block_zero = 0, block_low = 0, block_high = 0;  // mean fractions over sVLA frames
   int svla_frames = 0;
+  bool success_in_cap = false;  // success within action_cap robot steps counting rollbacks (= success without action_cap)
+  std::vector<VerifyRecord> verifications;  // with Platform::fresh_action
 };
 
 // One robot step as the controller saw it (for co-simulation traces): emitted

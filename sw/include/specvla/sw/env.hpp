@@ -73,6 +73,9 @@ class WorldEnv : public TaskEnv {
   double control_period() const override { return opt_.control_period_s; }
   int stage() const override { return w_.stage; }
   int stages() const override { return static_cast<int>(w_.tasks.size()); }
+  std::vector<double> policy_state(const Observation& from) const override {
+    return specvla::sw::policy_state(w_, from);
+  }
 
   const World& world() const { return w_; }
   const EnvOptions& options() const { return opt_; }

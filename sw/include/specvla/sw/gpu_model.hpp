@@ -25,6 +25,11 @@ struct GpuAssumptions {
   double launch_us = 10.0;      // per-kernel launch + eager-framework dispatch, microseconds
   double sync_us = 20.0;        // host<->device sync and result copy per inference call
   double busy_power_frac = 1.0; // busy power as a fraction of TDP (upper bound)
+  // Host / framework time per forward pass (Python dispatch, tokenisation,
+  // sampling loop), seconds. 0 = the bare roofline (the lower bound). The
+  // evaluation sets calibrated_host_pass_s(): the published A100 latency of
+  // OpenVLA minus the roofline, spread over its 7 forward passes.
+  double host_pass_s = 0.0;
 };
 
 // One layer (or layer-like step) of an inference: the preemption granularity.
@@ -40,12 +45,15 @@ struct GpuWorkload {
   std::string name;
   std::vector<GpuLayer> layers;
   double params = 0;  // parameters touched (for the report)
+  int passes = 1;     // forward passes (prefill + decode steps, or encoder + denoising steps)
 };
 
 // A planned inference: per-layer end times (seconds from its start).
 struct GpuPlan {
   std::vector<double> layer_end;  // cumulative, last = total (without sync)
-  double total_s = 0;             // including sync_us
+  double total_s = 0;             // including sync_us and the host term
+  double host_s = 0;              // the host / framework term (passes x host_pass_s), at the start of the run
+  double roofline_s = 0;          // total_s - host_s: the roofline lower bound
   double energy_j = 0;            // busy energy of the whole run
   // First layer boundary at or after `elapsed` seconds into the run: where a
   // termination signal that arrives at `elapsed` stops it (the run's total if
@@ -106,7 +114,12 @@ struct CalibrationPoint {
   double predicted_s = 0;
   double published_s = 0;  // <= 0: nothing published
   std::string source;
+  double roofline_s = 0, host_s = 0;  // predicted_s = roofline_s + host_s
 };
 std::vector<CalibrationPoint> calibration(const GpuAssumptions& a = {});
+// Host / framework time per forward pass calibrated to the one published
+// latency of the paper's GPU: OpenVLA-7B, 1 action (7 autoregressive passes),
+// 0.240 s on the A100 (OpenVLA-OFT paper), minus the roofline of the same run.
+double calibrated_host_pass_s(const GpuAssumptions& a = {});
 
 }  // namespace specvla::sw

@@ -39,4 +39,26 @@ class PerfModelHwTiming final : public HwTiming {
   PerfHwParams p_;
 };
 
+// A named hardware configuration of the evaluation's tables (docs/sw.md
+// "Hardware scenarios"): the HW module's parameters and where they come from.
+struct HwScenario {
+  std::string key;     // "paper_array", "dse_27ms"
+  std::string label;   // one line for the tables
+  PerfHwParams params;
+  std::string source;  // how the configuration was chosen
+  double svla_call_s = 0;  // one sVLA call at OpenVLA-7B size with the sizing mix (below)
+  int64_t multipliers = 0; // 4-bit multipliers: lanes x pe_per_line x 32
+};
+// The DRAM with the highest sustained bandwidth among perf::dram_presets()
+// (the testbench's "ideal" memory excluded).
+std::string best_dram_preset(double freq_hz = 500e6);
+// Block mix the design is sized with: the paper's reported 35.8 / 59.3 / 4.9 %
+// zero / low / high blocks on OpenVLA (docs/sw.md), because the 27 ms target is the paper's.
+BlockStats paper_block_mix();
+// The two scenarios: the paper's array (8 lanes x 32 PEs, 500 MHz) with the best
+// DRAM preset, and the smallest array (fewest multipliers; lanes a power of two,
+// up to 255 PEs per line, the same buffers per lane and the same DRAM) whose
+// sVLA call over `layers` with paper_block_mix() takes at most target_s.
+std::vector<HwScenario> hw_scenarios(const std::vector<LinearShape>& layers, double target_s = 0.027);
+
 }  // namespace specvla::sw

@@ -78,6 +78,13 @@ class TaskEnv {
   virtual double control_period() const { return 0.05; }  // seconds per action (20 Hz)
   virtual int stage() const { return 0; }                  // sub-tasks completed so far
   virtual int stages() const { return 1; }                 // sub-tasks of the episode
+  // The learned policy's non-image input for the state described by `from`
+  // (proprioception and the current sub-task's instruction as object-centric
+  // perception; tasks.hpp policy_state, POLICY_STATE_DIMS values).
+  virtual std::vector<double> policy_state(const Observation& from) const {
+    (void)from;
+    throw std::logic_error(suite() + ": policy_state not supported by this environment");
+  }
 };
 
 // The big model: predicts an action chunk of length L from one observation;

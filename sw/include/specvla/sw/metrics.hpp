@@ -13,7 +13,10 @@ namespace specvla::sw {
 struct Summary {
   std::string suite, mode;
   int episodes = 0;
-  double success_rate = 0;       // %
+  double success_rate = 0;       // %, reverse motions counted against the step cap
+  double success_ci_lo = 0, success_ci_hi = 0;  // Wilson 95 % interval, %
+  double success_uncounted_pct = 0;  // %, only committed actions counted against the cap
+  double success_uncounted_ci_lo = 0, success_uncounted_ci_hi = 0;
   double per_action_ms = 0;      // total wall time / committed actions
   double speedup_vs_v1 = 0;      // filled by add_speedups(); 0 when no v1 of the suite
   double eff_action_len = 0;     // committed actions / completed VLA inferences
@@ -31,7 +34,16 @@ struct Summary {
   std::array<double, NUM_RESOURCES> busy_pct{}, wasted_pct{}, idle_pct{};  // of wall time
   std::array<bool, NUM_RESOURCES> present{};
   double block_zero = 0, block_low = 0, block_high = 0;
+  // Verification log (with Platform::fresh_action): truly bad = VerifyRecord::bad.
+  int verify_bad = 0, verify_good = 0, reject_bad = 0, reject_good = 0;
+  double reject_bad_pct = 0, reject_good_pct = 0;  // reject rate of truly bad / good actions
+  double mean_staleness = 0, mean_quant_error = 0;  // weighted L1 (T_s units)
+  double cap = 0;                                    // step cap of the suite (for the report)
+  std::string hw_scenario;                           // v5: HwScenario::key ("" for the other modes)
 };
+
+// Wilson score interval (95 %) of k successes in n trials, in %.
+std::pair<double, double> wilson95(int k, int n);
 
 Summary summarize(const std::string& suite, Mode mode, const std::vector<EpisodeStats>& eps);
 // Sets speedup_vs_v1 of every summary from the v1 summary of the same suite.
@@ -53,6 +65,7 @@ struct PolicySet {
   std::unique_ptr<Vla> vla;
   std::unique_ptr<SVla> svla;
   std::function<bool(std::vector<BlockStats>&)> svla_stats;  // optional, see Platform::svla_stats
+  std::function<Action(const TaskEnv&)> fresh_action;        // optional, see Platform::fresh_action
 };
 using EnvFactory = std::function<std::unique_ptr<TaskEnv>(const std::string& suite)>;
 using PolicyFactory = std::function<PolicySet(TaskEnv& env, const PolicyParams& p)>;
@@ -72,6 +85,13 @@ struct EvalSettings {
   double t_s = 5.0, t_d = 0.2, t_z = 0.2, t_h = 2.0;
   double sigma_floor = 0.05;
   int sigma_episodes = 4;
+  // Optional: sigma of the verification weights (replaces the expert's statistics).
+  std::function<std::array<double, ACTION_DIMS>(TaskEnv&)> sigma_fn;
+
+  int cap = 0;                     // step cap reported with the results (0: unknown)
+  // v5 runs once per entry (key, timing): the first as mode "v5", the others as
+  // "v5@key". Empty: once with `hw`.
+  std::vector<std::pair<std::string, const HwTiming*>> hw_variants;
   Mode timeline_mode = Mode::V5;   // the first episode of this mode keeps its intervals
   std::function<void(const std::string&)> progress;  // called once per episode (may be empty)
 };
@@ -82,6 +102,14 @@ struct SuiteResult {
   std::vector<Summary> summaries;  // one per mode, in settings order
   Timeline timeline;               // first episode of timeline_mode
   double vla_chunk_s = 0, vla_single_s = 0;
+  double vla_chunk_roofline_s = 0, vla_single_roofline_s = 0;  // without the host term
+  int cap = 0;                     // step cap of the episodes (Summary::cap)
+  struct Logged {
+    std::string mode;
+    int episode = 0;
+    VerifyRecord r;
+  };
+  std::vector<Logged> verifications;  // every verification of every episode (with fresh_action)
 };
 
 // The VLA workloads of a setting: the chunk of L actions and the single action of v1.

@@ -18,8 +18,9 @@ struct SweepPoint {
   std::string param;  // ts, td, tz, th, L
   double value = 0;
   std::string suite;
-  Summary v5;          // the swept configuration (speculative dataflow + HW module)
+  Summary v5;          // the swept configuration (speculative dataflow + HW module), first HW scenario
   double v1_ms = 0;    // per-action latency of v1 on the same episodes
+  std::vector<Summary> v5_other;  // the same episodes under the other HW scenarios
 };
 
 // Values of a sweep: the paper's ranges (Design Exploration); T_h has no stated
@@ -42,6 +43,10 @@ std::string summaries_csv(const std::vector<SuiteResult>& r);
 std::string sweep_csv(const std::vector<SweepPoint>& pts);
 std::string timeline_csv(const Timeline& tl);
 std::string calibration_csv(const std::vector<CalibrationPoint>& c);
+// Every logged verification (staleness, quantization error, distance, decision).
+std::string verifications_csv(const std::vector<SuiteResult>& r);
+// Verifier discrimination per suite and mode: reject rate of truly bad vs good actions.
+void print_discrimination(std::ostream& os, const std::vector<SuiteResult>& r);
 
 // Writes `content` to path through a temporary file in the same directory and
 // a rename, so an existing file is either replaced whole or left untouched.

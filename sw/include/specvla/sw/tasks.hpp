@@ -92,6 +92,15 @@ void settle(World& w, int i);
 // Is sub-task t satisfied in w (object at its target, released where required)?
 bool subtask_done(const World& w, const SubTask& t);
 
+// The learned policy's non-image input (docs/sw.md "Learned policy"): the
+// robot's proprioception (TCP, gripper command and aperture, what is held) and
+// the instruction of the current sub-task (its kind, which object, where it must
+// go) expressed as object-centric perception relative to the TCP, with the
+// positions taken from `from` (the possibly noisy observation) and the rest
+// from w. POLICY_STATE_DIMS values, all within the Q7.8 range (|v| <= 20).
+inline constexpr int POLICY_STATE_DIMS = 48;
+std::vector<double> policy_state(const World& w, const Observation& from);
+
 // Gripper aperture change per step (3 steps from open to closed). Assumption:
 // robosuite's and ManiSkill's parallel-jaw grippers need a few 50 ms steps to close.
 inline constexpr double APERTURE_RATE = 0.34;

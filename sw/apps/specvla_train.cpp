@@ -1,0 +1,92 @@
+// specvla_train: trains the learned policy (VLA stand-in and, on the
+// differential quantized datapath, the sVLA) by behaviour cloning with DAgger
+// from the scripted expert, one network per suite, and writes the weights file
+// (docs/sw.md "Learned policy"). Deterministic for a seed.
+#include <chrono>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "specvla/sw/env.hpp"
+#include "specvla/sw/policy_net.hpp"
+
+using namespace specvla::sw;
+
+int main(int argc, char** argv) {
+  CLI::App app{"specvla_train: behaviour cloning + DAgger of the learned policy from the scripted expert; writes "
+               "the weights file specvla_eval loads (docs/sw.md \"Learned policy\")"};
+  TrainConfig cfg;
+  std::string out = "sw/data/policy.bin", suites_opt = "all";
+  bool quiet = false;
+  std::vector<std::string> merge;
+  app.add_option("--out", out, "weights file to write (temp file + rename)");
+  app.add_option("--suite", suites_opt, "comma-separated suites or 'all'");
+  app.add_option("--seed", cfg.seed, "training seed");
+  app.add_option("--demo-episodes", cfg.demo_episodes, "expert episodes (round 0)");
+  app.add_option("--dagger-rounds", cfg.dagger_rounds, "DAgger rounds");
+  app.add_option("--dagger-episodes", cfg.dagger_episodes, "policy episodes per DAgger round");
+  app.add_option("--epochs", cfg.epochs, "epochs after each round");
+  app.add_option("--batch", cfg.batch, "minibatch size");
+  app.add_option("--lr", cfg.lr, "Adam learning rate");
+  app.add_option("--max-samples", cfg.max_samples, "cap of the aggregated data set");
+  app.add_option("--tok", cfg.shape.tok, "token trunk width");
+  app.add_option("--hidden", cfg.shape.hidden, "head width");
+  app.add_option("--eval-episodes", cfg.eval_episodes, "closed-loop evaluation episodes after training");
+  app.add_flag("-q,--quiet", quiet, "no per-epoch log");
+  app.add_option("--merge", merge, "instead of training: combine these weights files (e.g. per-suite runs) into --out");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    cfg.validate();
+    if (!merge.empty()) {
+      PolicyFile f;
+      for (const auto& m : merge) {
+        const PolicyFile part = load_policy_file(m);
+        f.command += (f.command.empty() ? "" : " ; ") + part.command;
+        for (const auto& [k, v] : part.suites) f.suites[k] = v;
+      }
+      save_policy_file(out, f);
+      fmt::print("merged {} files ({} suites) into {}\n", merge.size(), load_policy_file(out).suites.size(), out);
+      return 0;
+    }
+    std::vector<std::string> suites;
+    if (suites_opt == "all") {
+      suites = suite_names();
+    } else {
+      std::stringstream ss(suites_opt);
+      for (std::string s; std::getline(ss, s, ',');)
+        if (!s.empty()) suites.push_back(s);
+    }
+    for (const auto& s : suites) make_env(s);  // unknown names fail before any training
+    std::ostringstream cmd;
+    for (int i = 0; i < argc; ++i) cmd << (i ? " " : "") << argv[i];
+    PolicyFile f;
+    f.command = cmd.str();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const auto& s : suites) {
+      TrainReport rep;
+      const TrainLog log = [&](const std::string& m) {
+        if (!quiet) fmt::print(stderr, "{}\n", m);
+      };
+      auto w = train_policy(s, cfg, &rep, log);
+      fmt::print("{:<22} {:>6} samples  loss {:.5f} -> {:.5f}  closed-loop success {:5.1f} % ({} episodes)  {:.1f} s\n",
+                 s, rep.samples, rep.loss.front(), rep.loss.back(), rep.success, rep.eval_episodes, rep.seconds);
+      f.suites[s] = w;
+    }
+    save_policy_file(out, f);
+    const PolicyFile back = load_policy_file(out);  // verifies the hash and shapes as specvla_eval will
+    fmt::print("wrote {} ({} suites) in {:.1f} s\n", out, back.suites.size(),
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    return 0;
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "specvla_train: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "specvla_train: error: {}\n", e.what());
+    return 1;
+  }
+}
