@@ -1,6 +1,6 @@
 # Host software, environment half (issue 7 items 1-3, 7; owner: world): robot
 # task environment and scene features, VLA/sVLA models, traces.
-foreach(_t test_env test_policy test_trace)
+foreach(_t test_env test_policy test_policy_net test_trace)
   add_executable(${_t} ${CMAKE_CURRENT_SOURCE_DIR}/${_t}.cpp)
   target_link_libraries(${_t} PRIVATE specvla_sw specvla_tb_seeds GTest::gtest_main)
   # gtest_discover_tests flattens a list-valued LABELS property, so the labels
