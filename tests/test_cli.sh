@@ -39,6 +39,11 @@ expect_fail "noise" --noise rain
 expect_fail "unknown svla_timing" --svla-timing huge
 expect_fail "hw_dram_gbps must be positive" --hw-dram-gbps 0
 expect_fail "unknown hw_model .bogus." --hw-model bogus
+expect_fail "unknown vla_model .bogus." --vla-model bogus
+expect_fail "unknown hw scenario .big." --hw-scenarios big
+expect_fail "policy weights '/nonexistent/p.bin': cannot open.*specvla_train" --policy /nonexistent/p.bin --episodes 1
+printf 'SPECVLA_POLICY 1\n{"command":"x","suites":[],"payload_bytes":0,"payload_fnv1a64":"0"}\n' >"$TMP/badpolicy.bin"
+expect_fail "hash mismatch.*specvla_train" --policy "$TMP/badpolicy.bin" --episodes 1
 expect_fail "not expected|--bogus" --bogus
 expect_fail "Could not convert|--L" --L abc
 expect_fail "cannot read config file" --config "$TMP/missing.json"

@@ -57,53 +57,55 @@ BlockStats paper_block_mix() { return {0.358, 0.593, 0.049}; }
 std::vector<HwScenario> hw_scenarios(const std::vector<LinearShape>& layers, double target_s) {
   const std::string dram = best_dram_preset();
   auto call_s = [&](const PerfHwParams& p) { return PerfModelHwTiming(p).svla_seconds(layers, paper_block_mix()); };
+  auto carry = [](PerfHwParams& p) {  // enough 64-byte memory ports for the DRAM (perf::PortConfig)
+    perf::HwConfig h = p.hw;
+    h.dram = perf::dram_preset(p.dram, h.freq_hz);
+    p.hw.port.count = h.ports_needed();
+  };
   std::vector<HwScenario> out;
   HwScenario a;
   a.key = "paper_array";
   a.params.dram = dram;
+  carry(a.params);
   a.svla_call_s = call_s(a.params);
   a.multipliers = int64_t(a.params.hw.top.lanes) * a.params.hw.top.pe_per_line * 32;
-  a.label = fmt::format("paper array ({} lanes x {} PEs, 500 MHz) + {}", a.params.hw.top.lanes,
-                        a.params.hw.top.pe_per_line, dram);
+  a.label = fmt::format("paper array ({} lanes x {} PEs, 500 MHz) + {} on {} 64-byte ports", a.params.hw.top.lanes,
+                        a.params.hw.top.pe_per_line, dram, a.params.hw.port.count);
   a.source = "array: paper (8192 4-bit multipliers, 500 MHz) = rtl/specvla_params.vh; memory: the fastest "
-             "perf::dram_presets() entry";
+             "perf::dram_presets() entry with the ports it needs";
   out.push_back(a);
-  // Candidates in order of multipliers; the first that meets the target wins.
-  struct Cand {
-    int lanes, pe;
-  };
-  std::vector<Cand> cands;
-  for (int lanes = 8; lanes <= 1024; lanes *= 2)
-    for (int pe : {32, 64, 128, 255}) cands.push_back({lanes, pe});
-  std::stable_sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) { return x.lanes * x.pe < y.lanes * y.pe; });
+  // The smallest design-space point (perf::dse_smallest) at the paper's operating
+  // point (256 tokens, the paper's block mix, 16-bit weights) meeting the target.
+  std::vector<perf::LayerShape> ls;
+  for (const auto& l : layers) ls.push_back({l.n, l.k, l.m});
+  perf::DseAxes ax;
+  ax.zero = {paper_block_mix().zero};
+  ax.tokens = {256};
+  ax.weight_bits = {16};
+  const auto best = perf::dse_smallest(ls, target_s, ax);
   HwScenario d;
   d.key = "dse_27ms";
-  d.params.dram = dram;
-  bool found = false;
-  for (const auto& c : cands) {
-    PerfHwParams p;
-    p.dram = dram;
-    p.hw.top.lanes = c.lanes;
-    p.hw.top.pe_per_line = c.pe;
-    const double t = call_s(p);
-    if (t <= target_s) {
-      d.params = p;
-      d.svla_call_s = t;
-      found = true;
-      break;
-    }
-    d.params = p, d.svla_call_s = t;  // the largest tried, if none meets it
-  }
-  d.multipliers = int64_t(d.params.hw.top.lanes) * d.params.hw.top.pe_per_line * 32;
+  const int64_t mult = best ? best->multipliers : ax.multipliers.back();
+  d.params.dram = best ? best->dram : dram;
+  const int64_t pes = mult / 32;
+  int lanes = 8;
+  while (pes / lanes > 255 || pes % lanes != 0) lanes *= 2;
+  d.params.hw.top.lanes = lanes;
+  d.params.hw.top.pe_per_line = static_cast<int>(pes / lanes);
+  carry(d.params);
+  d.svla_call_s = call_s(d.params);
+  d.multipliers = mult;
+  d.label = fmt::format("{} {} multipliers ({} lanes x {} PEs, 500 MHz) + {} on {} ports (design-space bound {:.1f} ms)",
+                        best ? "smallest design-space point meeting" : "largest design-space point (target missed):",
+                        mult, lanes, d.params.hw.top.pe_per_line, d.params.dram, d.params.hw.port.count,
+                        best ? 1e3 * best->seconds : 0.0);
+  d.source = fmt::format("perf::dse_smallest (model/, docs/perf_model.md \"Design space\") at 256 tokens, the paper's "
+                         "mix, 16-bit weights, target {:.1f} ms = perf::PAPER_SVLA_CALL_S; timed here with "
+                         "perf::layer_timing (the RTL's dataflow, not the bound)",
+                         1e3 * target_s);
   // ASSUMPTION: power scales with the multiplier count from the paper's 567.74 mW at 8192.
   d.params.busy_power_w = a.params.busy_power_w * double(d.multipliers) / double(a.multipliers);
   d.params.idle_power_w = 0.1 * d.params.busy_power_w;
-  d.label = fmt::format("{} ({} lanes x {} PEs, 500 MHz) + {}", found ? "smallest array meeting 27 ms" : "largest array tried (27 ms not met)",
-                        d.params.hw.top.lanes, d.params.hw.top.pe_per_line, dram);
-  d.source = fmt::format("derived here with perf::layer_timing (sw/src/hw_perf_model.cpp hw_scenarios: lanes 8..1024 "
-                         "powers of two x 32/64/128/255 PEs, fewest multipliers first, the paper's block mix, target "
-                         "{:.0f} ms = the paper's sVLA call); not the model/ design-space table",
-                         1e3 * target_s);
   out.push_back(d);
   return out;
 }

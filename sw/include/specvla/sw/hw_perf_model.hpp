@@ -56,9 +56,9 @@ std::string best_dram_preset(double freq_hz = 500e6);
 // zero / low / high blocks on OpenVLA (docs/sw.md), because the 27 ms target is the paper's.
 BlockStats paper_block_mix();
 // The two scenarios: the paper's array (8 lanes x 32 PEs, 500 MHz) with the best
-// DRAM preset, and the smallest array (fewest multipliers; lanes a power of two,
-// up to 255 PEs per line, the same buffers per lane and the same DRAM) whose
-// sVLA call over `layers` with paper_block_mix() takes at most target_s.
-std::vector<HwScenario> hw_scenarios(const std::vector<LinearShape>& layers, double target_s = 0.027);
+// DRAM preset (and the memory ports it needs), and perf::dse_smallest's point
+// (fewest multipliers meeting target_s at 256 tokens, the paper's mix, 16-bit
+// weights), arranged as lanes (a power of two) x PEs per line (<= 255).
+std::vector<HwScenario> hw_scenarios(const std::vector<LinearShape>& layers, double target_s = perf::PAPER_SVLA_CALL_S);
 
 }  // namespace specvla::sw
