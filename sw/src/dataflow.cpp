@@ -362,7 +362,7 @@ EpisodeStats run_episode(Mode mode, TaskEnv& env, Vla& vla, SVla& svla, const St
   sim.run();
   EpisodeStats st = sim.st;
   st.success = env.success();
-  st.success_in_cap = st.success && (dp.action_cap <= 0 || st.env_steps <= dp.action_cap);
+  st.success_past_cap = st.success && dp.action_cap > 0 && st.env_steps > dp.action_cap;
   st.path_m = env.path_length();
   st.stages = env.stages();
   st.busy = tl.busy;

@@ -19,7 +19,7 @@ Summary summarize(const std::string& suite, Mode mode, const std::vector<Episode
   std::array<double, NUM_RESOURCES> busy{}, wasted{};
   double stale = 0, quant = 0, nver = 0;
   for (const auto& e : eps) {
-    succ += e.success_in_cap;
+    succ += e.success && !e.success_past_cap;
     succ_any += e.success;
     for (const auto& v : e.verifications) {
       (v.bad ? s.verify_bad : s.verify_good) += 1;

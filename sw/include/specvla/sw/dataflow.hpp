@@ -91,8 +91,8 @@ struct DataflowParams {
   double corki_angle_deg = 30;   // waypoint turn angle (assumption)
   // > 0: the episode also ends after this many committed actions (rollbacks not
   // counted); the environment's own step cap (which counts every robot step)
-  // should then be larger. EpisodeStats::success_in_cap says whether the success
-  // also came within `action_cap` robot steps including reverse motions.
+  // should then be larger. EpisodeStats::success_past_cap says whether the success
+  // needed more than `action_cap` robot steps including reverse motions.
   int action_cap = 0;
 };
 
@@ -112,7 +112,9 @@ struct EpisodeStats {
   double energy_j = 0;
   double block_zero = 0, block_low = 0, block_high = 0;  // mean fractions over sVLA frames
   int svla_frames = 0;
-  bool success_in_cap = false;  // success within action_cap robot steps counting rollbacks (= success without action_cap)
+  // The episode succeeded within action_cap committed actions but needed more than
+  // action_cap robot steps including reverse motions (a failure when rollbacks count).
+  bool success_past_cap = false;
   std::vector<VerifyRecord> verifications;  // with Platform::fresh_action
 };
 
