@@ -5,6 +5,8 @@
 # table has the speed before and after, together with the RTL changes).
 # PAPER_SIZE marks the paper's configurations: they get SPECVLA_VERILATOR_THREADS threads.
 set(SPECVLA_VERILATOR_THREADS 1 CACHE STRING "Verilator --threads for the paper-size configurations (1 = single-threaded)")
+# -Wall without -Wno-fatal: any Verilator warning on a tested configuration fails
+# the build (scripts/lint_rtl.sh checks the same configurations without building).
 function(specvla_verilate target)
   cmake_parse_arguments(A "PAPER_SIZE" "TOP;PREFIX" "SOURCES;PARAMS" ${ARGN})
   set(_threads)
@@ -22,7 +24,7 @@ function(specvla_verilate target)
     PREFIX ${A_PREFIX}
     INCLUDE_DIRS "${PROJECT_SOURCE_DIR}/rtl"
     TRACE_FST
-    VERILATOR_ARGS -Wall -Wno-fatal --x-assign unique --x-initial unique -O3 ${A_PARAMS}
+    VERILATOR_ARGS -Wall --x-assign unique --x-initial unique -O3 ${A_PARAMS}
     OPT_FAST -O2
     ${_threads})
   target_link_libraries(${target} PUBLIC Threads::Threads)

@@ -169,8 +169,8 @@ module pe_unit #(
 
   wire push = ps_last_q;
 
-  function automatic [PtrW-1:0] ptr_inc(input [PtrW-1:0] p);
-    ptr_inc = (p == ResDepth[PtrW-1:0] - 1'b1) ? {PtrW{1'b0}} : p + 1'b1;
+  function automatic [PtrW-1:0] ptr_inc(input [PtrW-1:0] ptr);
+    ptr_inc = (ptr == ResDepth[PtrW-1:0] - 1'b1) ? {PtrW{1'b0}} : ptr + 1'b1;
   endfunction
 
   if (ResDepth == 0) begin : g_no_fifo

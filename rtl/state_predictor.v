@@ -272,10 +272,39 @@ module state_predictor #(
   end
   assign busy_o = txn_open_q | s1_valid_q | s2_valid_q | out_valid_q;
 
+`ifdef SPECVLA_FORMAL
+  // Result-stream invariants, proven by formal/formal.py (Yosys SAT k-induction
+  // from reset, every input free).
+  localparam integer OutW = 3 + CntW + DistW;
+  wire [OutW-1:0] f_out = {out_mode_q, out_accept_q, out_active_q, out_count_q, out_dist_q};
+  reg             f_stall_q;   // last cycle: out_valid_o & ~out_ready_i, out of reset
+  reg [OutW-1:0]  f_out_q;
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) f_stall_q <= 1'b0;
+    else         f_stall_q <= out_valid_o & ~out_ready_i;
+  end
+  always @(posedge clk_i) f_out_q <= f_out;
+  always @* begin
+    // a result is loaded only into a free (or just read) output register
+    assert (!(load && out_valid_q && !out_ready_i));
+    // a stalled result stays valid and unchanged
+    if (f_stall_q) assert (out_valid_o && f_out == f_out_q);
+    // terminate_o: one pulse with each new accepting verification result
+    if (terminate_o) assert (out_valid_o && out_accept_o && !out_mode_o && !f_stall_q);
+    assert (!(out_accept_q && out_mode_q));
+    assert (!(out_active_q && !out_mode_q));
+    // busy_o covers every beat in flight
+    if (!busy_o) assert (!s1_valid_q && !s2_valid_q && !out_valid_q);
+  end
+`endif
+
 `ifdef SPECVLA_ASSERT
-  // Protocol checks (simulation only).
-  always @(posedge clk_i) begin
-    if (rst_ni && in_fire) begin
+  // Protocol checks (simulation only), off while in reset. The reset is used
+  // only as the asynchronous reset of this (register-free) block, as everywhere
+  // else, so lint sees no synchronous use of rst_ni (SYNCASYNCNET).
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+    end else if (in_fire) begin
       if (txn_open_q && !in_mode_i)
         $error("state_predictor: verification beat inside an open state transaction");
       if (txn_open_q && in_mode_i && in_hdr_i)

@@ -40,7 +40,8 @@ module top_block_buffer #(
 );
   localparam integer DataW = Block * LpW;
   localparam integer EW    = 1 + BidxW + LabelW + DataW;
-  localparam integer PtrW  = $clog2(Depth + 1);
+  localparam integer PtrW  = $clog2(Depth + 1);  // counts 0..Depth
+  localparam integer AW    = (Depth > 1) ? $clog2(Depth) : 1;  // indexes 0..Depth-1
 
   wire [Lanes-1:0] ovf;
   assign ovf_o = |ovf;
@@ -56,7 +57,7 @@ module top_block_buffer #(
       assign ovf[l] = wr_valid_i[l] & full & ~clear_i;
 
       always @(posedge clk_i) begin
-        if (we) mem[wr_q[PtrW-1:0]] <= {wr_row_last_i[l], wr_bidx_i[l*BidxW +: BidxW],
+        if (we) mem[wr_q[AW-1:0]] <= {wr_row_last_i[l], wr_bidx_i[l*BidxW +: BidxW],
                                        wr_label_i[l*LabelW +: LabelW], wr_data_i[l*DataW +: DataW]};
       end
 
@@ -72,8 +73,9 @@ module top_block_buffer #(
         end
       end
 
-      // Read index: rd_q < wr_q <= Depth whenever it is used.
-      wire [EW-1:0] head = (rd_q < Depth[PtrW-1:0]) ? mem[rd_q] : {EW{1'b0}};
+      // Read index: rd_q < wr_q <= Depth whenever it is used, so its low AW
+      // bits are the entry (a write happens only when wr_q < Depth, likewise).
+      wire [EW-1:0] head = (rd_q < Depth[PtrW-1:0]) ? mem[rd_q[AW-1:0]] : {EW{1'b0}};
       assign rd_valid_o[l]                    = (rd_q < wr_q) & ~clear_i & ~rewind_i;
       assign rd_data_o[l*DataW +: DataW]      = head[DataW-1:0];
       assign rd_label_o[l*LabelW +: LabelW]   = head[DataW +: LabelW];
