@@ -90,6 +90,10 @@ module preproc_lane #(
   localparam integer FifoDepth = 5;                   // 3 pipeline stages + 2 (full rate)
   localparam integer PtrW     = 3;                    // $clog2(FifoDepth)
   localparam integer CntW     = 3;                    // holds 0..FifoDepth
+  // Credit count: buffer occupancy plus the (up to 3) blocks in S1..S3. Wide
+  // enough for any value of its operands (7 + 3), so a broken invariant shows
+  // as a count above FifoDepth instead of wrapping back below it.
+  localparam integer CredW    = 4;
 
   // buffer entry kinds
   localparam [1:0] KindLow    = 2'd0;
@@ -106,9 +110,9 @@ module preproc_lane #(
   // ---- flow control -------------------------------------------------------------
   reg             s1_valid_q, s2_valid_q, s3_valid_q;
   reg  [CntW-1:0] fifo_cnt_q;
-  wire [CntW-1:0] in_flight = fifo_cnt_q + {{(CntW-1){1'b0}}, s1_valid_q}
-                              + {{(CntW-1){1'b0}}, s2_valid_q} + {{(CntW-1){1'b0}}, s3_valid_q};
-  assign in_ready_o = (in_flight < FifoDepth[CntW-1:0]);
+  wire [CredW-1:0] in_flight = {{(CredW-CntW){1'b0}}, fifo_cnt_q} + {{(CredW-1){1'b0}}, s1_valid_q}
+                               + {{(CredW-1){1'b0}}, s2_valid_q} + {{(CredW-1){1'b0}}, s3_valid_q};
+  assign in_ready_o = (in_flight < FifoDepth[CredW-1:0]);
   wire in_fire = in_valid_i & in_ready_o;
 
   // ---- S1: residual subtractor group ------------------------------------------------
@@ -303,6 +307,37 @@ module preproc_lane #(
     end
   end
 
+`ifdef SPECVLA_FORMAL
+  // Handshake and buffer invariants, proven by formal/formal.py (Yosys SAT
+  // k-induction from reset, every input free).
+  localparam integer OutW = LabelW + BidxW + 1 + Block * LpW;
+  wire [OutW-1:0] f_out = {out_label_o, out_bidx_o, out_row_last_o, out_data_o};
+  reg             f_stall_q;   // last cycle: out_valid_o & ~out_ready_i, out of reset
+  reg [OutW-1:0]  f_out_q;
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) f_stall_q <= 1'b0;
+    else         f_stall_q <= out_valid_o & ~out_ready_i;
+  end
+  always @(posedge clk_i) f_out_q <= f_out;
+  // Pointer distance (wr - rd) mod FifoDepth.
+  wire [PtrW:0] f_dist = (wr_ptr_q >= rd_ptr_q) ? {1'b0, wr_ptr_q} - {1'b0, rd_ptr_q}
+                                                : {1'b0, wr_ptr_q} + FifoDepth[PtrW:0] - {1'b0, rd_ptr_q};
+  always @* begin
+    // credit <= depth: blocks in S1..S3 plus buffered entries never exceed the buffer
+    assert (in_flight <= FifoDepth[CredW-1:0]);
+    // no overflow, no underflow of the block buffer
+    assert (!(fifo_wr && !fifo_rd && fifo_cnt_q == FifoDepth[CntW-1:0]));
+    assert (!(fifo_rd && fifo_cnt_q == {CntW{1'b0}}));
+    // pointers inside the buffer and consistent with the occupancy
+    assert (wr_ptr_q < FifoDepth[PtrW-1:0] && rd_ptr_q < FifoDepth[PtrW-1:0]);
+    assert ({1'b0, f_dist} == ((fifo_cnt_q == FifoDepth[CntW-1:0]) ? {(PtrW+1){1'b0}} : {1'b0, fifo_cnt_q}));
+    // the second beat of a high block is pending only while that block is the head
+    assert (!phase_q || (out_valid_o && head_high));
+    // a stalled output beat stays valid and unchanged
+    if (f_stall_q) assert (out_valid_o && f_out == f_out_q);
+  end
+`endif
+
 `ifdef SPECVLA_ASSERT
   initial begin
     if (Block < 4 || (Block & (Block - 1)) != 0) $error("preproc_lane: Block must be a power of two >= 4");
@@ -313,7 +348,7 @@ module preproc_lane #(
     end else begin
       if (fifo_wr && !fifo_rd && fifo_cnt_q == FifoDepth[CntW-1:0]) $error("preproc_lane: block buffer overflow");
       if (fifo_rd && fifo_cnt_q == {CntW{1'b0}}) $error("preproc_lane: block buffer underflow");
-      if (in_flight > FifoDepth[CntW-1:0]) $error("preproc_lane: credit count above buffer depth");
+      if (in_flight > FifoDepth[CredW-1:0]) $error("preproc_lane: credit count above buffer depth");
     end
   end
 `endif

@@ -82,6 +82,36 @@ module top_block_buffer #(
       assign rd_bidx_o[l*BidxW +: BidxW]      = head[DataW+LabelW +: BidxW];
       assign rd_row_last_o[l]                 = head[EW-1];
 
+`ifdef SPECVLA_FORMAL
+      // Store and replay invariants, proven by formal/formal.py (Yosys SAT
+      // k-induction from reset, every input free). f_idx is an arbitrary fixed
+      // entry: what the lane replays from it is what was written there.
+      (* anyconst *) reg [AW-1:0] f_idx;
+      reg [EW-1:0] f_shadow_q;
+      reg          f_stall_q;
+      reg [EW-1:0] f_head_q;
+      wire [EW-1:0] f_din = {wr_row_last_i[l], wr_bidx_i[l*BidxW +: BidxW],
+                             wr_label_i[l*LabelW +: LabelW], wr_data_i[l*DataW +: DataW]};
+      always @(posedge clk_i) begin
+        if (we && wr_q[AW-1:0] == f_idx) f_shadow_q <= f_din;
+        f_head_q <= head;
+      end
+      always @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) f_stall_q <= 1'b0;
+        else         f_stall_q <= rd_valid_o[l] & ~rd_ready_i[l];
+      end
+      wire f_written = {{(PtrW-AW){1'b0}}, f_idx} < wr_q;
+      always @* begin
+        assert (wr_q <= Depth[PtrW-1:0]);
+        assert (rd_q <= wr_q);
+        assert (!(we && full));
+        assert (ovf[l] == (wr_valid_i[l] && !clear_i && wr_q == Depth[PtrW-1:0]));
+        if (f_idx < Depth[AW-1:0] && f_written) assert (mem[f_idx] == f_shadow_q);
+        if (rd_valid_o[l] && rd_q[AW-1:0] == f_idx) assert (head == f_shadow_q);
+        if (f_stall_q && !clear_i && !rewind_i) assert (rd_valid_o[l] && head == f_head_q);
+      end
+`endif
+
 `ifdef SPECVLA_ASSERT
       always @(posedge clk_i) begin
         if (ovf[l]) $error("top_block_buffer: lane %0d overflow (group too large)", l);

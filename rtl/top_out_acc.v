@@ -109,6 +109,37 @@ module top_out_acc #(
   wire unused_hi = ^yprev;  // bits above Y_W of each slot are sign copies
   /* verilator lint_on UNUSED */
 
+`ifdef SPECVLA_FORMAL
+  // FIFO and output-handshake invariants, proven by formal/formal.py (Yosys SAT
+  // k-induction from reset). Environment assumption: while a Y_t word is
+  // stalled the PE array holds its row result and the top its configuration.
+  reg                      f_stall_q;
+  reg [MemW:0]             f_wr_q;
+  reg [PePerLine*AccW+4:0] f_in_q;
+  wire [PePerLine*AccW+4:0] f_in = {refresh_i, dy_shift_i, pe_data_i};
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) f_stall_q <= 1'b0;
+    else         f_stall_q <= wr_valid_o & ~wr_ready_i;
+  end
+  always @(posedge clk_i) begin
+    f_wr_q <= {wr_last_o, wr_data_o};
+    f_in_q <= f_in;
+  end
+  wire [PtrW:0] f_dist = (wp_q >= rp_q) ? {1'b0, wp_q} - {1'b0, rp_q}
+                                        : {1'b0, wp_q} + FDepth[PtrW:0] - {1'b0, rp_q};
+  always @* begin
+    if (f_stall_q) assume (pe_valid_i && f_in == f_in_q);
+    assert (cnt_q <= FDepth[CntW-1:0]);
+    assert (wp_q < FDepth[PtrW-1:0] && rp_q < FDepth[PtrW-1:0]);
+    assert ({{(CntW > PtrW + 1 ? CntW - PtrW - 1 : 0){1'b0}}, f_dist} ==
+            ((cnt_q == FDepth[CntW-1:0]) ? {CntW{1'b0}} : cnt_q));
+    assert (!(pop && cnt_q == {CntW{1'b0}}));        // no FIFO underflow
+    assert (j_q <= Wpt[JW-1:0] - 1'b1);               // word index inside the row
+    if (pe_ready_o) assert (fire && wr_last_o);       // a row leaves with its last word
+    if (f_stall_q) assert (wr_valid_o && {wr_last_o, wr_data_o} == f_wr_q);
+  end
+`endif
+
 `ifdef SPECVLA_ASSERT
   always @(posedge clk_i) begin
     if (push_i && cnt_q >= FDepth[CntW-1:0]) $error("top_out_acc: Y_{t-1} FIFO overflow");

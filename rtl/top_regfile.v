@@ -132,4 +132,28 @@ module top_regfile #(
       end
     endcase
   end
+`ifdef SPECVLA_FORMAL
+  // Error paths, proven by formal/formal.py (Yosys SAT k-induction from reset):
+  // a write while busy changes nothing and starts nothing; reads of unmapped
+  // addresses and of the write-only START bit return 0.
+  localparam integer CfgW = 2 + 2 * ThrW + QmW + QshW + 4 + 3 * BidxW + TileW + 5 * 32 + Dims * CoefW + 2 * SpThrW;
+  wire [CfgW-1:0] f_cfg = {refresh_o, tile_outer_o, tz_o, th_o, qm_o, qsh_o, dy_shift_o, rows_o, kblk_o, tiles_o,
+                           grp_rows_o, xcur_base_o, xprev_base_o, w_base_o, yprev_base_o, y_base_o, sp_coef_o,
+                           sp_ts_o, sp_td_o};
+  reg             f_busy_q;
+  reg [CfgW-1:0]  f_cfg_q;
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) f_busy_q <= 1'b0;
+    else         f_busy_q <= busy_i;
+  end
+  always @(posedge clk_i) f_cfg_q <= f_cfg;
+  wire f_unmapped = (reg_addr_i >= ACnt0 + NCnt[5:0] && reg_addr_i < ACoef0) ||
+                    (reg_addr_i >= ACoef0 + Dims[5:0] && reg_addr_i < ATsLo) || reg_addr_i > ATdHi;
+  always @* begin
+    if (f_busy_q) assert (f_cfg == f_cfg_q);
+    if (start_o) assert (!busy_i);
+    if (f_unmapped) assert (reg_rdata_o == 32'd0);
+    if (reg_addr_i == ACtrl) assert (!reg_rdata_o[0]);
+  end
+`endif
 endmodule
