@@ -180,14 +180,41 @@ TEST(PreprocModel, AllZeroInputAndPadding) {
   EXPECT_EQ(q1.sum(0, 1), 100u);
 }
 
-TEST(PreprocModel, DecompositionIsExact) {
-  // q8 = 16 * hi + lo with lo = q8[3:0] unsigned and hi = q8[7:4] signed.
-  for (int q8 = -128; q8 <= 127; ++q8) {
-    const int lo = q8 & 0xF, hi_raw = (q8 >> 4) & 0xF, hi = hi_raw >= 8 ? hi_raw - 16 : hi_raw;
-    EXPECT_EQ(16 * hi + lo, q8);
-    EXPECT_GE(lo, 0);
-    EXPECT_LE(lo, 15);
+TEST(PreprocModel, HighBlockDecompositionCoversEveryCode) {
+  // condense() splits each q8 of a high block into a label-1 beat (q8[3:0],
+  // unsigned) and a label-2 beat (q8[7:4], signed): numerics §5. Every q8 in
+  // [-128, 127] goes through it (8 high blocks of one row, one lane), and the
+  // beats must carry exactly those fields and decode() back to q8.
+  constexpr int kCodes = 256, kBlocks = kCodes / B;
+  QuantizedResidual qr;
+  qr.rows = 1;
+  qr.cols = kBlocks * B;
+  qr.q.setZero(1, qr.cols);
+  qr.cls.setConstant(1, kBlocks, static_cast<uint8_t>(BlockClass::High));
+  qr.sum.setZero(1, kBlocks);
+  for (int i = 0; i < kCodes; ++i) qr.q(0, i) = i - 128;
+  const auto lanes = condense(qr, 1);
+  ASSERT_EQ(lanes.size(), 1u);
+  ASSERT_EQ(lanes[0].size(), static_cast<size_t>(2 * kBlocks));
+  for (int b = 0; b < kBlocks; ++b) {
+    const Beat& lo = lanes[0][2 * b];
+    const Beat& hi = lanes[0][2 * b + 1];
+    ASSERT_EQ(lo.label, LABEL_HI_LO);
+    ASSERT_EQ(hi.label, LABEL_HI_HI);
+    EXPECT_EQ(lo.bidx, static_cast<uint32_t>(b));
+    EXPECT_EQ(hi.bidx, static_cast<uint32_t>(b));
+    EXPECT_FALSE(lo.row_last);
+    EXPECT_EQ(hi.row_last, b == kBlocks - 1);
+    for (int e = 0; e < B; ++e) {
+      const int q8 = b * B + e - 128;
+      const auto bits = static_cast<uint8_t>(q8);  // two's complement byte
+      EXPECT_EQ(lo.code[e], bits & 0xF) << "q8 " << q8;
+      EXPECT_EQ(hi.code[e], bits >> 4) << "q8 " << q8;
+    }
   }
+  const auto d = decode(lanes, qr.rows, qr.cols);
+  EXPECT_EQ(d.q, qr.q);
+  EXPECT_EQ(d.cls, qr.cls);
 }
 
 TEST(PreprocModel, CondenseLabelsAndRowMarkers) {

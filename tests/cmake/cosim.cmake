@@ -8,16 +8,20 @@ target_compile_options(test_cosim PRIVATE -Wall -Wextra)
 gtest_add_tests(TARGET test_cosim TEST_LIST _cosim_tests)
 set_tests_properties(${_cosim_tests} PROPERTIES LABELS "quick;rtl;cosim" TIMEOUT 900)
 
-add_test(NAME cosim_command_default COMMAND specvla_cosim --rows-shown 4)
-set_tests_properties(cosim_command_default PROPERTIES LABELS "quick;rtl;cosim" TIMEOUT 900
-  PASS_REGULAR_EXPRESSION "0 mismatches.*episode steps/s")
+# Each command test checks the exit status AND the output (tests/expect_run.py):
+# PASS_REGULAR_EXPRESSION alone would ignore the exit status.
+set(_expect /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/expect_run.py)
+add_test(NAME cosim_command_default COMMAND ${_expect} 0 "0 mismatches.*episode steps/s"
+  $<TARGET_FILE:specvla_cosim> --rows-shown 4)
+set_tests_properties(cosim_command_default PROPERTIES LABELS "quick;rtl;cosim" TIMEOUT 900)
 # An injected fault must end the command with the mismatch report (exit 1).
-add_test(NAME cosim_command_fault COMMAND specvla_cosim --step-cap 40 --fault pe --fault-step 10)
-set_tests_properties(cosim_command_fault PROPERTIES LABELS "quick;rtl;cosim" TIMEOUT 900
-  PASS_REGULAR_EXPRESSION "co-simulation mismatch at step [0-9]+, sVLA layer.*waveform: .*\\.fst")
-add_test(NAME cosim_command_bad_option COMMAND specvla_cosim --cols 40)
-set_tests_properties(cosim_command_bad_option PROPERTIES LABELS "quick;cosim" TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "multiples of 32")
+add_test(NAME cosim_command_fault COMMAND ${_expect} 1
+  "co-simulation mismatch at step [0-9]+, sVLA layer.*waveform: .*\\.fst"
+  $<TARGET_FILE:specvla_cosim> --step-cap 40 --fault pe --fault-step 10)
+set_tests_properties(cosim_command_fault PROPERTIES LABELS "quick;rtl;cosim" TIMEOUT 900)
+add_test(NAME cosim_command_bad_option COMMAND ${_expect} 2 "multiples of 32"
+  $<TARGET_FILE:specvla_cosim> --cols 40)
+set_tests_properties(cosim_command_bad_option PROPERTIES LABELS "quick;cosim" TIMEOUT 300)
 
 add_test(NAME cosim_long_episode COMMAND test_cosim --gtest_also_run_disabled_tests
   --gtest_filter=CosimLong.DISABLED_FullEpisodeAndReplay)

@@ -27,12 +27,16 @@ endforeach()
 add_test(NAME workload_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_workload_cli.sh $<TARGET_FILE:specvla_workload>
          ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(workload_cli PROPERTIES LABELS "quick;top")
-add_test(NAME workload_rtl_small COMMAND specvla_workload rtl_small --rtl)
-set_tests_properties(workload_rtl_small PROPERTIES LABELS "quick;rtl;top" PASS_REGULAR_EXPRESSION "bit-exact with the golden model.*exact, to the cycle")
-add_test(NAME workload_rtl_ksplit COMMAND specvla_workload rtl_ksplit --rtl)
-set_tests_properties(workload_rtl_ksplit PROPERTIES LABELS "quick;rtl;top" PASS_REGULAR_EXPRESSION "fc1 +1 +300 +12 +2 .*bit-exact with the golden model.*exact, to the cycle")
-add_test(NAME workload_openvla7b COMMAND specvla_workload openvla7b)
-set_tests_properties(workload_openvla7b PROPERTIES LABELS "quick;top" PASS_REGULAR_EXPRESSION "TOTAL")
+# Exit status and output both checked (tests/expect_run.py).
+set(_expect /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/expect_run.py)
+add_test(NAME workload_rtl_small COMMAND ${_expect} 0 "bit-exact with the golden model.*exact, to the cycle"
+  $<TARGET_FILE:specvla_workload> rtl_small --rtl)
+set_tests_properties(workload_rtl_small PROPERTIES LABELS "quick;rtl;top")
+add_test(NAME workload_rtl_ksplit COMMAND ${_expect} 0 "fc1 +1 +300 +12 +2 .*bit-exact with the golden model.*exact, to the cycle"
+  $<TARGET_FILE:specvla_workload> rtl_ksplit --rtl)
+set_tests_properties(workload_rtl_ksplit PROPERTIES LABELS "quick;rtl;top")
+add_test(NAME workload_openvla7b COMMAND ${_expect} 0 "TOTAL" $<TARGET_FILE:specvla_workload> openvla7b)
+set_tests_properties(workload_openvla7b PROPERTIES LABELS "quick;top")
 
 if(SPECVLA_LONG)
   add_executable(test_top_full ${CMAKE_CURRENT_SOURCE_DIR}/test_top_full.cpp)
