@@ -56,7 +56,12 @@ for path in sorted(glob.glob("tb/*.cmake")):
     for m in re.finditer(r"specvla_verilate\(([^)]*)\)", text):
         tok = m.group(1).split()
         top = tok[tok.index("TOP") + 1]
-        params = tok[tok.index("PARAMS") + 1:] if "PARAMS" in tok else []
+        params = []
+        if "PARAMS" in tok:
+            for t in tok[tok.index("PARAMS") + 1:]:
+                if re.fullmatch(r"[A-Z_]+", t):  # the next keyword (TOP, PREFIX, PAPER_SIZE, ...)
+                    break
+                params.append(t)
         print(f"{tok[0]}\t{top}\t{' '.join(params)}")
 EOF
 )
