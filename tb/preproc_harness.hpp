@@ -15,40 +15,11 @@
 
 #include <fmt/format.h>
 
+#include "preproc_stim.hpp"
 #include "specvla/preproc.hpp"
 #include "tb_common.hpp"
 
 namespace specvla::tb {
-
-// One input block of a lane.
-struct LaneIn {
-  std::array<int16_t, param::BLOCK> cur{}, prev{};
-  uint32_t bidx = 0;
-  bool row_last = false;
-};
-// The per-lane input streams of one frame pair (K padded with zeros), striped
-// block b -> lane b % lanes like the accelerator top does.
-inline std::vector<std::vector<LaneIn>> lane_inputs(const FeatMat& cur, const FeatMat& prev, int lanes) {
-  const int k = static_cast<int>(cur.cols());
-  const int nb = padded_cols(k) / param::BLOCK;
-  const auto st = stripe(static_cast<int>(cur.rows()), nb, lanes);
-  std::vector<std::vector<LaneIn>> out(lanes);
-  for (int l = 0; l < lanes; ++l) {
-    out[l].reserve(st[l].size());
-    for (const LaneBlock& lb : st[l]) {
-      LaneIn in;
-      in.bidx = lb.bidx;
-      in.row_last = lb.row_last;
-      for (int e = 0; e < param::BLOCK; ++e) {
-        const int c = static_cast<int>(lb.bidx) * param::BLOCK + e;
-        in.cur[e] = c < k ? cur(lb.row, c) : int16_t{0};
-        in.prev[e] = c < k ? prev(lb.row, c) : int16_t{0};
-      }
-      out[l].push_back(in);
-    }
-  }
-  return out;
-}
 
 struct Traffic {
   double in_bubble = 0.0;  // probability that a lane's source idles in a cycle

@@ -2,6 +2,7 @@
 // class boundaries and the saturation corners, random configurations, and a
 // feature sequence with temporal redundancy for the demo and the benchmark.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -44,5 +45,35 @@ std::vector<RealMat> moving_patch_scene(const SceneSpec& spec);
 
 // Real -> Q7.8 frame (numerics §1).
 FeatMat to_fixed(const RealMat& x);
+
+// One input block of a lane.
+struct LaneIn {
+  std::array<int16_t, param::BLOCK> cur{}, prev{};
+  uint32_t bidx = 0;
+  bool row_last = false;
+};
+// The per-lane input streams of one frame pair (K padded with zeros), striped
+// block b -> lane b % lanes like the accelerator top does.
+inline std::vector<std::vector<LaneIn>> lane_inputs(const FeatMat& cur, const FeatMat& prev, int lanes) {
+  const int k = static_cast<int>(cur.cols());
+  const int nb = padded_cols(k) / param::BLOCK;
+  const auto st = stripe(static_cast<int>(cur.rows()), nb, lanes);
+  std::vector<std::vector<LaneIn>> out(lanes);
+  for (int l = 0; l < lanes; ++l) {
+    out[l].reserve(st[l].size());
+    for (const LaneBlock& lb : st[l]) {
+      LaneIn in;
+      in.bidx = lb.bidx;
+      in.row_last = lb.row_last;
+      for (int e = 0; e < param::BLOCK; ++e) {
+        const int c = static_cast<int>(lb.bidx) * param::BLOCK + e;
+        in.cur[e] = c < k ? cur(lb.row, c) : int16_t{0};
+        in.prev[e] = c < k ? prev(lb.row, c) : int16_t{0};
+      }
+      out[l].push_back(in);
+    }
+  }
+  return out;
+}
 
 }  // namespace specvla::tb

@@ -33,21 +33,6 @@ Result expected(const m::Config& cfg, const Txn& t) {
   return r;
 }
 
-namespace {
-
-// Writes `width` bits of `v` at bit offset `lsb` of a Verilator wide signal.
-template <class Wide>
-void put_bits(Wide& w, int lsb, int width, uint64_t v) {
-  for (int i = 0; i < width; ++i) {
-    const int bit = lsb + i;
-    const uint32_t mask = 1u << (bit % 32);
-    if ((v >> i) & 1u)
-      w[bit / 32] |= mask;
-    else
-      w[bit / 32] &= ~mask;
-  }
-}
-
 void beats_of(const Txn& t, std::vector<Beat>& out) {
   out.clear();
   if (!t.state) {
@@ -75,6 +60,22 @@ void beats_of(const Txn& t, std::vector<Beat>& out) {
     out.push_back(o);
   }
 }
+
+namespace {
+
+// Writes `width` bits of `v` at bit offset `lsb` of a Verilator wide signal.
+template <class Wide>
+void put_bits(Wide& w, int lsb, int width, uint64_t v) {
+  for (int i = 0; i < width; ++i) {
+    const int bit = lsb + i;
+    const uint32_t mask = 1u << (bit % 32);
+    if ((v >> i) & 1u)
+      w[bit / 32] |= mask;
+    else
+      w[bit / 32] &= ~mask;
+  }
+}
+
 
 }  // namespace
 

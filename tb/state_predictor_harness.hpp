@@ -47,6 +47,8 @@ std::string to_string(const Result& r);
 
 // The model's result for a transaction (the golden reference).
 Result expected(const m::Config& cfg, const Txn& t);
+// The input beats of a transaction (replaces `out`).
+void beats_of(const Txn& t, std::vector<Beat>& out);
 
 struct RunOpts {
   uint64_t seed = 1;          // drives bubbles, backpressure and reset times

@@ -18,3 +18,8 @@ if(SPECVLA_LONG)
     GTest::gtest_main)
   specvla_gtest(test_preproc_rtl_long LABELS long rtl preproc TIMEOUT 3600)
 endif()
+
+# Second simulator: Icarus Verilog (4-state) on golden-model vectors, 3 seeds.
+add_test(NAME preproc_icarus COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/run_icarus.py preproc
+  $<TARGET_FILE:specvla_icarus_vectors> ${PROJECT_BINARY_DIR}/icarus)
+set_tests_properties(preproc_icarus PROPERTIES LABELS "quick;rtl;preproc;icarus" TIMEOUT 900)

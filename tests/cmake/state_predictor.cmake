@@ -18,3 +18,8 @@ add_test(NAME state_predictor_rtl_long_random
   COMMAND test_state_predictor_rtl --gtest_filter=StatePredictorRandom.*)
 set_tests_properties(state_predictor_rtl_long_random PROPERTIES LABELS "long;rtl;state_predictor"
   ENVIRONMENT "SPECVLA_SEEDS=500")
+
+# Second simulator: Icarus Verilog (4-state) on golden-model vectors, 3 seeds.
+add_test(NAME state_predictor_icarus COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/run_icarus.py
+  state_predictor $<TARGET_FILE:specvla_icarus_vectors> ${PROJECT_BINARY_DIR}/icarus)
+set_tests_properties(state_predictor_icarus PROPERTIES LABELS "quick;rtl;state_predictor;icarus" TIMEOUT 900)

@@ -1,0 +1,128 @@
+// specvla_icarus_vectors: stimulus and golden-model expectations for the Icarus
+// Verilog cross-checks of rtl/preproc.v and rtl/state_predictor.v
+// (tb/icarus/*_tb.v, tests/run_icarus.py, docs/verification.md).
+//
+//   specvla_icarus_vectors preproc         --seed S --frames F --lanes L --out FILE
+//   specvla_icarus_vectors state_predictor --seed S --frames F --out FILE
+//
+// preproc: FILE is whitespace-separated numbers, per frame:
+//   1 tz th qm qsh                               (decimal; 0 instead of 1 ends the file)
+//   per lane: n_in n_out                         (decimal)
+//   per lane, n_in inputs:  bidx row_last cur prev      (hex; cur/prev element 0 in the LSBs)
+//   per lane, n_out beats:  label bidx row_last data    (hex; data code 0 in the LSBs)
+// Frames and configurations are the constrained-random ones of the Verilator
+// regression (tb/preproc_stim.hpp); the expectations are the model's condense().
+//
+// state_predictor: per batch ("frame") of random transactions with one random
+// configuration (tb/state_predictor_harness.hpp, thresholds moved onto the data):
+//   1 coef[0..DIMS-1] ts td                      (decimal; 0 instead of 1 ends the file)
+//   n_beats n_results                            (decimal)
+//   per beat:   mode hdr last gs a b             (a, b hex, lane k at [16k +: 16])
+//   per result: mode accept active count dist    (count, dist hex)
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "preproc_stim.hpp"
+#include "state_predictor_harness.hpp"
+
+namespace {
+
+using namespace specvla;
+
+std::string hex_elems(const std::array<int16_t, param::BLOCK>& v) {
+  std::string s;  // most significant element first
+  for (int e = param::BLOCK - 1; e >= 0; --e) s += fmt::format("{:04x}", static_cast<uint16_t>(v[e]));
+  return s;
+}
+
+std::string hex_codes(const std::array<uint8_t, param::BLOCK>& c) {
+  std::string s;
+  for (int e = param::BLOCK - 1; e >= 0; --e) s += fmt::format("{:x}", c[e] & 0xF);
+  return s;
+}
+
+void write_frame(std::FILE* f, const tb::FramePair& fp, const PreprocConfig& cfg, int lanes) {
+  const auto in = tb::lane_inputs(fp.cur, fp.prev, lanes);
+  const auto out = condense(quantize_residual(fp.cur, fp.prev, cfg), lanes);
+  fmt::print(f, "1 {} {} {} {}\n", cfg.tz, cfg.th, cfg.qm, cfg.qsh);
+  for (int l = 0; l < lanes; ++l) fmt::print(f, "{} {}\n", in[l].size(), out[l].size());
+  for (int l = 0; l < lanes; ++l)
+    for (const tb::LaneIn& b : in[l])
+      fmt::print(f, "{:x} {} {} {}\n", b.bidx, b.row_last ? 1 : 0, hex_elems(b.cur), hex_elems(b.prev));
+  for (int l = 0; l < lanes; ++l)
+    for (const Beat& b : out[l])
+      fmt::print(f, "{:x} {:x} {} {}\n", b.label, b.bidx, b.row_last ? 1 : 0, hex_codes(b.code));
+}
+
+std::string hex_lanes(const specvla::sp::ActionRaw& v) {
+  std::string s;
+  for (int k = specvla::sp::DIMS - 1; k >= 0; --k) s += fmt::format("{:04x}", static_cast<uint16_t>(v[k]));
+  return s;
+}
+
+void write_sp_batch(std::FILE* f, std::mt19937_64& rng) {
+  namespace h = tb::sp;
+  specvla::sp::Config cfg = h::random_config(rng);
+  const auto txns = h::random_txns(rng, 40);
+  h::thresholds_on_data(rng, cfg, txns);
+  std::vector<h::Beat> beats, one;
+  for (const h::Txn& t : txns) {
+    h::beats_of(t, one);
+    beats.insert(beats.end(), one.begin(), one.end());
+  }
+  fmt::print(f, "1");
+  for (uint32_t c : cfg.coef) fmt::print(f, " {}", c);
+  fmt::print(f, " {} {}\n{} {}\n", cfg.ts, cfg.td, beats.size(), txns.size());
+  for (const h::Beat& b : beats)
+    fmt::print(f, "{} {} {} {} {} {}\n", int{b.mode}, int{b.hdr}, int{b.last}, int{b.gs}, hex_lanes(b.a), hex_lanes(b.b));
+  for (const h::Txn& t : txns) {
+    const h::Result r = h::expected(cfg, t);
+    fmt::print(f, "{} {} {} {:x} {:x}\n", int{r.state}, int{r.accept}, int{r.active}, r.count, r.dist);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"stimulus + golden-model expectations for the Icarus preprocessing cross-check"};
+  uint64_t seed = 1;
+  int frames = 20, lanes = 2, max_rows = 40;
+  std::string out, block;
+  app.add_option("block", block, "preproc or state_predictor")->required()->check(CLI::IsMember({"preproc", "state_predictor"}));
+  app.add_option("--seed", seed, "random seed");
+  app.add_option("--frames", frames, "frames (each with its own random configuration)")->check(CLI::Range(1, 10000));
+  app.add_option("--lanes", lanes, "lanes of the preproc configuration")->check(CLI::Range(1, 64));
+  app.add_option("--max-rows", max_rows, "rows per frame at most")->check(CLI::Range(1, 1000));
+  app.add_option("--out", out, "output file")->required();
+  CLI11_PARSE(app, argc, argv);
+  std::FILE* f = std::fopen(out.c_str(), "w");
+  if (!f) {
+    fmt::print(stderr, "specvla_icarus_vectors: cannot write {}\n", out);
+    return 2;
+  }
+  std::mt19937_64 rng(seed);
+  if (block == "state_predictor") {
+    for (int i = 0; i < frames; ++i) write_sp_batch(f, rng);
+    fmt::print(f, "0\n");
+    std::fclose(f);
+    fmt::print("specvla_icarus_vectors: seed {}: {} batches of 40 transactions -> {}\n", seed, frames, out);
+    return 0;
+  }
+  int64_t blocks = 0;
+  for (int i = 0; i < frames; ++i) {
+    const PreprocConfig cfg = tb::random_config(rng);
+    const int nb = 1 + static_cast<int>(rng() % (3 * lanes + 2));
+    const int cols = std::max(1, nb * param::BLOCK - static_cast<int>(rng() % 2 ? rng() % param::BLOCK : 0));
+    const int rows = 1 + static_cast<int>(rng() % max_rows);
+    write_frame(f, tb::random_frames(rng, rows, cols, cfg), cfg, lanes);
+    blocks += static_cast<int64_t>(rows) * nb;
+  }
+  fmt::print(f, "0\n");
+  std::fclose(f);
+  fmt::print("specvla_icarus_vectors: seed {}: {} frames, {} blocks, {} lanes -> {}\n", seed, frames, blocks, lanes, out);
+  return 0;
+}
