@@ -127,6 +127,19 @@ PROOFS = {
                                "if (reg_addr_i == ACnt0 + r[5:0] + 6'd1) reg_rdata_o = cnt_i[r*32 +: 32];",
                                "counter map shifted by one word: the last counter appears at an unmapped address"),
         }),
+    "top_weight_buffer": P(
+        "top_weight_buffer", ["top_weight_buffer.v"],
+        {"Lanes": 2, "PePerLine": 2, "Depth": 3, "G": 1, "WW": 3, "BidxW": 3, "TileW": 1},
+        8,
+        {
+            "lane_decode": M("top_weight_buffer.v", "wire [BidxW-1:0] wr_lane  = wr_bidx_i - (wr_entry << LogL);",
+                             "wire [BidxW-1:0] wr_lane  = wr_bidx_i - wr_entry;",
+                             "a block is written into the wrong line's bank"),
+            "write_past_depth": M("top_weight_buffer.v",
+                                  "wire we = wr_en_i & (wr_lane == l) & (wr_pe_i == p) & (wr_entry < DepthB);",
+                                  "wire we = wr_en_i & (wr_lane == l) & (wr_pe_i == p);",
+                                  "a block beyond the depth overwrites an entry (index wraps)"),
+        }),
 }
 
 

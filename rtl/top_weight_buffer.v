@@ -64,6 +64,40 @@ module top_weight_buffer #(
         /* verilator lint_off UNUSED */
         wire unused_tile = ^a[AddrW-1:BidxW];  // one tile held at a time (see header)
         /* verilator lint_on UNUSED */
+`ifdef SPECVLA_FORMAL
+        // Proven by formal/formal.py (Yosys SAT k-induction from reset): entry
+        // f_ent (arbitrary, fixed) of this bank holds the last word written at
+        // the load port for block f_ent * Lanes + l and column p, a read
+        // of it returns that word (the contents before any write are unknown:
+        // no claim), a read beyond Depth returns 0, and no write beyond Depth lands.
+        (* anyconst *) reg [BidxW-1:0] f_ent;
+        wire [BidxW-1:0] f_blk = (f_ent << LogL) | l;
+        wire f_wr = wr_en_i && wr_pe_i == p && wr_bidx_i == f_blk && f_ent < DepthB;
+        reg [DW-1:0] f_shadow_q, f_exp_q;
+        reg          f_written_q, f_rd_q, f_exp_valid_q, f_rd_out_q;
+        always @(posedge clk_i or negedge rst_ni) begin
+          if (!rst_ni) begin
+            f_written_q <= 1'b0;
+            f_rd_q      <= 1'b0;
+          end else begin
+            if (f_wr) f_written_q <= 1'b1;
+            f_rd_q <= rd_req_i[I];
+          end
+        end
+        always @(posedge clk_i) begin
+          if (f_wr) f_shadow_q <= wr_data_i;
+          // what this cycle's read must return (the contents before this edge's write)
+          f_exp_q       <= f_shadow_q;
+          f_exp_valid_q <= f_written_q && ent == f_ent && f_ent < DepthB;
+          f_rd_out_q    <= ent >= DepthB;
+        end
+        always @* begin
+          if (f_ent < DepthB && f_written_q) assert (mem[f_ent[IdxW-1:0]] == f_shadow_q);
+          if (f_rd_q && f_exp_valid_q) assert (rdata_q == f_exp_q);
+          if (f_rd_q && f_rd_out_q) assert (rdata_q == {DW{1'b0}});
+          assert (!(we && wr_entry >= DepthB));
+        end
+`endif
       end
     end
   endgenerate
