@@ -5,6 +5,9 @@
 //   SPECVLA_SEEDS=<k>  number of seeds for multi-seed tests (default per test)
 //   SPECVLA_WAVES=1    keep the FST waveform even when the test passes
 //   SPECVLA_WAVE_DIR   where waveforms go (default: <build>/waves)
+//   SPECVLA_XSEED=<n>  seed of the random initial values of every register and
+//                      memory without reset (Verilated with --x-initial unique;
+//                      default 1, printed by every Dut; 0 = all zeros)
 #pragma once
 #include <cstdint>
 #include <cstdlib>
@@ -31,6 +34,9 @@ inline std::filesystem::path wave_dir() {
   return env_or("SPECVLA_WAVE_DIR", dflt);
 }
 
+// The x-initial seed of this process (SPECVLA_XSEED, default 1).
+inline uint64_t x_seed() { return parse_u64(env_or("SPECVLA_XSEED", "1"), "SPECVLA_XSEED"); }
+
 // Owns a Verilated model, its context and an FST trace. The trace is written to
 // <wave_dir>/<name>.fst while the test runs; call keep() on a mismatch (the path
 // is printed), otherwise the file is deleted at destruction unless SPECVLA_WAVES=1.
@@ -42,6 +48,12 @@ class Dut {
  public:
   explicit Dut(const std::string& name, bool trace = true) : name_(name) {
     ctx_ = std::make_unique<VerilatedContext>();
+    // Unreset state starts random (seeded), not zero, so a design that reads a
+    // register before writing it differs between x-seeds. Must precede the model.
+    const uint64_t xs = x_seed();
+    ctx_->randReset(xs == 0 ? 0 : 2);
+    ctx_->randSeed(static_cast<int>(xs & 0x7fffffff));
+    announce_x_seed(xs);
     ctx_->traceEverOn(trace);
     m_ = std::make_unique<Model>(ctx_.get(), "dut");
     if (trace) {
@@ -101,6 +113,13 @@ class Dut {
   }
 
  private:
+  // Once per process and model type: the x-seed goes with the test seeds into the log.
+  static void announce_x_seed(uint64_t xs) {
+    static bool done = false;
+    if (done) return;
+    done = true;
+    fmt::print(stderr, "x-initial seed {} (replay: SPECVLA_XSEED={})\n", xs, xs);
+  }
   void dump(uint64_t t) {
     if (fst_) fst_->dump(t);
   }
