@@ -56,6 +56,16 @@ class Dut {
     announce_x_seed(xs);
     ctx_->traceEverOn(trace);
     m_ = std::make_unique<Model>(ctx_.get(), "dut");
+    // Enter reset with a real falling edge of rst_ni. Verilator takes the port
+    // values of the first eval() as the previous ones, so a reset asserted
+    // before it is no edge: the registers would keep their random initial
+    // values until the first clock edge, where checks that are not gated by
+    // reset would see them. Reset stays asserted until reset() releases it.
+    m_->clk_i = 0;
+    m_->rst_ni = 1;
+    m_->eval();
+    m_->rst_ni = 0;
+    m_->eval();
     if (trace) {
       std::filesystem::create_directories(wave_dir());
       path_ = wave_dir() / (name + ".fst");
