@@ -17,7 +17,9 @@
 // the weight buffer; skipped when TILES = 1 and the tile is already loaded)
 // and COMP (replay the group's beats with the tile index, accumulate, write Y_t).
 // Phases do not overlap (no double buffering); see docs/arch.md for the cycle
-// diagram and docs/perf_model.md for the cycle formulas.
+// diagram and docs/perf_model.md for the cycle formulas. With CTRL.CONDENSED
+// a group holds as many rows as their condensed beats fit in the block buffer
+// (top_row_admit; GRP_ROWS is then only a cap), not the all-high worst case.
 //
 // Memory port (one MemW = 512-bit word per handshake, word addresses):
 //   read request  rd_req_valid_o / rd_req_ready_i / rd_req_addr_o
@@ -103,7 +105,7 @@ module specvla_top #(
   localparam [1:0] SIdle = 2'd0, SPre = 2'd1, SWload = 2'd2, SComp = 2'd3;
 
   // ---- Register file ------------------------------------------------------------
-  wire             start, refresh, tile_outer;
+  wire             start, refresh, tile_outer, condensed;
   wire [ThrW-1:0]  tz, th;
   wire [QmW-1:0]   qm;
   wire [QshW-1:0]  qsh;
@@ -123,7 +125,7 @@ module specvla_top #(
     .clk_i(clk_i), .rst_ni(rst_ni), .reg_we_i(reg_we_i), .reg_addr_i(reg_addr_i),
     .reg_wdata_i(reg_wdata_i), .reg_rdata_o(reg_rdata_o),
     .busy_i(state_q != SIdle), .done_i(done_q), .err_code_i(err_q), .cnt_i(cnt_flat),
-    .start_o(start), .refresh_o(refresh), .tile_outer_o(tile_outer), .tz_o(tz), .th_o(th), .qm_o(qm), .qsh_o(qsh),
+    .start_o(start), .refresh_o(refresh), .tile_outer_o(tile_outer), .condensed_o(condensed), .tz_o(tz), .th_o(th), .qm_o(qm), .qsh_o(qsh),
     .dy_shift_o(dy_shift), .rows_o(rows), .kblk_o(kblk), .tiles_o(tiles), .grp_rows_o(grp_rows),
     .xcur_base_o(xcur_base), .xprev_base_o(xprev_base), .w_base_o(w_base),
     .yprev_base_o(yprev_base), .y_base_o(y_base),
@@ -137,19 +139,22 @@ module specvla_top #(
   wire [31:0] tiles32 = {{(32-TileW){1'b0}}, tiles};
   wire [31:0] kb_lane = (kb32 + Lanes - 1) >> LogL;            // blocks per lane, rounded up
   wire [31:0] pk      = kb32 * PePerLine;                       // words of one weight tile
+  wire [31:0] row_beats = kb_lane << 1;                       // worst-case beats of a row per lane
   // STATUS.ERR_CODE of a refused START (docs/arch.md register map): the
-  // first limit the registers violate.
+  // first limit the registers violate. With CTRL.CONDENSED GRP_ROWS is a cap
+  // and only one row must fit the block buffer in the worst case.
   localparam [3:0] ErrNone = 4'd0, ErrShape = 4'd1, ErrWbuf = 4'd2, ErrBbuf = 4'd3;
+  wire [31:0] grp_need = (condensed ? 32'd1 : {{(32-BidxW){1'b0}}, grp_rows}) * row_beats;
   wire [3:0]  cfg_err = ((kblk == 0) || (rows == 0) || (tiles == 0) || (grp_rows == 0)) ? ErrShape :
                         (kb_lane > WbDepth) ? ErrWbuf :
-                        ({{(32-BidxW){1'b0}}, grp_rows} * kb_lane * 2 > BbDepth) ? ErrBbuf : ErrNone;
+                        (grp_need > BbDepth) ? ErrBbuf : ErrNone;
   wire        cfg_bad = (cfg_err != ErrNone);
 
   // ---- Control state ----------------------------------------------------------------
   reg  [BidxW-1:0] g0_q, gn_q;        // first row and rows of the current group
   reg  [TileW-1:0] tile_q;
   reg              wloaded_q;         // weights of tile 0 are in the buffer (TILES = 1)
-  reg              ploaded_q;         // the only group is in the block buffer (one group)
+  reg              single_q;          // the layer is one group and it is in the block buffer
   reg  [OsW-1:0]   os_q;              // outstanding read requests
   reg              enter_q;           // first cycle of a phase (clear / rewind pulse)
   // issue side
@@ -169,7 +174,6 @@ module specvla_top #(
   reg  [31:0]      wr_cnt_q;          // WLOAD responses written
   reg  [7:0]       wp_q;              // WLOAD: PE (column) of the next response
   reg  [BidxW-1:0] wb_q;              //        block of the next response
-  reg  [Lanes*BidxW-1:0] rl_cnt_q;  // PRE: rows closed per lane, lane l at [l*BidxW +: BidxW]
   reg  [BidxW-1:0] or_q;              // COMP: output row in group
   reg  [7:0]       oj_q;
 
@@ -186,8 +190,13 @@ module specvla_top #(
   wire [31:0] yp_adr  = yprev_base + (y_row * tiles32 + {{(32-TileW){1'b0}}, tile_q}) * Wpt + {24'd0, yj_q};
   wire os_room = (os_q < MaxOut[OsW-1:0]);
   wire yf_room = ({{(32-OsW){1'b0}}, os_q} + {{(32-YcW){1'b0}}, yf_cnt}) < YfDepth;
+  // CTRL.CONDENSED: a row's first request waits until the row fits the block
+  // buffer (top_row_admit); a row that cannot fit ends the group.
+  wire row_start = (ib_q == {BidxW{1'b0}}) && !isel_q;
+  wire adm_fit, adm_closed, lanes_closed;
+  wire pre_ok  = !condensed || !row_start || adm_fit;
   assign rd_req_valid_o = !enter_q && !idone_q && os_room &&
-                          (in_pre || in_wl || (in_comp && !refresh && yf_room));
+                          ((in_pre && pre_ok) || in_wl || (in_comp && !refresh && yf_room));
   assign rd_req_addr_o  = in_pre ? pre_adr[AddrW-1:0] : in_wl ? wl_adr[AddrW-1:0] : yp_adr[AddrW-1:0];
   wire req_fire = rd_req_valid_o & rd_req_ready_i;
 
@@ -272,13 +281,12 @@ module specvla_top #(
   wire wr_fire = wr_valid_o & wr_ready_i;
 
   // ---- Phase completion ------------------------------------------------------------
-  reg lanes_closed;
-  integer li;
-  always @* begin
-    lanes_closed = 1'b1;
-    for (li = 0; li < Lanes; li = li + 1)
-      if (line_en[li] && rl_cnt_q[li*BidxW +: BidxW] != gn_q) lanes_closed = 1'b0;
-  end
+  top_row_admit #(.Lanes(Lanes), .Depth(BbDepth), .BidxW(BidxW)) u_adm (
+    .clk_i(clk_i), .rst_ni(rst_ni), .clear_i(in_pre & enter_q), .wr_valid_i(pp_out_valid),
+    .wr_row_last_i(pp_out_row_last), .line_en_i(line_en), .rows_i(ir_q), .gn_i(gn_q),
+    .row_beats_i(row_beats), .fit_o(adm_fit), .closed_o(adm_closed), .done_o(lanes_closed));
+  // the group ends before row ir_q: it does not fit although every requested row has closed
+  wire pre_cut   = in_pre && condensed && !enter_q && !idone_q && row_start && !adm_fit && adm_closed;
   wire pre_done  = in_pre && !enter_q && idone_q && (os_q == 0) && !pair_v_q && lanes_closed;
   wire wl_done   = in_wl && !enter_q && (wr_cnt_q == pk);
   wire comp_done = in_comp && wr_fire && wr_last && (or_q == gn_q - 1'b1);
@@ -300,12 +308,11 @@ module specvla_top #(
   end
 
   // ---- Sequencer ----------------------------------------------------------------------
-  integer ci;
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       state_q <= SIdle;  done_q <= 1'b0;  err_q <= ErrNone;  enter_q <= 1'b0;
       g0_q <= {BidxW{1'b0}};  gn_q <= {BidxW{1'b0}};  tile_q <= {TileW{1'b0}};  wloaded_q <= 1'b0;
-      ploaded_q <= 1'b0;
+      single_q <= 1'b0;
       os_q <= {OsW{1'b0}};
       ir_q <= {BidxW{1'b0}};  ib_q <= {BidxW{1'b0}};  isel_q <= 1'b0;  wi_q <= 32'd0;
       yr_q <= {BidxW{1'b0}};  yj_q <= 8'd0;  idone_q <= 1'b0;
@@ -314,7 +321,6 @@ module specvla_top #(
       pair_prev_q <= {MemW{1'b0}};  pair_b_q <= {BidxW{1'b0}};
       wr_cnt_q <= 32'd0;  wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
       or_q <= {BidxW{1'b0}};  oj_q <= 8'd0;
-      rl_cnt_q <= {(Lanes*BidxW){1'b0}};
       cnt_q <= {(NCnt*32){1'b0}};
     end else begin
       enter_q <= 1'b0;
@@ -334,10 +340,6 @@ module specvla_top #(
       if (in_pre)  cnt_q[7*32 +: 32] <= cnt_q[7*32 +: 32] + 1;
       if (in_wl)   cnt_q[8*32 +: 32] <= cnt_q[8*32 +: 32] + 1;
       if (in_comp) cnt_q[9*32 +: 32] <= cnt_q[9*32 +: 32] + 1;
-
-      // rows closed per lane (PRE)
-      for (ci = 0; ci < Lanes; ci = ci + 1)
-        if (pp_out_valid[ci] && pp_out_row_last[ci]) rl_cnt_q[ci*BidxW +: BidxW] <= rl_cnt_q[ci*BidxW +: BidxW] + 1'b1;
 
       // issue counters
       if (req_fire) begin
@@ -407,19 +409,22 @@ module specvla_top #(
               enter_q <= 1'b1;
               g0_q <= {BidxW{1'b0}};
               gn_q <= (rows < grp_rows) ? rows : grp_rows;
-              tile_q <= {TileW{1'b0}};  wloaded_q <= 1'b0;  ploaded_q <= 1'b0;
+              tile_q <= {TileW{1'b0}};  wloaded_q <= 1'b0;  single_q <= 1'b0;
               ir_q <= {BidxW{1'b0}};  ib_q <= {BidxW{1'b0}};  isel_q <= 1'b0;  idone_q <= 1'b0;
               rsel_q <= 1'b0;  rb_q <= {BidxW{1'b0}};
               wi_q <= 32'd0;  wr_cnt_q <= 32'd0;  wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
-              rl_cnt_q <= {(Lanes*BidxW){1'b0}};
               cnt_q <= {(NCnt*32){1'b0}};
               state_q <= tile_outer ? SWload : SPre;
             end
           end
         end
         SPre: begin
+          if (pre_cut) begin
+            idone_q <= 1'b1;  gn_q <= ir_q;
+          end
           if (pre_done) begin
-            enter_q <= 1'b1;  idone_q <= 1'b0;  ploaded_q <= 1'b1;
+            enter_q <= 1'b1;  idone_q <= 1'b0;
+            single_q <= (g0_q == {BidxW{1'b0}}) && (gn_q == rows);
             if (tile_outer || (tiles32 == 1 && wloaded_q)) begin
               state_q <= SComp;  yr_q <= {BidxW{1'b0}};  yj_q <= 8'd0;
               or_q <= {BidxW{1'b0}};  oj_q <= 8'd0;
@@ -433,10 +438,10 @@ module specvla_top #(
           if (wl_done) begin
             enter_q <= 1'b1;  idone_q <= 1'b0;  wloaded_q <= 1'b1;
             yr_q <= {BidxW{1'b0}};  yj_q <= 8'd0;  or_q <= {BidxW{1'b0}};  oj_q <= 8'd0;
-            if (tile_outer && !(ploaded_q && gn_q == rows)) begin
+            if (tile_outer && !single_q) begin
               state_q <= SPre;
               ir_q <= {BidxW{1'b0}};  ib_q <= {BidxW{1'b0}};  isel_q <= 1'b0;
-              rsel_q <= 1'b0;  rb_q <= {BidxW{1'b0}};  rl_cnt_q <= {(Lanes*BidxW){1'b0}};
+              rsel_q <= 1'b0;  rb_q <= {BidxW{1'b0}};
             end else begin
               state_q <= SComp;
             end
@@ -453,7 +458,7 @@ module specvla_top #(
               state_q <= SPre;  g0_q <= g0_next;  gn_q <= gn_next;
               if (!tile_outer) tile_q <= {TileW{1'b0}};
               ir_q <= {BidxW{1'b0}};  ib_q <= {BidxW{1'b0}};  isel_q <= 1'b0;
-              rsel_q <= 1'b0;  rb_q <= {BidxW{1'b0}};  rl_cnt_q <= {(Lanes*BidxW){1'b0}};
+              rsel_q <= 1'b0;  rb_q <= {BidxW{1'b0}};
             end else if (tile_outer && !last_tile) begin
               state_q <= SWload;  tile_q <= tile_q + 1'b1;  g0_q <= {BidxW{1'b0}};
               gn_q <= (rows < grp_rows) ? rows : grp_rows;

@@ -2,7 +2,9 @@
 // register map). A simple synchronous write / combinational read port of
 // 32-bit registers at word addresses 0..63. Configuration registers are
 // ignored while a layer runs (busy_i); counters are read-only and live in the
-// top. Unmapped addresses read 0. CTRL bit 0 (START) is a write-only pulse.
+// top. Unmapped addresses read 0. CTRL bit 0 (START) is a write-only pulse;
+// bit 3 (CONDENSED) makes GRP_ROWS a cap and sizes each row group by the
+// beats the block buffer actually holds (rtl/top_row_admit.v).
 `include "specvla_params.vh"
 
 module top_regfile #(
@@ -31,6 +33,7 @@ module top_regfile #(
   output wire                 start_o,
   output reg                  refresh_o,
   output reg                  tile_outer_o,
+  output reg                  condensed_o,
   output reg  [ThrW-1:0]      tz_o,
   output reg  [ThrW-1:0]      th_o,
   output reg  [QmW-1:0]       qm_o,
@@ -61,7 +64,7 @@ module top_regfile #(
   integer k;
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      refresh_o <= 1'b0;  tile_outer_o <= 1'b0;  tz_o <= {ThrW{1'b0}};  th_o <= {ThrW{1'b1}};
+      refresh_o <= 1'b0;  tile_outer_o <= 1'b0;  condensed_o <= 1'b0;  tz_o <= {ThrW{1'b0}};  th_o <= {ThrW{1'b1}};
       qm_o <= {{(QmW-1){1'b0}}, 1'b1};  qsh_o <= {QshW{1'b0}};  dy_shift_o <= 4'd0;
       rows_o <= {BidxW{1'b0}};  kblk_o <= {BidxW{1'b0}};  tiles_o <= {TileW{1'b0}};
       grp_rows_o <= {BidxW{1'b0}};
@@ -73,6 +76,7 @@ module top_regfile #(
         ACtrl: begin
           refresh_o    <= reg_wdata_i[1];
           tile_outer_o <= reg_wdata_i[2];
+          condensed_o  <= reg_wdata_i[3];
         end
         ATz:    tz_o         <= reg_wdata_i[ThrW-1:0];
         ATh:    th_o         <= reg_wdata_i[ThrW-1:0];
@@ -104,7 +108,7 @@ module top_regfile #(
   always @* begin
     reg_rdata_o = 32'd0;
     case (reg_addr_i)
-      ACtrl:   reg_rdata_o = {29'd0, tile_outer_o, refresh_o, 1'b0};
+      ACtrl:   reg_rdata_o = {28'd0, condensed_o, tile_outer_o, refresh_o, 1'b0};
       AStatus: reg_rdata_o = {24'd0, err_code_i, 1'b0, (err_code_i != 4'd0), done_i, busy_i};
       ATz:     reg_rdata_o = {{(32-ThrW){1'b0}}, tz_o};
       ATh:     reg_rdata_o = {{(32-ThrW){1'b0}}, th_o};
@@ -136,8 +140,8 @@ module top_regfile #(
   // Error paths, proven by formal/formal.py (Yosys SAT k-induction from reset):
   // a write while busy changes nothing and starts nothing; reads of unmapped
   // addresses and of the write-only START bit return 0.
-  localparam integer CfgW = 2 + 2 * ThrW + QmW + QshW + 4 + 3 * BidxW + TileW + 5 * 32 + Dims * CoefW + 2 * SpThrW;
-  wire [CfgW-1:0] f_cfg = {refresh_o, tile_outer_o, tz_o, th_o, qm_o, qsh_o, dy_shift_o, rows_o, kblk_o, tiles_o,
+  localparam integer CfgW = 3 + 2 * ThrW + QmW + QshW + 4 + 3 * BidxW + TileW + 5 * 32 + Dims * CoefW + 2 * SpThrW;
+  wire [CfgW-1:0] f_cfg = {refresh_o, tile_outer_o, condensed_o, tz_o, th_o, qm_o, qsh_o, dy_shift_o, rows_o, kblk_o, tiles_o,
                            grp_rows_o, xcur_base_o, xprev_base_o, w_base_o, yprev_base_o, y_base_o, sp_coef_o,
                            sp_ts_o, sp_td_o};
   reg             f_busy_q;

@@ -32,12 +32,23 @@ struct Row {
   double zero = 0, low = 0, high = 0;  // block counts (summed over the frames averaged)
   double cycles = 0, util = 0, bytes = 0, flops_full = 0, flops_svla = 0, rtl = 0;
   perf::Bounds bounds;                 // summed over the frames averaged
+  // where the cycles and bytes go: phase cycles, read bytes per stream
+  double pre = 0, wload = 0, comp = 0, feat = 0, weight = 0, yprev = 0;
   int n = 0;
+  void add_split(const perf::LayerTiming& t) {
+    pre += static_cast<double>(t.pre_cycles);
+    wload += static_cast<double>(t.wload_cycles);
+    comp += static_cast<double>(t.comp_cycles);
+    feat += static_cast<double>(t.feat_read_bytes);
+    weight += static_cast<double>(t.weight_read_bytes);
+    yprev += static_cast<double>(t.yprev_read_bytes);
+  }
 };
 
 // Totals of one table, per frame.
 struct Totals {
   double cycles = 0, bytes = 0, util = 0;
+  double pre = 0, wload = 0, comp = 0, feat = 0, weight = 0, yprev = 0;
   perf::Bounds b;
   double seconds(const perf::HwConfig& hw) const { return cycles / hw.freq_hz; }
 };
@@ -68,6 +79,8 @@ std::vector<Row> fold(const std::vector<Row>& rows) {
     o.cycles += r.cycles; o.util += r.util; o.bytes += r.bytes;
     o.flops_full += r.flops_full; o.flops_svla += r.flops_svla; o.rtl += r.rtl;
     o.bounds += r.bounds;
+    o.pre += r.pre; o.wload += r.wload; o.comp += r.comp;
+    o.feat += r.feat; o.weight += r.weight; o.yprev += r.yprev;
   }
   return out;
 }
@@ -78,6 +91,20 @@ std::string bound_line(const perf::Bounds& b, double seconds, const perf::HwConf
                      "{:.2f} x the once-traffic {:.4g} GB (weights + features + Y once)",
                      b.compute_s * 1e3, b.dram_s * 1e3, hw.dram.name, seconds / mx, bytes / 1e9, bytes / b.once_bytes(),
                      b.once_bytes() / 1e9);
+}
+
+// Where the time and the bytes go (the phases never overlap in this RTL, so
+// the phase times add up to the total): each phase beside the compute bound,
+// each read stream beside its once-traffic.
+void print_split(const Totals& t, const perf::HwConfig& hw) {
+  const double f = hw.freq_hz, cb = t.b.compute_s;
+  auto ph = [&](const char* n, double c) {
+    return fmt::format("{} {:.4g} ms ({:.1f} %, {:.2f} x compute bound)", n, c / f * 1e3, 100 * c / t.cycles, c / f / cb);
+  };
+  fmt::print("  phases: {}, {}, {}\n", ph("PRE", t.pre), ph("WLOAD", t.wload), ph("COMP", t.comp));
+  fmt::print("  reads: features {:.4g} GB, weights {:.4g} GB, Y_(t-1) {:.4g} GB; once-traffic read {:.4g} GB: features + "
+             "weights + Y_(t-1) read {:.2f} x\n", t.feat / 1e9, t.weight / 1e9, t.yprev / 1e9, t.b.read_once_bytes / 1e9,
+             (t.feat + t.weight + t.yprev) / t.b.read_once_bytes);
 }
 
 Totals print_table(const std::vector<Row>& in, const perf::HwConfig& hw, bool rtl, const std::string& what, int steps) {
@@ -100,6 +127,8 @@ Totals print_table(const std::vector<Row>& in, const perf::HwConfig& hw, bool rt
     fmt::print("\n");
     t.cycles += c;
     t.bytes += r.bytes / r.n;
+    t.pre += r.pre / r.n; t.wload += r.wload / r.n; t.comp += r.comp / r.n;
+    t.feat += r.feat / r.n; t.weight += r.weight / r.n; t.yprev += r.yprev / r.n;
     perf::Bounds b = r.bounds;
     const double inv = 1.0 / r.n;
     b.compute_s *= inv; b.dram_s *= inv; b.read_once_bytes *= inv; b.write_once_bytes *= inv; b.passes_4bit *= inv;
@@ -120,6 +149,7 @@ Totals print_table(const std::vector<Row>& in, const perf::HwConfig& hw, bool rt
     fmt::print("  {} steps per frame: {:.4g} ms; compute bound {:.4g} ms, DRAM bound {:.4g} ms, time / max(bounds) = {:.2f}\n",
                steps, steps * t.seconds(hw) * 1e3, steps * t.b.compute_s * 1e3, steps * t.b.dram_s * 1e3,
                t.seconds(hw) / t.b.bound_s());
+  print_split(t, hw);
   fmt::print("  sVLA {:.3g} GFLOP vs full-precision {:.3g} GFLOP per {}\n", fs / 1e9, ff / 1e9, steps > 1 ? "step" : "frame");
   return t;
 }
@@ -294,6 +324,7 @@ Totals perf_table(const wl::Workload& w, const perf::BlockMix* mix, const std::s
     r.flops_full = t.flops_full;
     r.flops_svla = t.flops_svla;
     r.bounds = perf::layer_bounds({w.tokens, l.k, l.m}, mx, w.hw);
+    r.add_split(t);
     r.n = 1;
   }
   return print_table(rows, w.hw, false, title, w.steps);
@@ -336,6 +367,7 @@ int run_golden(const wl::Workload& w, bool rtl) {
     r.flops_full += s.timing.flops_full;
     r.flops_svla += s.timing.flops_svla;
     r.rtl += static_cast<double>(s.rtl_cycles);
+    r.add_split(s.timing);
     const double nb = static_cast<double>(s.zero + s.low + s.high);
     const auto& l = w.layers[static_cast<size_t>(s.layer)];
     r.bounds += perf::layer_bounds({w.tokens, l.k, l.m}, perf::BlockMix{s.zero / nb, s.low / nb, s.high / nb}, w.hw, s.refresh);
@@ -366,7 +398,7 @@ int run(int argc, char** argv) {
   CLI::App app{"Run a named SpecVLA workload through the golden model, the performance model and (--rtl) the RTL"};
   std::string name, dir = SPECVLA_WORKLOAD_DIR, dram, ports;
   bool rtl = false, perf_only = false, clip = false;
-  int frames = 0, port_bytes = 0, bb_depth = 0, wb_depth = 0, pe_per_line = 0, lanes = 0;
+  int frames = 0, port_bytes = 0, bb_depth = 0, wb_depth = 0, yf_depth = 0, pe_per_line = 0, lanes = 0;
   double max_macs = 2e9;
   DseOpts dse;
   app.add_option("workload", name, "workload name (workloads/<name>.json) or a path to a .json file")->required();
@@ -382,6 +414,7 @@ int run(int argc, char** argv) {
   app.add_option("--pe-per-line", pe_per_line, "override hw.pe_per_line")->check(CLI::Range(1, 1 << 20));
   app.add_option("--bb-depth", bb_depth, "override hw.bb_depth (block buffer entries per lane)")->check(CLI::Range(1, 1 << 20));
   app.add_option("--wb-depth", wb_depth, "override hw.wb_depth (weight buffer entries per PE)")->check(CLI::Range(1, 1 << 20));
+  app.add_option("--yf-depth", yf_depth, "override hw.yf_depth (Y_(t-1) prefetch words)")->check(CLI::Range(1, 1 << 20));
   app.add_flag("--dse", dse.on, "also print the design-space table for a target latency");
   app.add_option("--target-ms", dse.target_ms, "--dse target latency in ms (default: the paper's ~27.3 ms per sVLA call)")
       ->check(CLI::PositiveNumber);
@@ -398,6 +431,7 @@ int run(int argc, char** argv) {
   if (pe_per_line) w.hw.top.pe_per_line = pe_per_line;
   if (bb_depth) w.hw.top.bb_depth = bb_depth;
   if (wb_depth) w.hw.top.wb_depth = wb_depth;
+  if (yf_depth) w.hw.top.yf_depth = yf_depth;
   if (port_bytes) w.hw.port.width_bytes = port_bytes;
   if (ports == "auto") {
     w.hw.port.count = w.hw.ports_needed();

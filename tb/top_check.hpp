@@ -21,7 +21,7 @@ namespace specvla::top::tb {
 inline void check_counters(const RunResult& r, const StepResult& ref, const LayerRegs& regs,
                            const TopConfig& c, uint64_t seed) {
   const perf::BeatCounts bc = perf::beat_counts(ref.streams, ref.qr, c.lanes);
-  const int64_t groups = (regs.rows + regs.grp_rows - 1) / regs.grp_rows;
+  const int64_t groups = static_cast<int64_t>(perf::row_groups(regs, c, bc).size());
   const int64_t pre_runs = (regs.tile_outer && groups > 1) ? regs.tiles : 1;
   EXPECT_EQ(r.cnt[BLK_LOW], static_cast<uint32_t>(bc.low * pre_runs)) << "seed " << seed;
   EXPECT_EQ(r.cnt[BLK_HIGH], static_cast<uint32_t>(bc.high * pre_runs)) << "seed " << seed;

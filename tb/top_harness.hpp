@@ -90,7 +90,9 @@ class TopHarness {
     reg_write(reg::YOUT, b.y);
     reg_write(reg::CTRL, ctrl_bits(r));
   }
-  static uint32_t ctrl_bits(const LayerRegs& r) { return (r.refresh ? 2u : 0u) | (r.tile_outer ? 4u : 0u); }
+  static uint32_t ctrl_bits(const LayerRegs& r) {
+    return (r.refresh ? 2u : 0u) | (r.tile_outer ? 4u : 0u) | (r.condensed ? 8u : 0u);
+  }
   // Asynchronous reset of the whole top (registers included).
   void reset(Memory& mem) {
     dut_.reset();

@@ -57,7 +57,10 @@ inline LayerCase random_case(std::mt19937_64& rng, const TopConfig& c, double p_
   pp.qsh = static_cast<uint32_t>(ui(10, 24));
   const bool refresh = std::uniform_real_distribution<double>(0, 1)(rng) < p_refresh;
   lc.regs = make_regs(rows, kb, lc.cols, pp, ui(0, 3), refresh, c);
-  lc.regs.grp_rows = ui(1, lc.regs.grp_rows);
+  // two of three layers with condensed groups (CTRL.CONDENSED, GRP_ROWS a cap),
+  // the others with worst-case groups
+  lc.regs.condensed = ui(0, 2) != 0;
+  lc.regs.grp_rows = ui(1, lc.regs.condensed ? rows : std::min(rows, max_group_rows(kb, c)));
   lc.wp = pad_weights(lc.w, kb, lc.regs.tiles, c);
   lc.yprev = YMat(rows, lc.regs.tiles * c.pe_per_line);
   const int64_t ylim = (ui(0, 4) == 0) ? Y_MAX : (int64_t{1} << 40);

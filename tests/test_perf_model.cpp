@@ -147,7 +147,7 @@ TEST(PerfModel, KSlices) {
 TEST(PerfModel, TrafficIsTheRtlAddressStreams) {
   const top::TopConfig c = small();
   // 5 rows, 6 blocks (3 per lane: 2 rows per group -> 3 groups), 9 columns (3 tiles).
-  top::LayerRegs r = top::make_regs(5, 6, 9, PreprocConfig{}, 0, false, c);
+  top::LayerRegs r = top::make_regs(5, 6, 9, PreprocConfig{}, 0, false, c, false);
   ASSERT_EQ(r.grp_rows, 2);
   ASSERT_EQ(r.tiles, 3);
   r.tile_outer = false;
@@ -170,11 +170,18 @@ TEST(PerfModel, MonotoneInMixAndBandwidth) {
   HwConfig hw;  // paper configuration
   hw.dram = dram_preset("ddr4-3200");
   const LayerShape s{64, 2048, 2048};
-  double prev = 1e30;
-  for (double z = 0.0; z <= 1.0001; z += 0.25) {
-    const LayerTiming t = layer_timing(s, BlockMix{z, 1 - z, 0}, hw);
-    EXPECT_LE(t.cycles, prev) << "zero fraction " << z;
-    prev = static_cast<double>(t.cycles);
+  // More zero blocks never cost cycles with worst-case groups; with condensed
+  // groups (more rows per group as the beats shrink) the packing of the rows
+  // into groups can cost a little (observed: +0.09 % from 0 to 25 % zero).
+  for (bool cond : {false, true}) {
+    HwConfig h = hw;
+    h.top.condensed_groups = cond;
+    double prev = 1e30;
+    for (double z = 0.0; z <= 1.0001; z += 0.25) {
+      const LayerTiming t = layer_timing(s, BlockMix{z, 1 - z, 0}, h);
+      EXPECT_LE(t.cycles, prev * (cond ? 1.002 : 1.0)) << "zero fraction " << z << " condensed " << cond;
+      prev = static_cast<double>(t.cycles);
+    }
   }
   const LayerTiming lo = layer_timing(s, BlockMix{0, 1, 0}, hw);
   const LayerTiming hi = layer_timing(s, BlockMix{0, 0, 1}, hw);
@@ -192,43 +199,52 @@ TEST(PerfModel, MonotoneInMixAndBandwidth) {
 
 // The analytic model (expected beats from the mix) against the exact model
 // (beat counts of real condensed streams) on random frames.
+// Worst-case groups: the same groups on both sides. Condensed groups: the
+// analytic model packs rows of the mean beats, the exact one the real rows,
+// so with this 16-entry buffer (2-4 rows per group) the group counts can
+// differ; only the worst-case case is asserted, the condensed error printed.
 TEST(PerfModel, AnalyticVsExact) {
-  HwConfig hw;
-  hw.top = small();
-  double worst = 0;
-  for (uint64_t seed = 1; seed <= 20; ++seed) {
-    std::mt19937_64 rng(seed);
-    wl::FrameGen g;
-    g.count = 2;
-    g.seed = seed;
-    g.drift = 0.004 + 0.002 * (seed % 5);
-    const int rows = 2 + static_cast<int>(seed % 7), k = 256, m = 4 + static_cast<int>(seed % 9);
-    const wl::Frames f = wl::generate_frames(g, rows, k);
-    FeatMat a(rows, k), b(rows, k);
-    for (int n = 0; n < rows; ++n)
-      for (int i = 0; i < k; ++i) {
-        a(n, i) = feature_to_fixed(f[1](n, i));
-        b(n, i) = feature_to_fixed(f[0](n, i));
-      }
-    PreprocConfig pp;
-    pp.tz = encode_tz(0.2);
-    pp.th = encode_th(2.0);
-    const auto qs = choose_quant_step(2.0 / 128);
-    pp.qm = qs.m;
-    pp.qsh = qs.sh;
-    const QuantizedResidual qr = quantize_residual(a, b, pp);
-    const auto st = condense(qr, hw.top.lanes);
-    const BeatCounts bc = beat_counts(st, qr, hw.top.lanes);
-    const double nb = static_cast<double>(bc.zero + bc.low + bc.high);
-    const top::LayerRegs r = top::make_regs(rows, k / 32, m, pp, 0, false, hw.top);
-    const LayerTiming ex = layer_timing(r, m, bc, hw);
-    const LayerTiming an = layer_timing({rows, k, m}, BlockMix{bc.zero / nb, bc.low / nb, bc.high / nb}, hw);
-    const double err = (static_cast<double>(an.cycles) - ex.cycles) / ex.cycles;
-    worst = std::max(worst, std::abs(err));
-    EXPECT_EQ(an.dram_read_bytes, ex.dram_read_bytes);
-    EXPECT_LE(std::abs(err), 0.10) << "seed " << seed;
+  for (bool cond : {false, true}) {
+    HwConfig hw;
+    hw.top = small();
+    hw.top.condensed_groups = cond;
+    double worst = 0;
+    for (uint64_t seed = 1; seed <= 20; ++seed) {
+      std::mt19937_64 rng(seed);
+      wl::FrameGen g;
+      g.count = 2;
+      g.seed = seed;
+      g.drift = 0.004 + 0.002 * (seed % 5);
+      const int rows = 2 + static_cast<int>(seed % 7), k = 256, m = 4 + static_cast<int>(seed % 9);
+      const wl::Frames f = wl::generate_frames(g, rows, k);
+      FeatMat a(rows, k), b(rows, k);
+      for (int n = 0; n < rows; ++n)
+        for (int i = 0; i < k; ++i) {
+          a(n, i) = feature_to_fixed(f[1](n, i));
+          b(n, i) = feature_to_fixed(f[0](n, i));
+        }
+      PreprocConfig pp;
+      pp.tz = encode_tz(0.2);
+      pp.th = encode_th(2.0);
+      const auto qs = choose_quant_step(2.0 / 128);
+      pp.qm = qs.m;
+      pp.qsh = qs.sh;
+      const QuantizedResidual qr = quantize_residual(a, b, pp);
+      const auto st = condense(qr, hw.top.lanes);
+      const BeatCounts bc = beat_counts(st, qr, hw.top.lanes);
+      const double nb = static_cast<double>(bc.zero + bc.low + bc.high);
+      const top::LayerRegs r = top::make_regs(rows, k / 32, m, pp, 0, false, hw.top);
+      const LayerTiming ex = layer_timing(r, m, bc, hw);
+      const LayerTiming an = layer_timing({rows, k, m}, BlockMix{bc.zero / nb, bc.low / nb, bc.high / nb}, hw);
+      const double err = (static_cast<double>(an.cycles) - ex.cycles) / ex.cycles;
+      worst = std::max(worst, std::abs(err));
+      if (cond) continue;
+      EXPECT_EQ(an.dram_read_bytes, ex.dram_read_bytes);
+      EXPECT_LE(std::abs(err), 0.10) << "seed " << seed;
+    }
+    fmt::print("[perf] analytic vs exact beat counts, 20 random layers, {} groups: max |error| {:.2f}%\n",
+               cond ? "condensed" : "worst-case", 100 * worst);
   }
-  fmt::print("[perf] analytic vs exact beat counts, 20 random layers: max |error| {:.2f}%\n", 100 * worst);
 }
 
 TEST(PerfModel, FullModelShapes) {

@@ -203,7 +203,10 @@ TYPED_TEST(Top, RegistersAndBadConfig) {
   add("tiles 0", [](LayerRegs& r) { r.tiles = 0; });
   add("group 0", [](LayerRegs& r) { r.grp_rows = 0; });
   add("K beyond weight buffer", [&](LayerRegs& r) { r.k_blocks = c.max_k_blocks() + 1; });
-  add("group beyond block buffer", [&](LayerRegs& r) { r.grp_rows = max_group_rows(r.k_blocks, c) + 1; });
+  add("group beyond block buffer", [&](LayerRegs& r) {
+    r.condensed = false;  // with CTRL.CONDENSED GRP_ROWS is only a cap
+    r.grp_rows = max_group_rows(r.k_blocks, c) + 1;
+  });
   const RegsError want[] = {RegsError::Shape, RegsError::Shape, RegsError::Shape, RegsError::Shape,
                            RegsError::WeightBuffer, RegsError::BlockBuffer};
   for (size_t i = 0; i < bad.size(); ++i) EXPECT_EQ(regs_error(bad[i].r, c), want[i]) << bad[i].what;
@@ -243,7 +246,7 @@ TEST(TopDirected, SmallLayerPhaseCycles) {
   PreprocConfig pp;  // tz 0: no zero blocks; th = max: every block low
   pp.th = (1u << 22) - 1;
   pp.qm = 1;  // SH = 0: code = dX = 2
-  LayerRegs r = make_regs(2, 2, 4, pp, 0, false, c);
+  LayerRegs r = make_regs(2, 2, 4, pp, 0, false, c, false);
   r.tile_outer = false;
   ASSERT_EQ(r.grp_rows, 2);
   const YMat yp = YMat::Zero(2, 4);
@@ -257,6 +260,41 @@ TEST(TopDirected, SmallLayerPhaseCycles) {
   EXPECT_EQ(res.cnt[PRE_CYC], 19u);
   EXPECT_EQ(res.cnt[WLOAD_CYC], 14u);
   check_perf(res, ref, r, c, MemTiming{}, 0, "directed_small");
+}
+
+// Condensed groups (CTRL.CONDENSED): 12 rows x 8 blocks -> 8 columns, every
+// block low (4 beats per row and lane against 8 worst case) in a 16-entry
+// block buffer: groups of 3 rows (3 x 4 + 8 > 16 stops the 4th), cut short by
+// the fit, where worst-case sizing allows 2. Bit-exact, the group count from
+// the counters, and the model exact to the cycle, with both loop orders.
+TEST(TopDirected, CondensedGroups) {
+  const TopConfig c = Cfg<Vtop_l2p4>::get();
+  const int rows = 12, kb = 8;
+  FeatMat cur = FeatMat::Constant(rows, kb * param::BLOCK, 3), prev = FeatMat::Constant(rows, kb * param::BLOCK, 1);
+  pe::WeightMat w = pe::WeightMat::Constant(kb * param::BLOCK, 8, 2);
+  PreprocConfig pp;
+  pp.th = (1u << 22) - 1;
+  pp.qm = 1;
+  for (bool tile_outer : {false, true}) {
+    LayerRegs r = make_regs(rows, kb, 8, pp, 0, false, c);
+    r.tile_outer = tile_outer;
+    ASSERT_TRUE(r.condensed);
+    ASSERT_EQ(max_group_rows(kb, c), 2);
+    const YMat yp = YMat::Zero(rows, 8);
+    const auto wp = pad_weights(w, kb, r.tiles, c);
+    const auto ref = layer_step(cur, prev, wp, yp, r, c);
+    const auto groups = perf::row_groups(r, c, perf::beat_counts(ref.streams, ref.qr, c.lanes));
+    ASSERT_EQ(groups.size(), 4u);
+    for (const auto& g : groups) EXPECT_EQ(g.rows, 3);
+    EXPECT_TRUE(groups[0].cut);
+    EXPECT_FALSE(groups[3].cut);
+    TopHarness<Vtop_l2p4> h("top_directed_condensed", c);
+    Memory mem(MemTiming{});
+    const RunResult res = h.run_layer(mem, cur, prev, wp, yp, r);
+    EXPECT_EQ(first_mismatch(res.y, ref.y), "") << "tile_outer " << tile_outer;
+    check_counters(res, ref, r, c, 0);
+    check_perf(res, ref, r, c, MemTiming{}, 0, tile_outer ? "condensed_tile_outer" : "condensed_group_outer");
+  }
 }
 
 }  // namespace

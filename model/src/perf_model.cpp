@@ -64,8 +64,10 @@ PhaseIo phase_end(const BandwidthGate& g, double cycles, double gate_in) {
 // (a slot frees with its response). `hold(i, due)` returns the cycle from
 // which word i's response can be taken (the consumer's ready), `took(i, t)`
 // is told the cycle it was. Returns the cycle of the last response.
-template <class Hold, class Took>
-double stream_draw(int64_t n, const DramConfig& d, int max_out, BandwidthGate& gate, Waits& w, Hold hold, Took took) {
+// `admit(i, ready)` may delay word i's request (the condensed row admission).
+template <class Hold, class Took, class Admit>
+double stream_draw(int64_t n, const DramConfig& d, int max_out, BandwidthGate& gate, Waits& w, Hold hold, Took took,
+                   Admit admit) {
   if (n <= 0) return 0;
   std::vector<double> rsp(static_cast<size_t>(std::min<int64_t>(max_out, n)), 0.0);  // ring: response of i - max_out
   double req_prev = 0, rsp_prev = 0;
@@ -73,7 +75,7 @@ double stream_draw(int64_t n, const DramConfig& d, int max_out, BandwidthGate& g
     double ready = i == 0 ? 1.0 : req_prev + 1;
     const size_t slot = static_cast<size_t>(i % max_out);
     if (i >= max_out) ready = std::max(ready, rsp[slot] + 1);
-    req_prev = accept(gate, ready, w);
+    req_prev = accept(gate, admit(i, ready), w);
     rsp_prev = hold(i, std::max(req_prev + d.latency, rsp_prev + 1)) + w.rsp();
     took(i, rsp_prev);
     rsp[slot] = rsp_prev;
@@ -81,7 +83,8 @@ double stream_draw(int64_t n, const DramConfig& d, int max_out, BandwidthGate& g
   return rsp_prev;
 }
 double stream_end_draw(int64_t n, const DramConfig& d, int max_out, BandwidthGate& gate, Waits& w) {
-  return stream_draw(n, d, max_out, gate, w, [](int64_t, double t) { return t; }, [](int64_t, double) {});
+  return stream_draw(n, d, max_out, gate, w, [](int64_t, double t) { return t; }, [](int64_t, double) {},
+                     [](int64_t, double t) { return t; });
 }
 
 // The per-(group, tile) part of the model, from per-row per-lane beats
@@ -144,10 +147,13 @@ PhaseIo comp_cycles(const std::vector<std::vector<double>>& beats, const top::To
 // cycle after. The preprocessing's flow control is not modelled here (it
 // matters only when a lane receives blocks faster than one per two cycles:
 // refresh frames with fewer blocks per row than 2 x lanes).
-PhaseIo pre_cycles(int64_t words, double p_last_high, const DramConfig& d, int max_out, Waits& w, double gate_in) {
+// A condensed group that ends because its next row does not fit (cut) ends one
+// cycle later: the top sees every lane closed, then ends the requests.
+PhaseIo pre_cycles(int64_t words, double p_last_high, bool cut, const DramConfig& d, int max_out, Waits& w,
+                   double gate_in) {
   BandwidthGate gate = phase_gate(d, gate_in);
   const double r = stream_end_draw(words, d, max_out, gate, w);
-  return phase_end(gate, r + 7 + std::round(p_last_high), gate_in);
+  return phase_end(gate, r + 7 + std::round(p_last_high) + (cut ? 1 : 0), gate_in);
 }
 
 // PRE of one group exactly as the RTL runs it, from the group's block classes
@@ -161,13 +167,26 @@ PhaseIo pre_cycles(int64_t words, double p_last_high, const DramConfig& d, int m
 // not the lane's last of the row) in the buffer until its last beat (a high
 // block has two, one per cycle, in order) has left. PRE ends 2 cycles after
 // the last row-closing beat of every lane.
+//
+// Condensed groups (adm != nullptr): the first request of row j waits until
+// every enabled lane l has closed enough rows k that its closed beats plus
+// (j - k + 1) worst-case rows fit the block buffer (top_row_admit.v; a close
+// in cycle c is seen from c + 1); a group cut short by that rule ends one
+// cycle later (pre_cycles).
+struct Admission {
+  int depth = 0;      // block buffer entries per lane
+  int row_beats = 0;  // worst-case beats of one row per lane (2 ceil(KBLK / lanes))
+  bool cut = false;   // the group ends because its next row does not fit
+};
 PhaseIo pre_exact(const uint8_t* cls, int64_t rows, int kb, int lanes, bool refresh, const DramConfig& d, int max_out,
-                  Waits& w, double gate_in) {
+                  Waits& w, double gate_in, const Admission* adm = nullptr) {
   constexpr size_t CREDITS = 5;
   const int wpb = refresh ? 1 : 2;
   struct Lane {
     std::vector<double> busy;  // the cycle up to which each block in the lane holds a credit
     double last_beat = -1e300, close = 0;
+    std::vector<double> closes;  // close cycle of each row
+    std::vector<int64_t> cum{0}; // beats of the first k rows
   };
   std::vector<Lane> ln(static_cast<size_t>(lanes));
   double fire_prev = 0;  // the previous pair left the pair register in this cycle
@@ -201,10 +220,41 @@ PhaseIo pre_exact(const uint8_t* cls, int64_t rows, int kb, int lanes, bool refr
     L.busy.push_back(L.last_beat);
     if (last) L.close = L.last_beat;
   };
-  stream_draw(rows * kb * wpb, d, max_out, gate, w, hold, took);
+  // beats of row n in lane l (payload beats, + the marker of a zero last block)
+  auto row_beats = [&](int64_t n, int l) {
+    int64_t v = 0;
+    for (int b = l; b < kb; b += lanes) {
+      const auto c = static_cast<BlockClass>(cls[n * kb + b]);
+      v += c == BlockClass::High ? 2 : c == BlockClass::Low ? 1 : (b + lanes >= kb ? 1 : 0);
+    }
+    return v;
+  };
+  auto took_rows = [&](int64_t i, double t) {
+    took(i, t);
+    if (i % wpb != wpb - 1) return;
+    const int64_t j = i / wpb;
+    const int b = static_cast<int>(j % kb);
+    if (b + lanes < kb) return;  // not the lane's last block of the row
+    Lane& L = ln[static_cast<size_t>(b % lanes)];
+    L.closes.push_back(L.close);
+    L.cum.push_back(L.cum.back() + row_beats(j / kb, b % lanes));
+  };
+  const int64_t row_words = int64_t{kb} * wpb;
+  auto admit = [&](int64_t i, double ready) {
+    if (!adm || i % row_words != 0 || i == 0) return ready;
+    const int64_t j = i / row_words;
+    for (int l = 0; l < lanes && l < kb; ++l) {
+      const Lane& L = ln[static_cast<size_t>(l)];
+      int64_t k = 0;
+      while (k < j && L.cum[static_cast<size_t>(k)] + (j - k + 1) * adm->row_beats > adm->depth) ++k;
+      if (k > 0) ready = std::max(ready, L.closes[static_cast<size_t>(k - 1)] + 1);
+    }
+    return ready;
+  };
+  stream_draw(rows * row_words, d, max_out, gate, w, hold, took_rows, admit);
   double end = 0;
   for (const Lane& L : ln) end = std::max(end, L.close);
-  return phase_end(gate, end + 2, gate_in);
+  return phase_end(gate, end + 2 + (adm && adm->cut ? 1 : 0), gate_in);
 }
 
 PhaseIo wload_cycles(int64_t words, const DramConfig& d, int max_out, Waits& w, double gate_in) {
@@ -216,16 +266,50 @@ PhaseIo wload_cycles(int64_t words, const DramConfig& d, int max_out, Waits& w, 
 struct Plan {
   int64_t groups, tiles, grp_rows, kb;
   bool tile_outer;
+  std::vector<RowGroup> grp;  // the groups the top forms
 };
 
-Plan plan_of(const top::LayerRegs& r) {
+Plan plan_of(const top::LayerRegs& r, std::vector<RowGroup> grp) {
   Plan p;
   p.kb = r.k_blocks;
   p.tiles = r.tiles;
   p.grp_rows = r.grp_rows;
-  p.groups = (r.rows + r.grp_rows - 1) / r.grp_rows;
+  p.grp = std::move(grp);
+  p.groups = static_cast<int64_t>(p.grp.size());
   p.tile_outer = r.tile_outer;
   return p;
+}
+
+// Groups of GRP_ROWS rows (the last one shorter).
+std::vector<RowGroup> fixed_groups(int64_t rows, int64_t grp_rows) {
+  std::vector<RowGroup> v;
+  for (int64_t g0 = 0; g0 < rows; g0 += grp_rows) v.push_back({g0, std::min(grp_rows, rows - g0), false});
+  return v;
+}
+
+// Condensed groups: row j of a group is admitted iff every enabled lane holds
+// the beats of the group's rows before it plus one worst-case row; beats(n, l)
+// gives the beats of row n in lane l.
+template <class Beats>
+std::vector<RowGroup> condensed_groups(int64_t rows, int64_t cap, int kb, const top::TopConfig& c, Beats beats) {
+  const int rb = 2 * top::blocks_per_lane(kb, c);
+  const int en = std::min(c.lanes, kb);
+  std::vector<RowGroup> v;
+  std::vector<double> used(static_cast<size_t>(en));
+  for (int64_t g0 = 0; g0 < rows;) {
+    const int64_t lim = std::min(cap, rows - g0);
+    std::fill(used.begin(), used.end(), 0.0);
+    int64_t n = 0;
+    for (; n < lim; ++n) {
+      bool fit = true;
+      for (int l = 0; l < en; ++l) fit = fit && used[static_cast<size_t>(l)] + rb <= c.bb_depth + 1e-9;
+      if (!fit) break;
+      for (int l = 0; l < en; ++l) used[static_cast<size_t>(l)] += beats(g0 + n, l);
+    }
+    v.push_back({g0, n, n < lim});
+    g0 += n;
+  }
+  return v;
 }
 
 struct PhaseSums {
@@ -335,14 +419,17 @@ void evaluate(const DramConfig& d, LayerTiming& lt, Draw draw) {
   lt.cycles_sd = n > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
 }
 
-void finish(LayerTiming& lt, const top::LayerRegs& r, const top::TopConfig& c, int64_t real_cols,
+void finish(LayerTiming& lt, const top::LayerRegs& r, const top::TopConfig& c, int64_t groups, int64_t real_cols,
             double nonzero_blocks, double payload_beats, double freq) {
-  const top::Traffic tr = top::traffic(r, c);
+  const top::Traffic tr = top::traffic(r, c, groups);
   lt.dram_read_bytes = tr.read_words() * WORD_BYTES;
   lt.dram_write_bytes = tr.y_words * WORD_BYTES;
+  lt.feat_read_bytes = tr.feat_words * WORD_BYTES;
+  lt.weight_read_bytes = tr.weight_words * WORD_BYTES;
+  lt.yprev_read_bytes = tr.yprev_words * WORD_BYTES;
   lt.tiles = r.tiles;
   lt.grp_rows = r.grp_rows;
-  lt.groups = (r.rows + r.grp_rows - 1) / r.grp_rows;
+  lt.groups = groups;
   lt.tile_outer = r.tile_outer;
   lt.pe_beats *= r.tiles;
   lt.useful_macs = payload_beats * param::BLOCK * static_cast<double>(real_cols);
@@ -599,7 +686,6 @@ LayerTiming layer_timing_one(const LayerShape& s, const BlockMix& mix, const HwC
     throw std::invalid_argument(fmt::format("layer_timing: K = {} ({} blocks) exceeds the weight buffer ({} blocks)", s.k, kb, c.max_k_blocks()));
   const top::LayerRegs r = top::make_regs(static_cast<int>(s.rows), kb, static_cast<int>(s.m), PreprocConfig{}, 0, refresh, c);
   if (!top::regs_valid(r, c)) throw std::invalid_argument("layer_timing: the block buffer cannot hold one row");
-  const Plan p = plan_of(r);
   // Expected beats per (row, lane): lane l holds ceil or floor of kb / lanes blocks.
   const double per_block = mix.low + 2 * mix.high;
   std::vector<double> lane_beats(c.lanes, 0.0);
@@ -607,24 +693,29 @@ LayerTiming layer_timing_one(const LayerShape& s, const BlockMix& mix, const HwC
     const int nb = kb / c.lanes + (l < kb % c.lanes ? 1 : 0);
     lane_beats[l] = nb > 0 ? nb * per_block + mix.zero : 0;  // + marker when the last block is zero
   }
+  const Plan p = plan_of(r, r.condensed ? condensed_groups(s.rows, r.grp_rows, kb, c,
+                                                           [&](int64_t, int l) { return lane_beats[l]; })
+                                        : fixed_groups(s.rows, r.grp_rows));
   const int wpb = refresh ? 1 : 2;
-  auto rows_of = [&](int64_t g) { return std::min<int64_t>(p.grp_rows, s.rows - g * p.grp_rows); };
+  auto grp = [&](int64_t g) { return p.grp[static_cast<size_t>(g)]; };
+  // Groups of equal size (and cut) have equal timing.
+  auto key_of = [&](int64_t g) { return grp(g).rows * 2 + (grp(g).cut ? 1 : 0); };
   auto comp = [&](int64_t g, Waits& w, double gate) {
-    std::vector<std::vector<double>> b(static_cast<size_t>(rows_of(g)), lane_beats);
+    std::vector<std::vector<double>> b(static_cast<size_t>(grp(g).rows), lane_beats);
     return comp_cycles(b, c, hw.dram, refresh, w, gate);
   };
   auto pre = [&](int64_t g, Waits& w, double gate) {
-    return pre_cycles(rows_of(g) * kb * wpb, mix.high, hw.dram, c.max_out, w, gate);
+    return pre_cycles(grp(g).rows * kb * wpb, mix.high, grp(g).cut, hw.dram, c.max_out, w, gate);
   };
   auto wl = [&](Waits& w, double gate) { return wload_cycles(int64_t{kb} * c.pe_per_line, hw.dram, c.max_out, w, gate); };
   LayerTiming total;
   // Groups of equal size have equal timing (key = rows of the group).
-  evaluate(hw.dram, total, [&](Waits& w) { return sum_phases(p, hw.dram.stochastic(), w, rows_of, pre, comp, wl); });
+  evaluate(hw.dram, total, [&](Waits& w) { return sum_phases(p, hw.dram.stochastic(), w, key_of, pre, comp, wl); });
   double lanes_sum = 0;
   for (double v : lane_beats) lanes_sum += v;
   total.pe_beats = lanes_sum * static_cast<double>(s.rows);
   const double blocks = static_cast<double>(s.rows) * kb;
-  finish(total, r, c, s.m, blocks * (mix.low + mix.high), blocks * per_block, hw.freq_hz);
+  finish(total, r, c, p.groups, s.m, blocks * (mix.low + mix.high), blocks * per_block, hw.freq_hz);
   total.flops_full = 2.0 * static_cast<double>(s.rows) * static_cast<double>(s.k) * static_cast<double>(s.m);
   return total;
 }
@@ -652,6 +743,9 @@ LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfi
     var += p.cycles_sd * p.cycles_sd;
     t.dram_read_bytes += p.dram_read_bytes;
     t.dram_write_bytes += p.dram_write_bytes;
+    t.feat_read_bytes += p.feat_read_bytes;
+    t.weight_read_bytes += p.weight_read_bytes;
+    t.yprev_read_bytes += p.yprev_read_bytes;
     t.pe_beats += p.pe_beats;
     t.useful_macs += p.useful_macs;
     t.flops_full += p.flops_full;
@@ -702,6 +796,12 @@ BeatCounts beat_counts(const pe::Streams& streams, const QuantizedResidual& qr, 
   return bc;
 }
 
+std::vector<RowGroup> row_groups(const top::LayerRegs& r, const top::TopConfig& c, const BeatCounts& bc) {
+  if (!r.condensed) return fixed_groups(r.rows, r.grp_rows);
+  return condensed_groups(r.rows, r.grp_rows, r.k_blocks, c,
+                          [&](int64_t n, int l) { return static_cast<double>(bc.at(static_cast<int>(n), l)); });
+}
+
 LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatCounts& bc, const HwConfig& hw_in) {
   HwConfig hw = hw_in;
   hw.dram = hw_in.effective_dram();
@@ -712,12 +812,11 @@ LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatC
   if (bc.rows != r.rows || bc.lanes != c.lanes || bc.kb != r.k_blocks ||
       bc.cls.size() != static_cast<size_t>(r.rows) * r.k_blocks)
     throw std::invalid_argument("layer_timing: beat counts do not match the layer");
-  const Plan p = plan_of(r);
-  const int wpb = r.refresh ? 1 : 2;
+  const Plan p = plan_of(r, row_groups(r, c, bc));
   LayerTiming lt;
   auto rows_of = [&](int64_t g) {
-    const int64_t g0 = g * p.grp_rows;
-    return std::make_pair(g0, std::min<int64_t>(p.grp_rows, r.rows - g0));
+    const RowGroup& q = p.grp[static_cast<size_t>(g)];
+    return std::make_pair(q.g0, q.rows);
   };
   auto comp = [&](int64_t g, Waits& w, double gate) {
     const auto [g0, gn] = rows_of(g);
@@ -728,14 +827,16 @@ LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatC
   };
   auto pre = [&](int64_t g, Waits& w, double gate) {
     const auto [g0, gn] = rows_of(g);
-    return pre_exact(bc.cls.data() + g0 * p.kb, gn, static_cast<int>(p.kb), c.lanes, r.refresh, hw.dram, c.max_out, w, gate);
+    Admission adm{c.bb_depth, 2 * top::blocks_per_lane(r.k_blocks, c), p.grp[static_cast<size_t>(g)].cut};
+    return pre_exact(bc.cls.data() + g0 * p.kb, gn, static_cast<int>(p.kb), c.lanes, r.refresh, hw.dram, c.max_out, w, gate,
+                     r.condensed ? &adm : nullptr);
   };
   auto wl = [&](Waits& w, double gate) { return wload_cycles(p.kb * c.pe_per_line, hw.dram, c.max_out, w, gate); };
   evaluate(hw.dram, lt, [&](Waits& w) {
     return sum_phases(p, hw.dram.stochastic(), w, [](int64_t g) { return g; }, pre, comp, wl);
   });
   for (int64_t v : bc.beats) lt.pe_beats += static_cast<double>(v);
-  finish(lt, r, c, real_cols, static_cast<double>(bc.low + bc.high), static_cast<double>(bc.payload), hw.freq_hz);
+  finish(lt, r, c, p.groups, real_cols, static_cast<double>(bc.low + bc.high), static_cast<double>(bc.payload), hw.freq_hz);
   lt.flops_full = 2.0 * r.rows * static_cast<double>(real_cols) * p.kb * param::BLOCK;
   return lt;
 }

@@ -70,7 +70,7 @@ std::vector<KSlice> k_slices(int64_t k, const TopConfig& c) {
 }
 
 LayerRegs make_regs(int rows, int k_blocks, int cols, const PreprocConfig& pp, int dy_shift,
-                    bool refresh, const TopConfig& c) {
+                    bool refresh, const TopConfig& c, bool condensed) {
   LayerRegs r;
   r.pp = pp;
   r.dy_shift = dy_shift;
@@ -83,13 +83,25 @@ LayerRegs make_regs(int rows, int k_blocks, int cols, const PreprocConfig& pp, i
   a.tile_outer = false;
   b.tile_outer = true;
   r.tile_outer = traffic(b, c).bytes() < traffic(a, c).bytes();
+  if (condensed) {
+    r.condensed = true;
+    r.grp_rows = rows;
+  }
   return r;
 }
 
+LayerRegs make_regs(int rows, int k_blocks, int cols, const PreprocConfig& pp, int dy_shift,
+                    bool refresh, const TopConfig& c) {
+  return make_regs(rows, k_blocks, cols, pp, dy_shift, refresh, c, c.condensed_groups);
+}
+
 Traffic traffic(const LayerRegs& r, const TopConfig& c) {
+  return traffic(r, c, r.grp_rows > 0 ? (r.rows + r.grp_rows - 1) / r.grp_rows : 0);
+}
+
+Traffic traffic(const LayerRegs& r, const TopConfig& c, int64_t groups) {
   Traffic t;
-  if (r.grp_rows <= 0) return t;
-  const int64_t groups = (r.rows + r.grp_rows - 1) / r.grp_rows;
+  if (r.grp_rows <= 0 || groups <= 0) return t;
   const int64_t feat_once = int64_t{r.rows} * r.k_blocks * (r.refresh ? 1 : 2);
   const int64_t wtile = int64_t{r.k_blocks} * c.pe_per_line;
   if (r.tile_outer) {
@@ -107,7 +119,7 @@ Traffic traffic(const LayerRegs& r, const TopConfig& c) {
 RegsError regs_error(const LayerRegs& r, const TopConfig& c) {
   if (r.rows <= 0 || r.k_blocks <= 0 || r.tiles <= 0 || r.grp_rows <= 0) return RegsError::Shape;
   if (blocks_per_lane(r.k_blocks, c) > c.wb_depth) return RegsError::WeightBuffer;
-  if (int64_t{r.grp_rows} * blocks_per_lane(r.k_blocks, c) * 2 > c.bb_depth) return RegsError::BlockBuffer;
+  if (int64_t{r.condensed ? 1 : r.grp_rows} * blocks_per_lane(r.k_blocks, c) * 2 > c.bb_depth) return RegsError::BlockBuffer;
   return RegsError::None;
 }
 
@@ -119,6 +131,9 @@ std::string regs_error_text(const LayerRegs& r, const TopConfig& c) {
       return fmt::format("KBLK {} needs {} blocks per lane, the weight buffer holds {} per PE", r.k_blocks,
                          blocks_per_lane(r.k_blocks, c), c.wb_depth);
     case RegsError::BlockBuffer:
+      if (r.condensed)
+        return fmt::format("one row: 2 x {} blocks per lane = {} beats exceed the block buffer's {} entries per lane",
+                           blocks_per_lane(r.k_blocks, c), 2 * blocks_per_lane(r.k_blocks, c), c.bb_depth);
       return fmt::format("GRP_ROWS {} x 2 x {} blocks per lane = {} beats exceed the block buffer's {} entries per lane",
                          r.grp_rows, blocks_per_lane(r.k_blocks, c),
                          int64_t{r.grp_rows} * 2 * blocks_per_lane(r.k_blocks, c), c.bb_depth);

@@ -359,6 +359,9 @@ SequenceReport run_sequence(const Workload& w, const std::vector<NetLayer>& net,
           sr.timing.comp_cycles += lt.comp_cycles;
           sr.timing.dram_read_bytes += lt.dram_read_bytes;
           sr.timing.dram_write_bytes += lt.dram_write_bytes;
+          sr.timing.feat_read_bytes += lt.feat_read_bytes;
+          sr.timing.weight_read_bytes += lt.weight_read_bytes;
+          sr.timing.yprev_read_bytes += lt.yprev_read_bytes;
           sr.timing.pe_beats += lt.pe_beats;
           sr.timing.useful_macs += lt.useful_macs;
           sr.timing.flops_full += lt.flops_full;

@@ -129,6 +129,10 @@ struct LayerTiming {
   int64_t k_parts = 1;                      // host K split (block buffer too small for one row)
   bool tile_outer = false;
   int64_t dram_read_bytes = 0, dram_write_bytes = 0;
+  // dram_read_bytes by stream (top::traffic): X_t and X_{t-1} (re-read per
+  // tile in tile-outer order), weights (re-read per group in group-outer
+  // order), Y_{t-1}
+  int64_t feat_read_bytes = 0, weight_read_bytes = 0, yprev_read_bytes = 0;
   double pe_beats = 0;                      // beats into the PE array (all lanes, all tiles)
   double useful_macs = 0;                   // 4-bit MAC passes on payload beats x real columns
   double pe_util = 0;                       // useful_macs / (multipliers x cycles)
@@ -177,6 +181,16 @@ struct BeatCounts {
   int64_t at(int n, int l) const { return beats[static_cast<size_t>(n) * lanes + l]; }
 };
 BeatCounts beat_counts(const pe::Streams& streams, const QuantizedResidual& qr, int lanes);
+// The row groups the top forms for registers r: GRP_ROWS rows each, or with
+// CTRL.CONDENSED as many rows (at most GRP_ROWS) as the block buffer holds by
+// their beats (row j of a group starts only if every lane holds the group's
+// earlier rows plus one all-high row; rtl/top_row_admit.v). `cut`: the group
+// ended because its next row did not fit.
+struct RowGroup {
+  int64_t g0 = 0, rows = 0;
+  bool cut = false;
+};
+std::vector<RowGroup> row_groups(const top::LayerRegs& r, const top::TopConfig& c, const BeatCounts& bc);
 LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatCounts& bc,
                          const HwConfig& hw);
 

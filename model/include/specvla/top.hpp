@@ -31,6 +31,9 @@ struct TopConfig {
   int max_out = 64;                      // outstanding read requests (RTL MaxOut)
   int yf_depth = 8;                      // Y_{t-1} prefetch FIFO words
   int res_depth = 8;                     // PE line result FIFO rows
+  // Host policy, not an RTL parameter: make_regs programs CTRL.CONDENSED
+  // (groups sized by their beats) unless this is false (worst-case groups).
+  bool condensed_groups = true;
   // Throws std::invalid_argument on a size the RTL does not support (lanes not
   // a power of two, any size < 1).
   void check() const;
@@ -48,6 +51,8 @@ struct LayerRegs {
   int dy_shift = 0;       // DY_SHIFT: dY is shifted left before accumulation
   bool refresh = false;   // CTRL.REFRESH: X_{t-1} = 0 and Y_{t-1} = 0
   bool tile_outer = false;  // CTRL.TILE_OUTER: loop order (docs/arch.md)
+  bool condensed = false;   // CTRL.CONDENSED: a group holds the rows whose condensed beats fit the
+                            // block buffer (GRP_ROWS is a cap; rtl/top_row_admit.v, docs/arch.md)
   int rows = 0;           // ROWS (N)
   int k_blocks = 0;       // KBLK (K / 32, padded)
   int tiles = 0;          // TILES (ceil(M / PePerLine))
@@ -61,7 +66,13 @@ int blocks_per_lane(int k_blocks, const TopConfig& c);
 // 2 beats): bb_depth / (2 * blocks_per_lane); 0 if not even one row fits.
 int max_group_rows(int k_blocks, const TopConfig& c);
 // Registers for a layer of rows x (k_blocks*32) -> cols with the largest group
-// and the loop order with the fewer DRAM bytes (dram_bytes below).
+// and the loop order with the fewer DRAM bytes (traffic below). condensed:
+// CTRL.CONDENSED with GRP_ROWS = rows (the top sizes the groups by their beats);
+// the loop order is then chosen for the worst-case groups (an upper bound on
+// the groups the top forms). Otherwise GRP_ROWS = the worst-case group.
+LayerRegs make_regs(int rows, int k_blocks, int cols, const PreprocConfig& pp, int dy_shift,
+                    bool refresh, const TopConfig& c, bool condensed);
+// The same with condensed = c.condensed_groups.
 LayerRegs make_regs(int rows, int k_blocks, int cols, const PreprocConfig& pp, int dy_shift,
                     bool refresh, const TopConfig& c);
 // DRAM words the RTL reads (features, weights, Y_{t-1}) and writes (Y_t) for
@@ -71,7 +82,10 @@ struct Traffic {
   int64_t read_words() const { return feat_words + weight_words + yprev_words; }
   int64_t bytes() const { return (read_words() + y_words) * (param::MEM_W / 8); }
 };
+// groups: the row groups the top forms (ceil(rows / GRP_ROWS) unless
+// CTRL.CONDENSED, when they depend on the data: perf::row_groups).
 Traffic traffic(const LayerRegs& r, const TopConfig& c);
+Traffic traffic(const LayerRegs& r, const TopConfig& c, int64_t groups);
 // The RTL's start check (STATUS.ERR): false when the RTL refuses to run.
 bool regs_valid(const LayerRegs& r, const TopConfig& c);
 // Which limit a refused START violates: STATUS.ERR_CODE (bits 7:4), the first
@@ -81,7 +95,8 @@ enum class RegsError : uint32_t {
   None = 0,
   Shape = 1,         // ROWS, KBLK, TILES or GRP_ROWS is 0
   WeightBuffer = 2,  // ceil(KBLK / lanes) > wb_depth: a row's weights do not fit a PE's bank
-  BlockBuffer = 3,   // GRP_ROWS x 2 ceil(KBLK / lanes) > bb_depth: the group does not fit the block buffer
+  BlockBuffer = 3,   // GRP_ROWS (1 with CTRL.CONDENSED) x 2 ceil(KBLK / lanes) > bb_depth: the group
+                     // (one row) does not fit the block buffer in the worst case
 };
 RegsError regs_error(const LayerRegs& r, const TopConfig& c);
 // A sentence naming the limit and the values (empty for None).
