@@ -171,6 +171,19 @@ void print_limits(const wl::Workload& w, const perf::BlockMix& mix, const std::s
              w.steps > 1 ? "step" : "frame", mix_name, 100 * mix.zero, 100 * mix.low, 100 * mix.high, weights, macs, passes,
              passes, mults, w.hw.freq_hz / 1e6, passes / (mults * w.hw.freq_hz), bw / 1e9, w.hw.dram.name, weights / bw,
              2 * weights / bw);
+  // The floor this RTL's memory port sets (docs/arch.md "Top v2"): one
+  // 64-byte word per cycle, whatever --ports says, so the 16-bit weights
+  // alone take weights x 2 B / (64 B x f) even if every other cycle overlapped.
+  const double port_bw = param::MEM_W / 8.0 * w.hw.freq_hz;
+  const double compute_s = passes / (mults * w.hw.freq_hz);
+  const double wport_s = 2 * weights / port_bw;
+  const double need = 2 * weights / (1.15 * compute_s) / port_bw;
+  fmt::print("port floor of this RTL (one {}-byte word per cycle = {:.1f} GB/s): the 16-bit weights alone take {:.4g} s = "
+             "{:.2f} x the compute bound; a {} within 1.15 x the compute bound needs the weights streamed at {:.1f} GB/s "
+             "= {:.2f} words per cycle, overlapped with compute{}\n",
+             param::MEM_W / 8, port_bw / 1e9, wport_s, wport_s / compute_s, w.steps > 1 ? "step" : "frame",
+             2 * weights / (1.15 * compute_s) / 1e9, need,
+             need > 1 ? ": NOT reachable with this port, at any DRAM" : "");
 }
 
 struct DseOpts {

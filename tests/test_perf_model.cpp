@@ -247,6 +247,49 @@ TEST(PerfModel, AnalyticVsExact) {
   }
 }
 
+// Condensed groups with many rows per group (a 512-entry block buffer, 48-66
+// rows of K 256): the packing of real rows and of mean rows agree to within
+// a group, and the cycles to within 2 % (observed: 1.15 %).
+TEST(PerfModel, AnalyticVsExactCondensed) {
+  HwConfig hw;
+  hw.top = small();
+  hw.top.bb_depth = 512;
+  double worst = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    wl::FrameGen g;
+    g.count = 2;
+    g.seed = seed;
+    g.drift = 0.004 + 0.002 * (seed % 5);
+    const int rows = 48 + static_cast<int>(seed % 19), k = 256, m = 4 + static_cast<int>(seed % 9);
+    const wl::Frames f = wl::generate_frames(g, rows, k);
+    FeatMat a(rows, k), b(rows, k);
+    for (int n = 0; n < rows; ++n)
+      for (int i = 0; i < k; ++i) {
+        a(n, i) = feature_to_fixed(f[1](n, i));
+        b(n, i) = feature_to_fixed(f[0](n, i));
+      }
+    PreprocConfig pp;
+    pp.tz = encode_tz(0.2);
+    pp.th = encode_th(2.0);
+    const auto qs = choose_quant_step(2.0 / 128);
+    pp.qm = qs.m;
+    pp.qsh = qs.sh;
+    const QuantizedResidual qr = quantize_residual(a, b, pp);
+    const BeatCounts bc = beat_counts(condense(qr, hw.top.lanes), qr, hw.top.lanes);
+    const double nb = static_cast<double>(bc.zero + bc.low + bc.high);
+    const top::LayerRegs r = top::make_regs(rows, k / 32, m, pp, 0, false, hw.top);
+    ASSERT_TRUE(r.condensed);
+    const LayerTiming ex = layer_timing(r, m, bc, hw);
+    const LayerTiming an = layer_timing({rows, k, m}, BlockMix{bc.zero / nb, bc.low / nb, bc.high / nb}, hw);
+    const double err = (static_cast<double>(an.cycles) - ex.cycles) / ex.cycles;
+    worst = std::max(worst, std::abs(err));
+    EXPECT_LE(std::abs(an.groups - ex.groups), 1) << "seed " << seed;
+    EXPECT_LE(std::abs(err), 0.02) << "seed " << seed << ": groups analytic " << an.groups << " exact " << ex.groups;
+  }
+  fmt::print("[perf] analytic vs exact, condensed groups in a 512-entry buffer, 20 random layers: max |error| {:.2f}%\n",
+             100 * worst);
+}
+
 TEST(PerfModel, FullModelShapes) {
   const std::string dir = std::string(SPECVLA_SOURCE_DIR) + "/workloads";
   for (const char* name : {"openvla7b", "rdt1b"}) {
