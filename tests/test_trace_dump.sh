@@ -27,6 +27,7 @@ if [[ -n "$eval" ]]; then
   rm -f "$dir/ok.trace"
   if "$eval" --suite maniskill_pickcube --episodes 1 --modes v5 --trace "$dir/ok.trace" > "$dir/eval.log" 2>&1; then
     check 0 "SpecVLA trace 1." "$dir/ok.trace"
+    check 0 "5 weight records" -q "$dir/ok.trace"   # the learned policy's layers t1..out (default --vla-model)
     check 0 '"step":0' --json "$dir/ok.trace"
     head -c 700 "$dir/ok.trace" > "$dir/cut.trace"
     check 1 "truncated" "$dir/cut.trace"

@@ -222,26 +222,58 @@ fs::path plot_script() {
   return exe.parent_path().parent_path().parent_path() / "scripts" / "plot_eval.py";
 }
 
+// The learned policy's five layers as trace weights records 1..5 (t1 = layer 1,
+// cols -> tok, t2 = layer 2, tok -> tok, then h1, h2, out), and their shapes,
+// fraction bits and float64 biases for the header's `extra.policy`
+// (docs/trace_format.md "Learned policy traces").
+std::vector<TraceWeights> learned_trace_weights(const PolicyWeights& w) {
+  std::vector<TraceWeights> out;
+  for (int l = 0; l < POLICY_LAYERS; ++l) {
+    const PolicyLayer& ly = w.layers[l];
+    out.push_back(TraceWeights{l + 1, static_cast<int>(ly.w.rows()), static_cast<int>(ly.w.cols()), ly.frac,
+                               std::vector<int16_t>(ly.w.data(), ly.w.data() + ly.w.size())});
+  }
+  return out;
+}
+nlohmann::json learned_trace_info(const PolicyWeights& w, const std::string& file) {
+  nlohmann::json layers = nlohmann::json::array();
+  for (int l = 0; l < POLICY_LAYERS; ++l) {
+    const PolicyLayer& ly = w.layers[l];
+    layers.push_back({{"record", l + 1}, {"name", policy_layer_names()[l]}, {"in", ly.w.rows()},
+                      {"out", ly.w.cols()}, {"frac", ly.frac},
+                      {"bias", std::vector<double>(ly.b.data(), ly.b.data() + ly.b.size())}});
+  }
+  return {{"file", file},
+          {"layers", layers},
+          {"state_dims", w.shape.state},
+          {"L", w.shape.L},
+          {"residual_reference",
+           "reconstruction: every layer's residual is X_t - Xhat_{t-1}, Xhat += dequantized codes "
+           "(Xhat = X on a refresh frame); layer 1's Xhat follows from the traced frames alone"}};
+}
+
 // One v5 episode of `suite` (seed cfg.seed) written as a co-simulation trace
 // (sw/include/specvla/sw/trace.hpp, docs/trace_format.md) through a temporary
-// file renamed into place when complete.
-void write_trace(const EvalConfig& cfg_in, const std::string& suite, const GpuModel& gpu, const HwTiming& hw,
+// file renamed into place when complete. The episode runs the same policies as
+// the evaluation (--vla-model): the learned network by default, whose five
+// layers are the weights records, or the expert_noise models with their two.
+void write_trace(const EvalConfig& cfg, const std::string& suite, const GpuModel& gpu, const HwTiming& hw,
                  int rows, int cols) {
-  // The trace format carries the random-feature sVLA's two layers: the traced
-  // episode runs the expert_noise policies (docs/sw.md "Traces").
-  EvalConfig cfg = cfg_in;
-  cfg.vla_model = "expert_noise";
   Policies pol(cfg);
-  EvalSettings es = settings_for(cfg, suite, gpu, hw);
+  const bool learned = pol.is_learned();
+  EvalSettings es = settings_for(cfg, suite, gpu, hw, &pol);
   auto env = make_env(suite, Policies::env_options(cfg, suite));
-  const auto sigma = expert_sigma(*env, es);
+  const auto sigma = learned ? pol.policy_sigma(*env) : expert_sigma(*env, es);
   const StatePredictorAdapter sp(SpSettings{env->bounds(), sigma, cfg.ts, cfg.td});
   Platform pf = platform_for(es);
   env->reset(cfg.seed);
   const PolicyParams pp{cfg.seed, cfg.tz, cfg.th, cfg.L};
   PolicySet ps = pol.make(*env, pp);
   pf.svla_stats = ps.svla_stats;
-  TraceHeader h = trace_header_for(*env, pol.svla_config(pp), cfg.seed);
+  pf.fresh_action = ps.fresh_action;
+  SvlaConfig sc = pol.svla_config(pp);
+  if (learned) sc.hidden = pol.learned(suite)->shape.tok;  // layer 1's outputs, as svla_hidden means
+  TraceHeader h = trace_header_for(*env, sc, cfg.seed);
   if (rows > 0) h.feature_rows = std::min(rows, h.feature_rows);
   if (cols > 0) h.feature_cols = std::min(cols, h.feature_cols);
   h.L = cfg.L;
@@ -250,13 +282,20 @@ void write_trace(const EvalConfig& cfg_in, const std::string& suite, const GpuMo
   for (int k = 0; k < ACTION_DIMS; ++k) h.l1_weights[k] = 1.0 / sigma[k];
   h.noise = cfg.noise;
   h.extra = {{"producer", "specvla_eval --trace"}, {"mode", "v5"}, {"device", cfg.device},
-             {"workload", es.workload}, {"perturb", cfg.perturb},
+             {"workload", es.workload}, {"perturb", cfg.perturb}, {"vla_model", cfg.vla_model},
+             {"step_cap", es.cap},
              {"features", "present on the steps where the sVLA processed a frame; the residual is taken "
                           "against the previous step that has features; refresh marks a frame without one"}};
+  if (learned) {
+    h.extra["policy"] = learned_trace_info(*pol.learned(suite), pol.policy_path());
+    h.extra["features"] = "present on the steps where the sVLA processed a frame (layer 1's input); refresh marks "
+                          "a dense frame; residuals against the reconstruction (policy.residual_reference)";
+  }
   const std::string tmp = fmt::format("{}.tmp.{}", cfg.trace_file, static_cast<long>(::getpid()));
   try {
     TraceWriter w(tmp, h);
-    for (const auto& tw : trace_weights(*pol.weights(suite, pp))) w.add_weights(tw);
+    for (const auto& tw : learned ? learned_trace_weights(*pol.learned(suite)) : trace_weights(*pol.weights(suite, pp)))
+      w.add_weights(tw);
     const StepHook hook = [&](const StepEvent& e) {
       w.add_step(trace_step_of(e, h.feature_rows, h.feature_cols));
     };
@@ -264,9 +303,9 @@ void write_trace(const EvalConfig& cfg_in, const std::string& suite, const GpuMo
     w.close();
     if (std::rename(tmp.c_str(), cfg.trace_file.c_str()) != 0)
       throw std::runtime_error(fmt::format("cannot rename '{}' to '{}'", tmp, cfg.trace_file));
-    fmt::print("\nwrote trace {} ({} {} v5 episode, seed {}: {} robot steps, {} verified, {} rollbacks)\n",
-               cfg.trace_file, suite, st.success ? "successful" : "failed", cfg.seed, st.env_steps, st.verified,
-               st.rollbacks);
+    fmt::print("\nwrote trace {} ({} {} v5 episode, {} policy, seed {}: {} robot steps, {} verified, {} rollbacks)\n",
+               cfg.trace_file, suite, st.success ? "successful" : "failed", cfg.vla_model, cfg.seed, st.env_steps,
+               st.verified, st.rollbacks);
   } catch (...) {
     std::remove(tmp.c_str());
     throw;

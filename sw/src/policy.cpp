@@ -26,7 +26,24 @@ Action clamp_to(Action a, const ActionBounds& b) {
   return a;
 }
 
-// Largest fraction f <= 15 with max|w| * 2^f <= 32767; weights rounded to s16.
+Eigen::MatrixXd to_real(const FeatMat& x) { return x.cast<double>() / 256.0; }
+
+// Mean of the rows of a (rows x hidden) in `bands` contiguous groups of rows
+// (horizontal bands of the patch grid), concatenated: bands * hidden values.
+Eigen::VectorXd band_pool(const Eigen::MatrixXd& a, int bands) {
+  const int R = static_cast<int>(a.rows()), M = static_cast<int>(a.cols());
+  Eigen::VectorXd p(static_cast<Eigen::Index>(bands) * M);
+  for (int b = 0; b < bands; ++b) {
+    const int r0 = b * R / bands, r1 = (b + 1) * R / bands;
+    p.segment(static_cast<Eigen::Index>(b) * M, M) = a.middleRows(r0, r1 - r0).colwise().mean().transpose();
+  }
+  return p;
+}
+
+}  // namespace
+
+// ---- Shared by both sVLA models (policy.hpp) ---------------------------------------
+
 int quantize_weights(const Eigen::MatrixXd& w, SvlaWeightMat& wi, Eigen::MatrixXd& wr) {
   const double mx = std::max(w.cwiseAbs().maxCoeff(), 1e-300);
   int f = 15;
@@ -42,20 +59,6 @@ int quantize_weights(const Eigen::MatrixXd& w, SvlaWeightMat& wi, Eigen::MatrixX
   return f;
 }
 
-Eigen::MatrixXd to_real(const FeatMat& x) { return x.cast<double>() / 256.0; }
-
-// Mean of the rows of a (rows x hidden) in `bands` contiguous groups of rows
-// (horizontal bands of the patch grid), concatenated: bands * hidden values.
-Eigen::VectorXd band_pool(const Eigen::MatrixXd& a, int bands) {
-  const int R = static_cast<int>(a.rows()), M = static_cast<int>(a.cols());
-  Eigen::VectorXd p(static_cast<Eigen::Index>(bands) * M);
-  for (int b = 0; b < bands; ++b) {
-    const int r0 = b * R / bands, r1 = (b + 1) * R / bands;
-    p.segment(static_cast<Eigen::Index>(b) * M, M) = a.middleRows(r0, r1 - r0).colwise().mean().transpose();
-  }
-  return p;
-}
-
 FeatMat relu_fixed(const Eigen::MatrixXd& h) {
   FeatMat a(h.rows(), h.cols());
   for (int i = 0; i < h.rows(); ++i)
@@ -63,21 +66,17 @@ FeatMat relu_fixed(const Eigen::MatrixXd& h) {
   return a;
 }
 
-// h += (q * W) * scale, with the integer product done exactly in int64 as the PE
-// array does (numerics.md §7); rows whose codes are all zero are skipped.
-void accumulate_residual(const QuantizedResidual& qr, const SvlaWeightMat& w, double scale, Eigen::MatrixXd& h,
-                         SvlaFrameStats* st, int layer) {
-  const int K = static_cast<int>(w.rows()), M = static_cast<int>(w.cols());
+std::array<int64_t, 3> accumulate_residual(const QuantizedResidual& qr, const SvlaWeightMat& w, int out_cols,
+                                           double scale, Eigen::MatrixXd& h, FeatMat* xhat, double xhat_step) {
+  const int K = static_cast<int>(w.rows()), M = out_cols;
+  const size_t stride = static_cast<size_t>(w.cols());
+  std::array<int64_t, 3> tally{};
   std::vector<int64_t> acc(static_cast<size_t>(M));
   for (int n = 0; n < qr.rows; ++n) {
     bool any = false;
     for (int b = 0; b < qr.blocks_per_row(); ++b) {
       const auto c = static_cast<BlockClass>(qr.cls(n, b));
-      if (st) {
-        if (c == BlockClass::Zero) ++st->zero[layer];
-        else if (c == BlockClass::Low) ++st->low[layer];
-        else ++st->high[layer];
-      }
+      ++tally[c == BlockClass::Zero ? 0 : c == BlockClass::Low ? 1 : 2];
       any |= c != BlockClass::Zero;
     }
     if (!any) continue;
@@ -85,14 +84,18 @@ void accumulate_residual(const QuantizedResidual& qr, const SvlaWeightMat& w, do
     for (int k = 0; k < K; ++k) {
       const int64_t q = qr.q(n, k);
       if (q == 0) continue;
-      const int16_t* wr = w.data() + static_cast<size_t>(k) * M;
+      // The PE array's product (numerics.md §7): integer codes times s16 weights, exact in int64.
+      const int16_t* wr = w.data() + static_cast<size_t>(k) * stride;
       for (int m = 0; m < M; ++m) acc[m] += q * wr[m];
+      if (xhat) {
+        const double xh = (*xhat)(n, k) + std::round(static_cast<double>(q) * xhat_step);
+        (*xhat)(n, k) = static_cast<int16_t>(std::clamp(xh, -32768.0, 32767.0));
+      }
     }
     for (int m = 0; m < M; ++m) h(n, m) += static_cast<double>(acc[m]) * scale;
   }
+  return tally;
 }
-
-}  // namespace
 
 // ---- VLA ------------------------------------------------------------------------
 
@@ -214,7 +217,8 @@ Action SvlaNet::forward_quantized(const FeatureFrame& f, const Observation& o, S
       return;
     }
     const QuantizedResidual q = quantize_residual(x, x_prev, pcfg_);
-    accumulate_residual(q, wi, quant_step(pcfg_) * std::ldexp(1.0, -frac), h, st, idx);
+    const auto t = accumulate_residual(q, wi, static_cast<int>(wi.cols()), quant_step(pcfg_) * std::ldexp(1.0, -frac), h);
+    if (st) st->zero[idx] += t[0], st->low[idx] += t[1], st->high[idx] += t[2];
   };
   layer(x1, x1_prev_, w.w1, w.w1_real, w.w1_frac, h1_, 0);
   const FeatMat x2 = relu_fixed(h1_);

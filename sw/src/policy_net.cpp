@@ -14,6 +14,7 @@
 
 #include "specvla/fixed.hpp"
 #include "specvla/params.hpp"
+#include "specvla/sw/policy.hpp"
 
 #ifndef SPECVLA_SOURCE_DIR
 #define SPECVLA_SOURCE_DIR "."
@@ -69,18 +70,7 @@ void PolicyShape::validate() const {
 
 PolicyLayer PolicyLayer::from_float(const Eigen::MatrixXf& w, const Eigen::RowVectorXf& b) {
   PolicyLayer l;
-  const double mx = std::max(static_cast<double>(w.cwiseAbs().maxCoeff()), 1e-300);
-  int f = 15;
-  while (f > -16 && mx * std::ldexp(1.0, f) > 32767.0) --f;
-  l.frac = f;
-  l.w.resize(w.rows(), w.cols());
-  l.wr.resize(w.rows(), w.cols());
-  for (int i = 0; i < w.rows(); ++i)
-    for (int j = 0; j < w.cols(); ++j) {
-      const int64_t q = round_half_away(static_cast<double>(w(i, j)) * std::ldexp(1.0, f));
-      l.w(i, j) = static_cast<int16_t>(std::clamp<int64_t>(q, -32768, 32767));
-      l.wr(i, j) = std::ldexp(static_cast<double>(l.w(i, j)), -f);
-    }
+  l.frac = quantize_weights(w.cast<double>(), l.w, l.wr);
   l.b = b.cast<double>();
   return l;
 }
@@ -267,30 +257,10 @@ void DiffPolicy::layer(int idx, const FeatMat& x, bool dense, int out_cols, Diff
     return;
   }
   const QuantizedResidual qr = quantize_residual(x, s.xhat, pcfg_);
-  const int K = static_cast<int>(L.w.rows()), M = out_cols;
   const double scale = quant_step(pcfg_) * std::ldexp(1.0, -L.frac);
   const double step_fixed = quant_step(pcfg_) * 256.0;  // codes -> Q7.8 units
-  std::vector<int64_t> acc(static_cast<size_t>(M));
-  for (int n = 0; n < qr.rows; ++n) {
-    bool any = false;
-    for (int b = 0; b < qr.blocks_per_row(); ++b) {
-      const auto c = static_cast<BlockClass>(qr.cls(n, b));
-      if (st) (c == BlockClass::Zero ? st->zero : c == BlockClass::Low ? st->low : st->high)[idx] += 1;
-      any |= c != BlockClass::Zero;
-    }
-    if (!any) continue;
-    std::fill(acc.begin(), acc.end(), 0);
-    for (int k = 0; k < K; ++k) {
-      const int64_t q = qr.q(n, k);
-      if (q == 0) continue;
-      // The PE array's product (numerics.md §7): integer codes times s16 weights, exact in int64.
-      const int16_t* wr = L.w.data() + static_cast<size_t>(k) * L.w.cols();
-      for (int m = 0; m < M; ++m) acc[m] += q * wr[m];
-      const double xh = s.xhat(n, k) + std::round(static_cast<double>(q) * step_fixed);
-      s.xhat(n, k) = static_cast<int16_t>(std::clamp(xh, -32768.0, 32767.0));
-    }
-    for (int m = 0; m < M; ++m) s.y(n, m) += static_cast<double>(acc[m]) * scale;
-  }
+  const auto t = accumulate_residual(qr, L.w, out_cols, scale, s.y, &s.xhat, step_fixed);
+  if (st) st->zero[idx] += t[0], st->low[idx] += t[1], st->high[idx] += t[2];
 }
 
 Action DiffPolicy::first_action(const FeatureFrame& f, const std::vector<double>& state, DiffFrameStats* st) {
@@ -298,15 +268,7 @@ Action DiffPolicy::first_action(const FeatureFrame& f, const std::vector<double>
   check_inputs(w, f, state);
   const bool dense = !have_prev_;
   if (st) *st = DiffFrameStats{}, st->dense = dense;
-  FeatMat x(f.rows, f.cols);
-  for (int i = 0; i < f.rows * f.cols; ++i) x.data()[i] = feature_to_fixed(f.data[static_cast<size_t>(i)]);
-  auto relu_fixed = [](const Eigen::MatrixXd& y) {
-    FeatMat a(y.rows(), y.cols());
-    for (int i = 0; i < y.rows(); ++i)
-      for (int j = 0; j < y.cols(); ++j) a(i, j) = feature_to_fixed(std::max(y(i, j), 0.0));
-    return a;
-  };
-  layer(0, x, dense, w.shape.tok, st);
+  layer(0, frame_to_fixed(f), dense, w.shape.tok, st);
   layer(1, relu_fixed(ls_[0].y), dense, w.shape.tok, st);
   // Mean pooling over the tokens of ReLU(t2), then the state: the head's input row.
   const Eigen::RowVectorXd pooled = ls_[1].y.cwiseMax(0.0).colwise().mean();

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "specvla/fixed.hpp"
+#include "specvla/sw/config.hpp"
 #include "specvla/sw/env.hpp"
 #include "specvla/sw/policy_net.hpp"
 #include "specvla/sw/rng.hpp"
@@ -20,8 +21,10 @@ namespace specvla::sw {
 void TrainConfig::validate() const {
   shape.validate();
   if (demo_episodes < 1 || dagger_rounds < 0 || dagger_episodes < 0 || epochs < 1 || batch < 1 || !(lr > 0) ||
-      max_samples < batch || perturb < 0 || eval_episodes < 0)
-    throw std::invalid_argument("bad training configuration (counts must be positive, lr > 0, max_samples >= batch)");
+      !(lr_final > 0) || !(lr_final <= 1) || max_samples < batch || perturb < 0 || eval_episodes < 0 || eval_cap < 0)
+    throw std::invalid_argument(
+        "bad training configuration (counts must be positive, lr > 0, 0 < lr_final <= 1, max_samples >= batch, "
+        "eval_cap >= 0)");
 }
 
 namespace {
@@ -143,17 +146,18 @@ Sample make_sample(const TaskEnv& env, int L, bool expert) {
   return s;
 }
 
-EnvOptions train_env_options(int perturb) {
+EnvOptions train_env_options(int perturb, int cap = 0) {
   EnvOptions o;
   o.perturb_count = perturb;
+  o.step_cap = cap;
   return o;
 }
 
 }  // namespace
 
-double policy_success(const PolicyWeights& w, int episodes, uint64_t seed, int perturb, int replan) {
+double policy_success(const PolicyWeights& w, int episodes, uint64_t seed, int perturb, int replan, int cap) {
   if (episodes < 1) return 0;
-  auto env = make_env(w.suite, train_env_options(perturb));
+  auto env = make_env(w.suite, train_env_options(perturb, cap));
   int ok = 0;
   for (int e = 0; e < episodes; ++e) {
     env->reset(seed + static_cast<uint64_t>(e));
@@ -246,6 +250,8 @@ std::shared_ptr<PolicyWeights> train_policy(const std::string& suite, const Trai
     std::vector<size_t> order(data.size());
     std::iota(order.begin(), order.end(), 0);
     for (int ep = 0; ep < cfg.epochs; ++ep) {
+      const double frac = cfg.epochs > 1 ? static_cast<double>(ep) / (cfg.epochs - 1) : 1.0;
+      const double lr = cfg.lr * (1.0 - (1.0 - cfg.lr_final) * frac);
       for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
       double sum = 0;
       int nb = 0;
@@ -254,7 +260,7 @@ std::shared_ptr<PolicyWeights> train_policy(const std::string& suite, const Trai
         batch.clear();
         for (int j = 0; j < cfg.batch; ++j) batch.push_back(&data[order[i + static_cast<size_t>(j)]]);
         sum += net.step(batch, dim_w);
-        net.adam(cfg.lr);
+        net.adam(lr);
         ++nb;
       }
       const double loss = nb ? sum / nb : 0.0;
@@ -271,7 +277,8 @@ std::shared_ptr<PolicyWeights> train_policy(const std::string& suite, const Trai
   }
   auto w = net.export_weights(suite, bounds);
   const uint64_t eval_seed = cfg.seed * 7919ULL + 500000007ULL;
-  const double succ = policy_success(*w, cfg.eval_episodes, eval_seed, cfg.perturb, 1);
+  const double succ = policy_success(*w, cfg.eval_episodes, eval_seed, cfg.perturb, 1, cfg.eval_cap);
+  const double succ8 = policy_success(*w, cfg.eval_episodes, eval_seed, cfg.perturb, 8, cfg.eval_cap);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   w->info = {{"seed", cfg.seed},
              {"samples", data.size()},
@@ -279,8 +286,13 @@ std::shared_ptr<PolicyWeights> train_policy(const std::string& suite, const Trai
              {"dagger_rounds", cfg.dagger_rounds},
              {"dagger_episodes", cfg.dagger_episodes},
              {"epochs_per_round", cfg.epochs},
+             {"lr", cfg.lr},
+             {"lr_final", cfg.lr_final},
+             {"max_samples", cfg.max_samples},
              {"final_loss", rep && !rep->loss.empty() ? rep->loss.back() : 0.0},
              {"closed_loop_success_pct", succ},
+             {"closed_loop_success_chunk8_pct", succ8},
+             {"eval_cap", cfg.eval_cap},
              {"eval_episodes", cfg.eval_episodes},
              {"eval_seed", eval_seed},
              {"perturb", cfg.perturb},
@@ -289,9 +301,27 @@ std::shared_ptr<PolicyWeights> train_policy(const std::string& suite, const Trai
     rep->samples = static_cast<int>(data.size());
     rep->seconds = secs;
     rep->success = succ;
+    rep->success_chunk8 = succ8;
     rep->eval_episodes = cfg.eval_episodes;
   }
   return w;
+}
+
+TrainConfig train_defaults(const std::string& suite) {
+  TrainConfig c;
+  // Closed-loop success is measured at the evaluation's step cap (docs/sw.md "Step caps").
+  c.eval_cap = paper_step_cap(suite);
+  // One recipe for every suite (measured on maniskill_pushcube, docs/sw.md "Learned policy"):
+  // 4x more Adam steps per epoch than batch 64 and a decaying rate took it from 5 % to 85 %
+  // closed-loop success at about the CPU time of the earlier 40-epoch runs.
+  c.demo_episodes = 24;
+  c.dagger_rounds = 4;
+  c.dagger_episodes = 16;
+  c.epochs = 30;
+  c.batch = 16;
+  c.lr_final = 0.1;
+  c.max_samples = 16000;
+  return c;
 }
 
 }  // namespace specvla::sw

@@ -19,6 +19,14 @@ add_test(NAME sw_cli_options
           "${PROJECT_BINARY_DIR}/test_cli_scratch")
 set_tests_properties(sw_cli_options PROPERTIES LABELS "quick;sw;cli" TIMEOUT 300)
 
+# docs/sw.md's CLI tables list exactly the options --help prints, and every --config key.
+if(TARGET specvla_train)
+  add_test(NAME sw_cli_docs
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_cli_docs.sh" "$<TARGET_FILE:specvla_eval>"
+            "$<TARGET_FILE:specvla_train>" "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(sw_cli_docs PROPERTIES LABELS "quick;sw;cli" TIMEOUT 60)
+endif()
+
 # Long: the whole evaluation (`--full`, one episode per point) and every output.
 add_test(NAME sw_cli_full
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_cli_full.sh" "$<TARGET_FILE:specvla_eval>"

@@ -188,4 +188,18 @@ class FloatSVla final : public SVla {
 // Converts a frame to Q7.8 (throws std::invalid_argument on NaN/inf or a size mismatch).
 FeatMat frame_to_fixed(const FeatureFrame& f);
 
+// ---- Shared by both sVLA models (policy.cpp, policy_net.cpp) ----------------------
+// s16 weights with the largest fraction f <= 15 that fits max|w| (round half away);
+// wr = the same values in double. Returns f.
+int quantize_weights(const Eigen::MatrixXd& w, SvlaWeightMat& wi, Eigen::MatrixXd& wr);
+// ReLU, then Q7.8 (feature_to_fixed): a layer's output as the next layer's input.
+FeatMat relu_fixed(const Eigen::MatrixXd& h);
+// h(:, 0..out_cols) += (q * W) * scale with the integer product exact in int64, as the
+// PE array computes it (numerics.md §7); rows whose blocks are all zero are skipped.
+// With xhat, each non-zero code also moves the reconstruction: xhat += round(q * xhat_step)
+// (Q7.8 units, saturated). Returns the {zero, low, high} block counts.
+std::array<int64_t, 3> accumulate_residual(const QuantizedResidual& qr, const SvlaWeightMat& w, int out_cols,
+                                           double scale, Eigen::MatrixXd& h, FeatMat* xhat = nullptr,
+                                           double xhat_step = 0);
+
 }  // namespace specvla::sw

@@ -136,9 +136,11 @@ struct TrainConfig {
   int epochs = 20;             // passes over the aggregate after each round
   int batch = 64;
   double lr = 2e-3;            // Adam
+  double lr_final = 1.0;       // learning rate at the last epoch of a round, as a fraction of lr (linear decay; 1 = constant)
   int max_samples = 9000;      // cap of the aggregate (oldest policy samples dropped first)
   int perturb = 2;             // perturbations per training episode (as the evaluation's default)
   int eval_episodes = 20;      // closed-loop success after training (seeds disjoint from training and evaluation)
+  int eval_cap = 0;            // step cap of those episodes (0: the environment's own cap)
   uint64_t seed = 20261215;
   void validate() const;
 };
@@ -147,14 +149,19 @@ struct TrainReport {
   int samples = 0;
   double seconds = 0;
   double success = 0;           // closed-loop success, %, float pass, one action per inference
+  double success_chunk8 = 0;    // the same executing open-loop chunks of 8 (v2's schedule)
   int eval_episodes = 0;
 };
 using TrainLog = std::function<void(const std::string&)>;
 std::shared_ptr<PolicyWeights> train_policy(const std::string& suite, const TrainConfig& cfg, TrainReport* rep = nullptr,
                                             const TrainLog& log = {});
 // Closed-loop success (%) of the float pass re-predicted every `replan` steps
-// (1 = one action per inference) over `episodes` seeds from `seed`.
-double policy_success(const PolicyWeights& w, int episodes, uint64_t seed, int perturb, int replan = 1);
+// (1 = one action per inference) over `episodes` seeds from `seed`; `cap` > 0
+// replaces the environment's step cap.
+double policy_success(const PolicyWeights& w, int episodes, uint64_t seed, int perturb, int replan = 1, int cap = 0);
+// The settings the shipped weights were trained with for `suite` (docs/sw.md
+// "Learned policy"): specvla_train's defaults, any option given overrides them.
+TrainConfig train_defaults(const std::string& suite);
 
 // ---- The VLA and sVLA behind the dataflow's interfaces ----------------------------
 class LearnedVla final : public Vla {
