@@ -138,10 +138,12 @@ TYPED_TEST(Top, ResetMidLayer) {
     const std::string name = fmt::format("{}_reset_{}", Cfg<V>::name, seed);
     TopHarness<V> h(name, c);
     Memory mem(mt);
-    // First a full run to learn the length, then a run cut at a random point.
+    // First a full run to learn the length, then a run cut at a random point
+    // in its first three quarters (the cut run draws other wait states, so it
+    // can be a little shorter than the first: seeds 3028 / 3030 of 80 were).
     const RunResult full = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs);
     ASSERT_FALSE(full.err);
-    const int64_t cut = std::uniform_int_distribution<int64_t>(1, full.sim_cycles - 1)(rng);
+    const int64_t cut = std::uniform_int_distribution<int64_t>(1, std::max<int64_t>(1, full.sim_cycles * 3 / 4))(rng);
     h.program(lc.regs, Bases{});
     RunResult tmp;
     ASSERT_FALSE(h.start_and_run(mem, tmp, 10'000'000, cut)) << "seed " << seed;
