@@ -157,25 +157,12 @@ module specvla_top #(
   reg              single_q;          // the layer is one group and it is in the block buffer
   reg  [OsW-1:0]   os_q;              // outstanding read requests
   reg              enter_q;           // first cycle of a phase (clear / rewind pulse)
-  // issue side
-  reg  [BidxW-1:0] ir_q, ib_q;        // PRE: row in group, block
-  reg              isel_q;            // PRE: 0 X_t, 1 X_{t-1}
-  reg  [31:0]      wi_q;              // WLOAD: word index in the tile
-  reg  [BidxW-1:0] yr_q;              // COMP: Y_{t-1} row in group
-  reg  [7:0]       yj_q;              //       word in row
   reg              idone_q;           // every request of the phase issued
-  // response side
-  reg              rsel_q;
-  reg  [BidxW-1:0] rb_q;
+  // pair register (PRE): X_t word waiting for its X_{t-1} partner, then the pair
   reg  [MemW-1:0]  cur_q;
   reg              pair_v_q, pair_last_q;
   reg  [MemW-1:0]  pair_cur_q, pair_prev_q;
   reg  [BidxW-1:0] pair_b_q;
-  reg  [31:0]      wr_cnt_q;          // WLOAD responses written
-  reg  [7:0]       wp_q;              // WLOAD: PE (column) of the next response
-  reg  [BidxW-1:0] wb_q;              //        block of the next response
-  reg  [BidxW-1:0] or_q;              // COMP: output row in group
-  reg  [7:0]       oj_q;
 
   wire in_pre  = (state_q == SPre);
   wire in_wl   = (state_q == SWload);
@@ -183,30 +170,48 @@ module specvla_top #(
 
   // ---- Read requests ------------------------------------------------------------------
   wire [YcW-1:0] yf_cnt;
-  wire [31:0] pre_row = {{(32-BidxW){1'b0}}, g0_q} + {{(32-BidxW){1'b0}}, ir_q};
-  wire [31:0] pre_adr = (isel_q ? xprev_base : xcur_base) + pre_row * kb32 + {{(32-BidxW){1'b0}}, ib_q};
-  wire [31:0] wl_adr  = w_base + {{(32-TileW){1'b0}}, tile_q} * pk + wi_q;
-  wire [31:0] y_row   = {{(32-BidxW){1'b0}}, g0_q} + {{(32-BidxW){1'b0}}, yr_q};
-  wire [31:0] yp_adr  = yprev_base + (y_row * tiles32 + {{(32-TileW){1'b0}}, tile_q}) * Wpt + {24'd0, yj_q};
+  // one address generator per stream (rtl/top_feat_agen.v, top_w_agen.v,
+  // top_y_agen.v), each rewound in the first cycle of its phase
+  wire [31:0]      pre_adr, wl_adr, yp_adr, o_adr;
+  wire             feat_last, w_last, y_rd_last, y_wr_row_last, rsp_is_cur, feat_rsp_last, wl_loaded;
+  wire [BidxW-1:0] feat_row, rsp_b, w_bidx;
+  wire [7:0]       w_pe;
+  wire             row_start;
   wire os_room = (os_q < MaxOut[OsW-1:0]);
   wire yf_room = ({{(32-OsW){1'b0}}, os_q} + {{(32-YcW){1'b0}}, yf_cnt}) < YfDepth;
   // CTRL.CONDENSED: a row's first request waits until the row fits the block
   // buffer (top_row_admit); a row that cannot fit ends the group.
-  wire row_start = (ib_q == {BidxW{1'b0}}) && !isel_q;
   wire adm_fit, adm_closed, lanes_closed;
   wire pre_ok  = !condensed || !row_start || adm_fit;
   assign rd_req_valid_o = !enter_q && !idone_q && os_room &&
                           ((in_pre && pre_ok) || in_wl || (in_comp && !refresh && yf_room));
   assign rd_req_addr_o  = in_pre ? pre_adr[AddrW-1:0] : in_wl ? wl_adr[AddrW-1:0] : yp_adr[AddrW-1:0];
   wire req_fire = rd_req_valid_o & rd_req_ready_i;
+  wire rsp_fire;
+  wire wr_fire = wr_valid_o & wr_ready_i;
+  wire wr_last;
+  top_feat_agen #(.Lanes(Lanes), .BidxW(BidxW)) u_feat (
+    .clk_i(clk_i), .rst_ni(rst_ni), .restart_i(in_pre & enter_q), .refresh_i(refresh), .kblk_i(kblk),
+    .g0_i(g0_q), .gn_i(gn_q), .xcur_base_i(xcur_base), .xprev_base_i(xprev_base),
+    .req_fire_i(req_fire & in_pre), .rsp_fire_i(rsp_fire & in_pre), .addr_o(pre_adr), .last_o(feat_last),
+    .row_o(feat_row), .row_start_o(row_start), .rsp_cur_o(rsp_is_cur), .rsp_b_o(rsp_b),
+    .rsp_row_last_o(feat_rsp_last));
+  top_w_agen #(.BidxW(BidxW), .TileW(TileW)) u_wgen (
+    .clk_i(clk_i), .rst_ni(rst_ni), .restart_i(in_wl & enter_q), .kblk_i(kblk), .tile_i(tile_q),
+    .words_i(pk), .w_base_i(w_base), .req_fire_i(req_fire & in_wl), .rsp_fire_i(rsp_fire & in_wl),
+    .addr_o(wl_adr), .last_o(w_last), .wr_bidx_o(w_bidx), .wr_pe_o(w_pe), .done_o(wl_loaded));
+  top_y_agen #(.BidxW(BidxW), .TileW(TileW), .Wpt(Wpt)) u_ygen (
+    .clk_i(clk_i), .rst_ni(rst_ni), .restart_i(in_comp & enter_q), .g0_i(g0_q), .gn_i(gn_q), .tile_i(tile_q),
+    .tiles_i(tiles), .yprev_base_i(yprev_base), .y_base_i(y_base), .rd_fire_i(req_fire & in_comp),
+    .wr_fire_i(wr_fire), .wr_last_i(wr_last), .rd_addr_o(yp_adr), .rd_last_o(y_rd_last), .wr_addr_o(o_adr),
+    .wr_row_last_o(y_wr_row_last));
 
   // ---- Read responses ---------------------------------------------------------------
   wire [Lanes-1:0] pp_in_ready;
   wire [BidxW-1:0] pair_lane = pair_b_q - ((pair_b_q >> LogL) << LogL);
   wire pair_fire  = pair_v_q & pp_in_ready[pair_lane[LogL > 0 ? LogL-1 : 0 : 0]];
-  wire rsp_is_cur = !refresh && !rsel_q;
   assign rd_rsp_ready_o = in_pre ? (rsp_is_cur | !pair_v_q | pair_fire) : (in_wl | in_comp);
-  wire rsp_fire = rd_rsp_valid_i & rd_rsp_ready_o;
+  assign rsp_fire = rd_rsp_valid_i & rd_rsp_ready_o;
 
   // ---- Preprocessing ----------------------------------------------------------------
   wire [Lanes-1:0]           pp_out_valid, pp_out_row_last;
@@ -247,7 +252,7 @@ module specvla_top #(
   wire [Lanes*PePerLine*AddrPe-1:0] w_addr;
   wire [Lanes*PePerLine*MemW-1:0]   w_data;
   top_weight_buffer #(.Lanes(Lanes), .PePerLine(PePerLine), .Depth(WbDepth), .TileW(TileW)) u_wb (
-    .clk_i(clk_i), .rst_ni(rst_ni), .wr_en_i(in_wl & rsp_fire), .wr_bidx_i(wb_q), .wr_pe_i(wp_q),
+    .clk_i(clk_i), .rst_ni(rst_ni), .wr_en_i(in_wl & rsp_fire), .wr_bidx_i(w_bidx), .wr_pe_i(w_pe),
     .wr_data_i(rd_rsp_data_i), .rd_req_i(w_req), .rd_addr_i(w_addr), .rd_data_o(w_data));
 
   wire [Lanes-1:0] line_en;
@@ -269,27 +274,23 @@ module specvla_top #(
     .out_data_o(pe_out_data));
 
   // ---- Output accumulation -----------------------------------------------------------
-  wire wr_last;
   top_out_acc #(.PePerLine(PePerLine), .FDepth(YfDepth)) u_acc (
     .clk_i(clk_i), .rst_ni(rst_ni), .refresh_i(refresh), .dy_shift_i(dy_shift),
     .push_i(in_comp & rsp_fire), .push_data_i(rd_rsp_data_i), .count_o(yf_cnt),
     .pe_valid_i(pe_out_valid & in_comp), .pe_ready_o(pe_out_ready), .pe_data_i(pe_out_data),
     .wr_valid_o(wr_valid_o), .wr_ready_i(wr_ready_i), .wr_data_o(wr_data_o), .wr_last_o(wr_last));
-  wire [31:0] o_row = {{(32-BidxW){1'b0}}, g0_q} + {{(32-BidxW){1'b0}}, or_q};
-  wire [31:0] o_adr = y_base + (o_row * tiles32 + {{(32-TileW){1'b0}}, tile_q}) * Wpt + {24'd0, oj_q};
   assign wr_addr_o = o_adr[AddrW-1:0];
-  wire wr_fire = wr_valid_o & wr_ready_i;
 
   // ---- Phase completion ------------------------------------------------------------
   top_row_admit #(.Lanes(Lanes), .Depth(BbDepth), .BidxW(BidxW)) u_adm (
     .clk_i(clk_i), .rst_ni(rst_ni), .clear_i(in_pre & enter_q), .wr_valid_i(pp_out_valid),
-    .wr_row_last_i(pp_out_row_last), .line_en_i(line_en), .rows_i(ir_q), .gn_i(gn_q),
+    .wr_row_last_i(pp_out_row_last), .line_en_i(line_en), .rows_i(feat_row), .gn_i(gn_q),
     .row_beats_i(row_beats), .fit_o(adm_fit), .closed_o(adm_closed), .done_o(lanes_closed));
-  // the group ends before row ir_q: it does not fit although every requested row has closed
+  // the group ends before row feat_row: it does not fit although every requested row has closed
   wire pre_cut   = in_pre && condensed && !enter_q && !idone_q && row_start && !adm_fit && adm_closed;
   wire pre_done  = in_pre && !enter_q && idone_q && (os_q == 0) && !pair_v_q && lanes_closed;
-  wire wl_done   = in_wl && !enter_q && (wr_cnt_q == pk);
-  wire comp_done = in_comp && wr_fire && wr_last && (or_q == gn_q - 1'b1);
+  wire wl_done   = in_wl && !enter_q && wl_loaded;
+  wire comp_done = in_comp && wr_fire && wr_last && y_wr_row_last;
   wire last_tile = ({{(32-TileW){1'b0}}, tile_q} + 1 >= tiles32);
   wire [BidxW-1:0] g0_next = g0_q + gn_q;
   wire [BidxW-1:0] left    = rows - g0_next;
@@ -314,13 +315,9 @@ module specvla_top #(
       g0_q <= {BidxW{1'b0}};  gn_q <= {BidxW{1'b0}};  tile_q <= {TileW{1'b0}};  wloaded_q <= 1'b0;
       single_q <= 1'b0;
       os_q <= {OsW{1'b0}};
-      ir_q <= {BidxW{1'b0}};  ib_q <= {BidxW{1'b0}};  isel_q <= 1'b0;  wi_q <= 32'd0;
-      yr_q <= {BidxW{1'b0}};  yj_q <= 8'd0;  idone_q <= 1'b0;
-      rsel_q <= 1'b0;  rb_q <= {BidxW{1'b0}};  cur_q <= {MemW{1'b0}};
+      idone_q <= 1'b0;  cur_q <= {MemW{1'b0}};
       pair_v_q <= 1'b0;  pair_last_q <= 1'b0;  pair_cur_q <= {MemW{1'b0}};
       pair_prev_q <= {MemW{1'b0}};  pair_b_q <= {BidxW{1'b0}};
-      wr_cnt_q <= 32'd0;  wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
-      or_q <= {BidxW{1'b0}};  oj_q <= 8'd0;
       cnt_q <= {(NCnt*32){1'b0}};
     end else begin
       enter_q <= 1'b0;
@@ -341,60 +338,22 @@ module specvla_top #(
       if (in_wl)   cnt_q[8*32 +: 32] <= cnt_q[8*32 +: 32] + 1;
       if (in_comp) cnt_q[9*32 +: 32] <= cnt_q[9*32 +: 32] + 1;
 
-      // issue counters
-      if (req_fire) begin
-        if (in_pre) begin
-          if (!refresh && !isel_q) isel_q <= 1'b1;
-          else begin
-            isel_q <= 1'b0;
-            if (ib_q == kblk - 1'b1) begin
-              ib_q <= {BidxW{1'b0}};
-              ir_q <= ir_q + 1'b1;
-              if (ir_q == gn_q - 1'b1) idone_q <= 1'b1;
-            end else ib_q <= ib_q + 1'b1;
-          end
-        end else if (in_wl) begin
-          wi_q <= wi_q + 1;
-          if (wi_q + 1 == pk) idone_q <= 1'b1;
-        end else begin
-          if ({24'd0, yj_q} == Wpt - 1) begin
-            yj_q <= 8'd0;
-            yr_q <= yr_q + 1'b1;
-            if (yr_q == gn_q - 1'b1) idone_q <= 1'b1;
-          end else yj_q <= yj_q + 1'b1;
-        end
-      end
+      // every request of the phase issued
+      if (req_fire && ((in_pre && feat_last) || (in_wl && w_last) || (in_comp && y_rd_last))) idone_q <= 1'b1;
 
       // responses
       if (pair_fire) pair_v_q <= 1'b0;
       if (rsp_fire && in_pre) begin
         if (rsp_is_cur) begin
           cur_q  <= rd_rsp_data_i;
-          rsel_q <= 1'b1;
         end else begin
-          rsel_q      <= 1'b0;
           pair_v_q    <= 1'b1;
           pair_cur_q  <= refresh ? rd_rsp_data_i : cur_q;
           pair_prev_q <= refresh ? {MemW{1'b0}} : rd_rsp_data_i;
-          pair_b_q    <= rb_q;
-          pair_last_q <= ({{(32-BidxW){1'b0}}, rb_q} + Lanes >= kb32);
-          rb_q        <= (rb_q == kblk - 1'b1) ? {BidxW{1'b0}} : rb_q + 1'b1;
+          pair_b_q    <= rsp_b;
+          pair_last_q <= feat_rsp_last;
         end
       end
-      if (rsp_fire && in_wl) begin
-        wr_cnt_q <= wr_cnt_q + 1;
-        if (wb_q == kblk - 1'b1) begin
-          wb_q <= {BidxW{1'b0}};
-          wp_q <= wp_q + 1'b1;
-        end else wb_q <= wb_q + 1'b1;
-      end
-      if (wr_fire) begin
-        if (wr_last) begin
-          oj_q <= 8'd0;
-          or_q <= or_q + 1'b1;
-        end else oj_q <= oj_q + 1'b1;
-      end
-
       // phase transitions
       //   group outer (CTRL.TILE_OUTER = 0): per group PRE, then per tile WLOAD + COMP
       //     (WLOAD skipped when TILES = 1 and the tile is loaded)
@@ -409,10 +368,7 @@ module specvla_top #(
               enter_q <= 1'b1;
               g0_q <= {BidxW{1'b0}};
               gn_q <= (rows < grp_rows) ? rows : grp_rows;
-              tile_q <= {TileW{1'b0}};  wloaded_q <= 1'b0;  single_q <= 1'b0;
-              ir_q <= {BidxW{1'b0}};  ib_q <= {BidxW{1'b0}};  isel_q <= 1'b0;  idone_q <= 1'b0;
-              rsel_q <= 1'b0;  rb_q <= {BidxW{1'b0}};
-              wi_q <= 32'd0;  wr_cnt_q <= 32'd0;  wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
+              tile_q <= {TileW{1'b0}};  wloaded_q <= 1'b0;  single_q <= 1'b0;  idone_q <= 1'b0;
               cnt_q <= {(NCnt*32){1'b0}};
               state_q <= tile_outer ? SWload : SPre;
             end
@@ -420,28 +376,23 @@ module specvla_top #(
         end
         SPre: begin
           if (pre_cut) begin
-            idone_q <= 1'b1;  gn_q <= ir_q;
+            idone_q <= 1'b1;  gn_q <= feat_row;
           end
           if (pre_done) begin
             enter_q <= 1'b1;  idone_q <= 1'b0;
             single_q <= (g0_q == {BidxW{1'b0}}) && (gn_q == rows);
             if (tile_outer || (tiles32 == 1 && wloaded_q)) begin
-              state_q <= SComp;  yr_q <= {BidxW{1'b0}};  yj_q <= 8'd0;
-              or_q <= {BidxW{1'b0}};  oj_q <= 8'd0;
+              state_q <= SComp;
             end else begin
-              state_q <= SWload;  wi_q <= 32'd0;  wr_cnt_q <= 32'd0;
-              wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
+              state_q <= SWload;
             end
           end
         end
         SWload: begin
           if (wl_done) begin
             enter_q <= 1'b1;  idone_q <= 1'b0;  wloaded_q <= 1'b1;
-            yr_q <= {BidxW{1'b0}};  yj_q <= 8'd0;  or_q <= {BidxW{1'b0}};  oj_q <= 8'd0;
             if (tile_outer && !single_q) begin
               state_q <= SPre;
-              ir_q <= {BidxW{1'b0}};  ib_q <= {BidxW{1'b0}};  isel_q <= 1'b0;
-              rsel_q <= 1'b0;  rb_q <= {BidxW{1'b0}};
             end else begin
               state_q <= SComp;
             end
@@ -453,16 +404,12 @@ module specvla_top #(
             enter_q <= 1'b1;  idone_q <= 1'b0;
             if (!tile_outer && !last_tile) begin
               state_q <= SWload;  tile_q <= tile_q + 1'b1;
-              wi_q <= 32'd0;  wr_cnt_q <= 32'd0;  wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
             end else if (g0_next < rows) begin
               state_q <= SPre;  g0_q <= g0_next;  gn_q <= gn_next;
               if (!tile_outer) tile_q <= {TileW{1'b0}};
-              ir_q <= {BidxW{1'b0}};  ib_q <= {BidxW{1'b0}};  isel_q <= 1'b0;
-              rsel_q <= 1'b0;  rb_q <= {BidxW{1'b0}};
             end else if (tile_outer && !last_tile) begin
               state_q <= SWload;  tile_q <= tile_q + 1'b1;  g0_q <= {BidxW{1'b0}};
               gn_q <= (rows < grp_rows) ? rows : grp_rows;
-              wi_q <= 32'd0;  wr_cnt_q <= 32'd0;  wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
             end else begin
               state_q <= SIdle;  done_q <= 1'b1;
             end

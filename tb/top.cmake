@@ -5,6 +5,9 @@ set(SPECVLA_TOP_RTL
   ${PROJECT_SOURCE_DIR}/rtl/specvla_top.v
   ${PROJECT_SOURCE_DIR}/rtl/top_regfile.v
   ${PROJECT_SOURCE_DIR}/rtl/top_row_admit.v
+  ${PROJECT_SOURCE_DIR}/rtl/top_feat_agen.v
+  ${PROJECT_SOURCE_DIR}/rtl/top_w_agen.v
+  ${PROJECT_SOURCE_DIR}/rtl/top_y_agen.v
   ${PROJECT_SOURCE_DIR}/rtl/top_block_buffer.v
   ${PROJECT_SOURCE_DIR}/rtl/top_weight_buffer.v
   ${PROJECT_SOURCE_DIR}/rtl/top_out_acc.v
