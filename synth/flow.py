@@ -10,12 +10,16 @@ For every unit of the config whose RTL files exist it writes, under --out:
   <unit>.stat.txt/json Yosys cell statistics with liberty areas
   <unit>.words.json    word-level operator statistics (before mapping)
   <unit>.timing.txt    OpenSTA critical path, <unit>.power.txt OpenSTA power
+                       (propagated from a fixed input activity: the sensitivity figure)
+  <unit>.power_sim/    for a unit with a "stream": the simulated stream, its
+                       toggle counts and the power from them (synth/power_sim.py)
   units.json           everything above, parsed (read by synth/report.py)
 A unit whose RTL is missing is recorded as {"status": "missing", ...}; a tool
 failure stops the flow with the tool's log path and a non-zero exit.
 """
 import argparse
 import glob
+import hashlib
 import json
 import os
 import re
@@ -27,6 +31,7 @@ sys.dont_write_bytecode = True  # keep synth/ free of __pycache__
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import liberty  # noqa: E402
 import models  # noqa: E402
+import power_sim  # noqa: E402
 
 SYNTH_DIR = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(SYNTH_DIR)
@@ -91,6 +96,34 @@ def expand_files(patterns):
             missing.append(p)
         files.extend(os.path.relpath(h, ROOT) for h in hits if os.path.relpath(h, ROOT) not in files)
     return files, missing
+
+
+def _strip_comments(text):
+    return re.sub(r"//[^\n]*|/\*.*?\*/", " ", text, flags=re.S)
+
+
+def add_instantiated(files):
+    """Appends the RTL files of modules the listed files instantiate (one module
+    per file: module m lives in m.v beside its user), recursively, so a unit
+    picks up a new primitive without a config change. Listed files keep their order."""
+    out = list(files)
+    k = 0
+    while k < len(out):
+        path = resolve(out[k])
+        k += 1
+        folder = os.path.dirname(path)
+        try:
+            text = _strip_comments(open(path, errors="replace").read())
+        except OSError:
+            continue
+        for cand in sorted(glob.glob(os.path.join(folder, "*.v"))):
+            name = os.path.basename(cand)[:-2]
+            rel = os.path.relpath(cand, ROOT)
+            if rel in out or cand == path:
+                continue
+            if re.search(r"(?<![\w$`.])" + re.escape(name) + r"\s*(#\s*\(|[A-Za-z_]\w*\s*\()", text):
+                out.append(rel)
+    return out
 
 
 def read_library(path, dont_use, out_dir):
@@ -236,9 +269,32 @@ def mapped_stats(stat, stat_txt):
             "module_area_um2": {k.split("\\")[-1] if "\\" in k else k: v for k, v in per_module.items()}}
 
 
-def reusable(ys_path, ys_text, outputs, inputs):
-    """--reuse: the previous Yosys run had the same script and is newer than its inputs."""
+def inputs_hash(ys_text, inputs):
+    """SHA-256 over the Yosys script and the contents of every input file."""
+    h = hashlib.sha256(ys_text.encode())
+    for path in inputs:
+        h.update(b"\0" + path.encode() + b"\0")
+        with open(path, "rb") as f:
+            for chunk in iter(lambda: f.read(1 << 20), b""):
+                h.update(chunk)
+    return h.hexdigest()
+
+
+def reusable(ys_path, ys_text, outputs, inputs, hash_path):
+    """--reuse: the previous Yosys run had the same script and the same input
+    contents (hash_path holds their SHA-256, written after each Yosys run).
+    A run of the flow from before the hash existed is adopted once if its
+    outputs are newer than its inputs (file times), and gets its hash then."""
+    base_v = outputs[0]
+    if not (os.path.exists(base_v) or os.path.exists(base_v[:-2] + ".unbuffered.v")):
+        return False
+    if any(not os.path.exists(o) for o in outputs[1:]):
+        return False
     try:
+        digest = inputs_hash(ys_text, inputs)
+        if os.path.exists(hash_path):
+            with open(hash_path) as f:
+                return f.read().strip() == digest
         with open(ys_path) as f:
             if f.read() != ys_text:
                 return False
@@ -247,10 +303,11 @@ def reusable(ys_path, ys_text, outputs, inputs):
         newest_in = max(os.path.getmtime(i) for i in inputs)
     except (OSError, ValueError):
         return False
-    base_v = outputs[0]
-    if not (os.path.exists(base_v) or os.path.exists(base_v[:-2] + ".unbuffered.v")):
+    if oldest_out < newest_in:
         return False
-    return oldest_out >= newest_in
+    with open(hash_path, "w") as f:
+        f.write(digest + "\n")
+    return True
 
 
 def synth_unit(unit, args, libinfo, use_fa):
@@ -259,20 +316,26 @@ def synth_unit(unit, args, libinfo, use_fa):
     files, missing = expand_files(unit["files"])
     if missing:
         return {"name": name, "top": unit["top"], "status": "missing", "missing_files": missing}
+    files = add_instantiated(files)
     unit = dict(unit, files=files)
     prefix = os.path.join(args.out, name)
     ys = yosys_script(unit, lib, prefix, args.abc, use_fa, args.period_ns * 1000.0, libinfo["ties"])
     outputs = [prefix + ext for ext in (".v", ".stat.json", ".stat.txt", ".words.json", ".yosys.log")]
     deps = [resolve(f) for f in files] + [lib, os.path.join(ROOT, "rtl", "specvla_params.vh")]
-    if args.reuse and reusable(prefix + ".ys", ys, outputs, deps):
+    hash_path = prefix + ".inputs.sha256"
+    if args.reuse and reusable(prefix + ".ys", ys, outputs, deps, hash_path):
         t_yosys = 0.0
         reused = True
     else:
         reused = False
+        if os.path.exists(hash_path):
+            os.remove(hash_path)
         with open(prefix + ".ys", "w") as f:
             f.write(ys)
         t_yosys = run(["yosys", "-q", "-l", prefix + ".yosys.log", "-s", prefix + ".ys"],
                       prefix + ".yosys.out", args.timeout)
+        with open(hash_path, "w") as f:
+            f.write(inputs_hash(ys, deps) + "\n")
         if os.path.exists(prefix + ".unbuffered.v"):
             os.remove(prefix + ".unbuffered.v")
     with open(prefix + ".stat.json") as f:
@@ -287,7 +350,9 @@ def synth_unit(unit, args, libinfo, use_fa):
     res["components"] = word_components(words)
     res["fanout_buffers"] = 0
     res["fanout_buffers_area_um2"] = 0.0
-    if res["flatten"] and args.max_fanout > 0:
+    if res["flatten"] and args.max_fanout > 0 and unit.get("sta", True):
+        # buffering serves timing; units without STA (the flat half of the
+        # scaling check) are compared before buffering anyway
         if not os.path.exists(prefix + ".unbuffered.v"):
             os.replace(prefix + ".v", prefix + ".unbuffered.v")
         run([sys.executable, os.path.join(SYNTH_DIR, "buffer_fanout.py"), prefix + ".unbuffered.v", prefix + ".v",
@@ -305,6 +370,7 @@ def synth_unit(unit, args, libinfo, use_fa):
             res["cells_by_type"][bcell] = res["cells_by_type"].get(bcell, 0) + nbuf
     if unit.get("sta", True):
         period = float(args.period_ns)
+        stream = unit.get("stream") if not args.no_power_sim else None
         tcl = prefix + ".sta.tcl"
         sram_ports = [p for p in unit.get("sram_fed_inputs", [])]
         with open(tcl, "w") as f:
@@ -313,7 +379,7 @@ def synth_unit(unit, args, libinfo, use_fa):
                     f"set activity {args.activity}\nset out_load_pf {args.out_load_pf}\n"
                     f"set wire_load {{{libinfo['wire_load']}}}\n"
                     f"set sram_ports {{{' '.join(sram_ports)}}}\nset sram_access_ns {libinfo['sram_access_ns']}\n"
-                    f"set report_prefix {{{prefix}}}\n"
+                    f"set report_prefix {{{prefix}}}\nset inst_power {1 if stream else 0}\n"
                     f"source {{{os.path.join(SYNTH_DIR, 'scripts', 'sta.tcl')}}}\n")
         t_sta = run(["sta", "-no_init", "-no_splash", "-exit", tcl], prefix + ".sta.log", args.timeout)
         with open(prefix + ".sta.log", errors="replace") as f:
@@ -333,7 +399,19 @@ def synth_unit(unit, args, libinfo, use_fa):
                       "fmax_mhz": round(1000.0 / crit_ns, 1) if crit_ns > 0 else None,
                       "activity": args.activity, "sta_seconds": round(t_sta, 2)}
         res["sta"].update(parse_critical_path(prefix + ".timing.txt"))
-        res["power"] = parse_power(prefix + ".power.txt")
+        res["power_propagated"] = dict(parse_power(prefix + ".power.txt"), activity=args.activity)
+        res["power"] = dict(res["power_propagated"], method="propagated")
+        if stream:
+            t0 = time.time()
+            try:
+                sim = power_sim.simulate(res, unit, libinfo["data"], summary, prefix, args.stream_tool,
+                                         args.power_seed, libinfo["params"], args.cell_models, timeout=args.timeout)
+            except (power_sim.PowerSimError, subprocess.TimeoutExpired, OSError) as e:
+                raise FlowError(f"simulated-activity power of {name}: {e}") from e
+            sim["seconds"] = round(time.time() - t0, 2)
+            res["power_sim"] = sim
+            res["power"] = {k: sim[k] for k in ("internal_w", "switching_w", "leakage_w", "total_w")}
+            res["power"]["method"] = "simulated"
     return res
 
 
@@ -353,12 +431,22 @@ def main(argv=None):
     ap.add_argument("--out-load-pf", type=float, default=0.002)
     ap.add_argument("--timeout", type=int, default=3600)
     ap.add_argument("--reuse", action="store_true",
-                    help="keep a unit's previous Yosys results if its script is unchanged and newer "
-                         "than its RTL files and the liberty (buffering and STA are always redone)")
+                    help="keep a unit's previous Yosys results if its script and the contents of its RTL "
+                         "files, rtl/specvla_params.vh and the liberty are unchanged (SHA-256 in "
+                         "<unit>.inputs.sha256; buffering, STA and power are always redone)")
     ap.add_argument("--dont-use", nargs="*", default=(os.environ.get("SYNTH_DONT_USE") or "").split(),
                     help="cell name patterns (fnmatch) the mapping must not use (env SYNTH_DONT_USE)")
     ap.add_argument("--node-nm", type=int, default=None,
                     help="technology node of the liberty (default: known from the library name, synth/models.py)")
+    ap.add_argument("--stream-tool", default=os.environ.get("SPECVLA_STREAM_TOOL"),
+                    help="specvla_icarus_vectors (BUILD/bin), the stream generator of the simulated-activity "
+                         "power of units with a 'stream' (env SPECVLA_STREAM_TOOL)")
+    ap.add_argument("--power-seed", type=int, default=int(os.environ.get("SPECVLA_POWER_SEED", "1")),
+                    help="seed of the simulated stream (env SPECVLA_POWER_SEED, default 1)")
+    ap.add_argument("--no-power-sim", action="store_true",
+                    help="no simulated-activity power: every unit gets the propagated estimate only")
+    ap.add_argument("--cell-models", default=os.environ.get("SYNTH_CELL_MODELS"),
+                    help="Verilog models of the library's cells for the power simulation (as synth/gls.py)")
     ap.add_argument("--max-fanout", type=int, default=8,
                     help="buffer nets of flat units above this fan-out (synth/buffer_fanout.py); 0: off")
     args = ap.parse_args(argv)
@@ -391,7 +479,9 @@ def main(argv=None):
         if wl and wl not in summary["wire_loads"]:
             raise FlowError(f"liberty {lib}: default_wire_load {wl} is not one of its wire_load groups")
         libinfo = {"summary": summary, "picks": picks, "tool_lib": tool_lib, "ties": tie_cells(summary, picks),
-                   "wire_load": wl, "sram_access_ns": round(models.sram_access_ns(node, vdd), 4)}
+                   "wire_load": wl, "sram_access_ns": round(models.sram_access_ns(node, vdd), 4),
+                   "params": read_params_vh(),
+                   "data": {"liberty": lib, "liberty_is_default": os.path.samefile(lib, DEFAULT_LIB)}}
         print(f"synth: library {summary['name']} ({node} nm, {vdd} V): buffer {picks['buffer']}, "
               f"flops {picks['dff']} / {picks['dff_async_reset_low']}, "
               f"tie {picks.get('tie_high', 'none')} / {picks.get('tie_low', 'none')}, "
@@ -417,7 +507,9 @@ def main(argv=None):
             r["seconds"] = round(time.time() - t0, 2)
             msg = r["status"] if r["status"] != "ok" else \
                 f"{r['cells']} cells, {r['area_um2']:.1f} um^2" + \
-                (f", Fmax {r['sta']['fmax_mhz']} MHz" if "sta" in r else "")
+                (f", Fmax {r['sta']['fmax_mhz']} MHz" if "sta" in r else "") + \
+                (f", {r['power_sim']['total_w'] * 1e3:.3f} mW simulated ({r['power_sim']['cycles']} cycles), "
+                 f"{r['power_propagated']['total_w'] * 1e3:.3f} mW propagated" if "power_sim" in r else "")
             print(f"synth: {unit['name']:<22} {msg}  ({r['seconds']} s)", flush=True)
             results.append(r)
         out = {"config": os.path.abspath(args.config), "liberty": lib,

@@ -158,13 +158,24 @@ def e64_pj_45(bank_bytes):
     return _E64_A * (bank_bytes / 1024.0) ** _E64_B
 
 
-def sram(bytes_total, banks, read_bits_per_cycle, write_bits_per_cycle, freq_hz, sf, lib_node=None):
+def sram(bytes_total, banks, read_bits_per_cycle, write_bits_per_cycle, freq_hz, sf, lib_node=None,
+         width_bits=None):
     """Area (um^2) and power (W) of an SRAM buffer at 45 nm, scaled to 28 nm with
     sf (the 45 nm / HOROWITZ_VDD -> 28 nm factors) and, with lib_node = (nm, V),
-    to a library's node ("area_lib_um2", "power_lib_w")."""
+    to a library's node ("area_lib_um2", "power_lib_w").
+
+    Per bank: rows x width_bits (one word per row, no column multiplexing:
+    rows = bank bits / width). One access reads or writes one word of width_bits
+    bits at e_bit(bank size) each, e_bit = E64(bank bytes) / 64 (Horowitz's
+    64-bit access energies, power-law fit below); so a wider word in a bank of
+    the same size costs proportionally more, a deeper bank of the same width
+    more per bit. read/write_bits_per_cycle are summed over all banks."""
     if bytes_total <= 0 or banks < 1:
         raise ValueError("SRAM needs a positive size and at least one bank")
+    if width_bits is not None and width_bits <= 0:
+        raise ValueError("SRAM word width must be positive")
     bank = bytes_total / banks
+    rows = bank * 8 / width_bits if width_bits else None
     eff = array_efficiency(bank)
     bits = bytes_total * 8
     area45 = bits * BITCELL_UM2[45] / eff
@@ -173,6 +184,8 @@ def sram(bytes_total, banks, read_bits_per_cycle, write_bits_per_cycle, freq_hz,
     dyn45 = (read_bits_per_cycle + write_bits_per_cycle) * e_bit_45 * freq_hz
     leak45 = bits * LEAK_W_PER_BIT_45
     return {"bytes": bytes_total, "banks": banks, "bank_bytes": bank, "array_efficiency": eff,
+            "rows": rows, "width_bits": width_bits,
+            "e_access_pj_45": e_bit_45 * 1e12 * width_bits if width_bits else None,
             "area45_um2": area45, "area28_um2": area28,
             "e_bit_pj_45": e_bit_45 * 1e12, "read_bits_per_cycle": read_bits_per_cycle,
             "write_bits_per_cycle": write_bits_per_cycle,

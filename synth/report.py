@@ -67,7 +67,7 @@ def components_from_netlist(unit, count):
     return out
 
 
-def build_row(row, units, params, sf, sf_sram, lib_node, freq_hz, sram_duty):
+def build_row(row, units, params, sf, sf_sram, lib_node, freq_hz, sram_duty, data_activity=0.1):
     res = {"module": row["module"], "paper": row["paper"], "variant_of": row.get("variant_of")}
     logic = None
     for cand in row["logic"]:
@@ -93,23 +93,39 @@ def build_row(row, units, params, sf, sf_sram, lib_node, freq_hz, sram_duty):
         lc = evaluate(row["leaf"]["count"], params)
         area_logic45 += lc * leaf["fanout_buffers_area_um2"]
         buf_note = f" + {lc} x {leaf['fanout_buffers']} fan-out buffers of {leaf['name']}"
-    if "power" in lu:
-        p_logic45 = lcount * lu["power"]["total_w"]
-        power_method = f"OpenSTA on {lu['name']}"
-    else:
+    def logic_power(key):
+        if key in lu:
+            return lcount * lu[key]["total_w"]
         # power density of the STA'd leaf applied to the composite's whole area
-        p_logic45 = leaf["power"]["total_w"] * area_logic45 / leaf["area_um2"]
-        power_method = f"OpenSTA on {leaf['name']}, scaled by area ({area_logic45 / leaf['area_um2']:.2f} x)"
+        return leaf[key]["total_w"] * area_logic45 / leaf["area_um2"]
+    p_logic45 = logic_power("power")
+    prop_key = "power_propagated" if "power_propagated" in leaf else "power"
+    p_prop45 = logic_power(prop_key)
+    src = lu if "power" in lu else leaf
+    power_method = (f"OpenSTA on {src['name']}" if src is lu else
+                    f"OpenSTA on {leaf['name']}, scaled by area ({area_logic45 / leaf['area_um2']:.2f} x)")
+    sim = leaf.get("power_sim")
+    prop_act = leaf.get(prop_key, {}).get("activity", data_activity)
     fmax45 = leaf["sta"]["fmax_mhz"]
     if "sta" in lu and lu["sta"].get("fmax_mhz"):
         fmax45 = min(fmax45, lu["sta"]["fmax_mhz"])
     srams = []
     for s in row.get("srams", []):
-        m = models.sram(evaluate(s["bytes"], params), evaluate(s["banks"], params),
-                        evaluate(s["read_bits_per_cycle"], params) * sram_duty,
-                        evaluate(s["write_bits_per_cycle"], params) * sram_duty, freq_hz, sf_sram, lib_node)
+        banks = evaluate(s["banks"], params)
+        read_bits = evaluate(s["read_bits_per_cycle"], params) * sram_duty
+        access = f"peak: {read_bits / banks:.0f} bits per bank per cycle x duty {sram_duty}"
+        if s.get("reads_from_sim") and sim and sim.get("sram_reads_per_cycle") is not None:
+            width = evaluate(s["width_bits"], params)
+            rate = sim["sram_reads_per_cycle"]
+            read_bits = banks * width * rate
+            access = (f"simulated: {rate:.3f} reads per bank per cycle ({sim['sram_request_port']} of "
+                      f"{leaf['name']}, {sim['sram_reads']} reads in {sim['cycles']} cycles)")
+        m = models.sram(evaluate(s["bytes"], params), banks, read_bits,
+                        evaluate(s["write_bits_per_cycle"], params) * sram_duty, freq_hz, sf_sram, lib_node,
+                        width_bits=evaluate(s["width_bits"], params) if "width_bits" in s else None)
         m["name"] = s["name"]
         m["note"] = s.get("note", "")
+        m["access"] = access
         srams.append(m)
     a_lib = area_logic45 + sum(m["area_lib_um2"] for m in srams)
     a28 = area_logic45 * sf["area"] + sum(m["area28_um2"] for m in srams)
@@ -125,6 +141,11 @@ def build_row(row, units, params, sf, sf_sram, lib_node, freq_hz, sram_duty):
         "logic_area_lib_mm2": area_logic45 * 1e-6, "logic_area28_mm2": area_logic45 * sf["area"] * 1e-6,
         "logic_power_lib_mw": p_logic45 * 1e3, "logic_power28_mw": p_logic45 * sf["energy"] * 1e3,
         "power_method": power_method,
+        "power_source": "simulated" if sim else "propagated",
+        "power_stream": sim["stream_desc"] if sim else None,
+        "power_sim_unit": leaf["name"] if sim else None,
+        "logic_power_propagated_lib_mw": p_prop45 * 1e3, "logic_power_propagated28_mw": p_prop45 * sf["energy"] * 1e3,
+        "propagated_activity": prop_act,
         "srams": srams,
         "area_lib_mm2": a_lib * 1e-6, "area28_mm2": a28 * 1e-6,
         "power_lib_mw": p_lib * 1e3, "power28_mw": p28 * 1e3,
@@ -181,8 +202,15 @@ def render(rows, totals, sf, data, check, sram_duty):
     L.append(f"Library: {lib['name']} ({n} nm, {lib['vdd']} V; {where}); Yosys 0.23 "
              f"abc{' -fast' if data['abc'] == 'fast' else ''} -D {data['period_ns'] * 1000:.0f}"
              f"{', FA/HA cells' if data['fa_mapping'] else ''}; OpenSTA 2.0")
-    L.append(f"Power ({lib['name']}): OpenSTA propagated activity, input toggle probability {data['activity']} "
-             f"(no simulated stream), at {1000.0 / data['period_ns']:.0f} MHz; SRAM duty {sram_duty}")
+    simulated = [r for r in rows if r.get("power_source") == "simulated"]
+    if simulated:
+        L.append(f"Power ({lib['name']}): from simulated activity (gate-level run of a stream, toggles per net applied "
+                 f"per cell with the library's energies; each module names its stream), at "
+                 f"{1000.0 / data['period_ns']:.0f} MHz; sensitivity lines: OpenSTA propagated from input toggle "
+                 f"probability {data['activity']}")
+    else:
+        L.append(f"Power ({lib['name']}): OpenSTA propagated activity, input toggle probability {data['activity']} "
+                 f"(no simulated stream), at {1000.0 / data['period_ns']:.0f} MHz; SRAM duty {sram_duty}")
     L.append(f"{n} nm {lib['vdd']} V -> 28 nm (Stillmaker & Baas 2017, log-interpolated 32..20 nm at 0.9 V): "
              f"area x{sf['area']:.4f}, delay x{sf['delay']:.4f}, energy x{sf['energy']:.4f}; "
              f"SRAM: published bit cells + Horowitz 2014 energies (45 nm, 0.9 V)")
@@ -216,11 +244,19 @@ def render(rows, totals, sf, data, check, sram_duty):
                  f"{r['logic_power_lib_mw']:.1f} / {r['logic_power28_mw']:.1f} mW "
                  f"({r['logic_count']} x {r['logic_unit']}{', hierarchical' if r['hierarchical'] else ''}"
                  f"{r['buffer_note']}, {r['cells']} cells)")
+        if r["power_source"] == "simulated":
+            L.append(f"{'':<24}  logic power simulated on {r['power_sim_unit']}: {r['power_stream']}")
+        else:
+            L.append(f"{'':<24}  logic power: OpenSTA propagated, input toggle probability "
+                     f"{r['propagated_activity']} (no simulated stream)")
+        L.append(f"{'':<24}  sensitivity, propagated (input toggle probability {r['propagated_activity']}): logic "
+                 f"{r['logic_power_propagated_lib_mw']:.1f} / {r['logic_power_propagated28_mw']:.1f} mW")
         for m in r["srams"]:
+            geo = f"{m['rows']:.0f} rows x {m['width_bits']:.0f} bits, " if m.get("rows") else ""
             L.append(f"{'':<24}  {m['name']}: {m['area_lib_um2'] * 1e-6:.3f} / {m['area28_um2'] * 1e-6:.3f} mm2, "
                      f"{m['power_lib_w'] * 1e3:.1f} / {m['power28_w'] * 1e3:.1f} mW "
-                     f"({m['banks']:.0f} banks x {m['bank_bytes']:.0f} B, "
-                     f"{m['read_bits_per_cycle'] + m['write_bits_per_cycle']:.0f} bits/cycle)")
+                     f"({m['banks']:.0f} banks x {m['bank_bytes']:.0f} B, {geo}"
+                     f"{m['read_bits_per_cycle'] + m['write_bits_per_cycle']:.0f} bits/cycle; {m['access']})")
         if r.get("macs"):
             pp = r["paper_area_per_mac_um2"]
             L.append(f"{'':<24}  per MAC at 28 nm ({r['macs']} MACs): {r['area_per_mac28_um2']:.1f} um2 with buffer, "
@@ -336,6 +372,11 @@ def compare(paths):
                ("fmax_lib_mhz", "Fmax @node MHz", None, "{:.0f}"),
                ("fmax28_mhz", "Fmax 28 nm MHz", None, "{:.0f}"),
                ("area_per_mac28_um2", "area/MAC 28 nm um2 (with buffer)", "per_mac", "{:.1f}"))
+    src = []
+    for r in reps:
+        kinds = {x.get("power_source", "propagated") for x in r["rows"] if x.get("status") == "ok"}
+        src.append("simulated" if kinds == {"simulated"} else "propagated" if kinds == {"propagated"} else "mixed")
+    L.append(f"{'logic power from (streams: each report)':<56}" + "".join(f"{v:>{w}}" for v in src))
     modules = [row["module"] for row in reps[0]["rows"]]
     for m in modules:
         rows = [next((x for x in r["rows"] if x["module"] == m), None) for r in reps]
@@ -393,7 +434,8 @@ def main(argv=None):
         sf_sram = models.scale_factors(28, 45, models.HOROWITZ_VDD)
         freq_hz = 1e9 / data["period_ns"]
         units = units_by_name(data)
-        rows = [build_row(r, units, params, sf, sf_sram, (lib["node_nm"], lib["vdd"]), freq_hz, args.sram_duty)
+        rows = [build_row(r, units, params, sf, sf_sram, (lib["node_nm"], lib["vdd"]), freq_hz, args.sram_duty,
+                          data.get("activity", 0.1))
                 for r in cfg["table"]]
         totals = totals_of(rows)
         check = None

@@ -6,9 +6,13 @@
 # mapping instead of -fast; SYNTH_SRAM_DUTY (default 1) scales SRAM accesses;
 # SYNTH_FRESH=1 re-runs Yosys on every unit (by default a unit whose script,
 # RTL files and liberty are unchanged since the last run keeps its netlist).
-# SYNTH_DONT_USE="pattern ..." keeps cells out of the mapping; SYNTH_TOP=0 skips
+# SYNTH_DONT_USE="pattern ..." keeps cells out of the mapping; SYNTH_TOP=1 adds
 # the whole accelerator top (optional unit, not in the table; the longest one);
-# SYNTH_CHECK=0 skips the small configurations (hierarchical scaling check).
+# SYNTH_CHECK=0 skips the small configurations (hierarchical scaling check);
+# SYNTH_POWER_SIM=0 skips the simulated-activity power (propagated estimate only).
+# The simulated stream comes from BUILD_DIR/bin/specvla_icarus_vectors (make
+# synth builds it; SPECVLA_STREAM_TOOL overrides); SPECVLA_POWER_SEED (default 1)
+# picks its seed.
 # Reports: BUILD_DIR/synth/synth_report.{txt,json}, per-unit files under
 # BUILD_DIR/synth/{default,small}/ for the shipped library; another library's
 # results go to BUILD_DIR/synth-<liberty file name>/. At the end the reports of
@@ -31,18 +35,26 @@ for tool in yosys sta iverilog $py; do
   command -v "$tool" >/dev/null || { echo "run_synth: $tool not found (scripts/setup.sh installs it)" >&2; exit 2; }
 done
 [ -f "$lib" ] || { echo "run_synth: liberty file not found: $lib" >&2; exit 2; }
+tool=${SPECVLA_STREAM_TOOL:-$build/bin/specvla_icarus_vectors}
+psim=(--stream-tool "$tool")
+if [ "${SYNTH_POWER_SIM:-1}" = 0 ]; then
+  psim=(--no-power-sim)
+elif [ ! -x "$tool" ]; then
+  echo "run_synth: stream generator $tool not built (cmake --build $build --target specvla_icarus_vectors; or SYNTH_POWER_SIM=0)" >&2
+  exit 2
+fi
 mkdir -p "$out"
 t0=$(date +%s)
 echo "== synthesis, paper default parameters (liberty: $lib)"
 skip=()
-[ "${SYNTH_TOP:-1}" = 0 ] && skip=(--skip specvla_top)
+[ "${SYNTH_TOP:-0}" = 1 ] || skip=(--skip specvla_top)
 $py "$root/synth/flow.py" --config "$root/synth/config/default.json" --out "$out/default" \
-    --liberty "$lib" --abc "$abc" $reuse "${skip[@]}"
+    --liberty "$lib" --abc "$abc" $reuse "${psim[@]}" "${skip[@]}"
 check=()
 if [ "${SYNTH_CHECK:-1}" != 0 ]; then
   echo "== small configurations (hierarchical vs flat scaling check)"
   $py "$root/synth/flow.py" --config "$root/synth/config/small.json" --out "$out/small" \
-      --liberty "$lib" --abc "$abc" $reuse
+      --liberty "$lib" --abc "$abc" $reuse "${psim[@]}"
   check=(--check "$out/small/units.json")
 fi
 echo

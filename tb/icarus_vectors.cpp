@@ -4,6 +4,7 @@
 //
 //   specvla_icarus_vectors preproc         --seed S --frames F --lanes L --out FILE
 //   specvla_icarus_vectors state_predictor --seed S --frames F --out FILE
+//   specvla_icarus_vectors pe              --seed S --rows R --k-blocks KB --lanes L --out FILE
 //
 // preproc: FILE is whitespace-separated numbers, per frame:
 //   1 tz th qm qsh                               (decimal; 0 instead of 1 ends the file)
@@ -26,6 +27,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "pe_stream.hpp"
 #include "preproc_stim.hpp"
 #include "state_predictor_harness.hpp"
 
@@ -85,18 +87,50 @@ void write_sp_batch(std::FILE* f, std::mt19937_64& rng) {
   }
 }
 
+// pe: the beats one PE sees (lane 0's condensed stream of a random layer with
+// the paper's block mix, back to back, as the line head feeds them) and the
+// weights its bank returns for each beat (column 0). Used by the synthesis
+// flow's simulated-activity power (synth/power_sim.py, docs/synth.md "Power"):
+//   pe rows k_blocks lanes zero low seed       (header)
+//   per beat: label bidx row_last codes weights (hex; code / weight 0 in the LSBs)
+// The block mix counted over the whole layer follows the header as
+//   mix zero_blocks low_blocks high_blocks
+void write_pe_stream(std::FILE* f, std::mt19937_64& rng, int rows, int k_blocks, int lanes, uint64_t seed) {
+  namespace pt = pe::tb;
+  pt::LayerGen g;  // paper mix 35.8 / 59.3 / 4.9 %
+  g.rows = rows;
+  g.k_blocks = k_blocks;
+  g.cols = 1;
+  g.zero_row = g.high_row = 0.0;       // every row drawn from the block mix
+  g.w_extreme = g.q_extreme = 0.0;     // plain uniform codes and weights
+  const pt::Layer ly = pt::random_layer(rng, g);
+  int64_t n[3] = {0, 0, 0};
+  for (int r = 0; r < rows; ++r)
+    for (int b = 0; b < k_blocks; ++b) ++n[ly.cls(r, b)];
+  fmt::print(f, "pe {} {} {} {} {} {}\nmix {} {} {}\n", rows, k_blocks, lanes, g.zero, g.low, seed, n[0], n[1], n[2]);
+  const pe::Streams st = pt::streams_of(ly, lanes);
+  for (const Beat& b : st[0]) {
+    std::string w;  // weights of the beat's block, column 0, element BLOCK-1 first
+    for (int e = param::BLOCK - 1; e >= 0; --e)
+      w += fmt::format("{:04x}", static_cast<uint16_t>(ly.w(static_cast<int>(b.bidx) * param::BLOCK + e, 0)));
+    fmt::print(f, "{} {:x} {} {} {}\n", int{b.label}, b.bidx, b.row_last ? 1 : 0, hex_codes(b.code), w);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"stimulus + golden-model expectations for the Icarus preprocessing cross-check"};
   uint64_t seed = 1;
-  int frames = 20, lanes = 2, max_rows = 40;
+  int frames = 20, lanes = 2, max_rows = 40, rows = 32, k_blocks = 128;
   std::string out, block;
-  app.add_option("block", block, "preproc or state_predictor")->required()->check(CLI::IsMember({"preproc", "state_predictor"}));
+  app.add_option("block", block, "preproc, state_predictor or pe")->required()->check(CLI::IsMember({"preproc", "state_predictor", "pe"}));
   app.add_option("--seed", seed, "random seed");
   app.add_option("--frames", frames, "frames (each with its own random configuration)")->check(CLI::Range(1, 10000));
   app.add_option("--lanes", lanes, "lanes of the preproc configuration")->check(CLI::Range(1, 64));
   app.add_option("--max-rows", max_rows, "rows per frame at most")->check(CLI::Range(1, 1000));
+  app.add_option("--rows", rows, "pe: rows of the layer")->check(CLI::Range(1, 100000));
+  app.add_option("--k-blocks", k_blocks, "pe: blocks per row (K / BLOCK)")->check(CLI::Range(1, 100000));
   app.add_option("--out", out, "output file")->required();
   CLI11_PARSE(app, argc, argv);
   std::FILE* f = std::fopen(out.c_str(), "w");
@@ -105,6 +139,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::mt19937_64 rng(seed);
+  if (block == "pe") {
+    write_pe_stream(f, rng, rows, k_blocks, lanes, seed);
+    std::fclose(f);
+    fmt::print("specvla_icarus_vectors: seed {}: pe stream, {} rows x {} blocks, lane 0 of {} -> {}\n", seed, rows,
+               k_blocks, lanes, out);
+    return 0;
+  }
   if (block == "state_predictor") {
     for (int i = 0; i < frames; ++i) write_sp_batch(f, rng);
     fmt::print(f, "0\n");

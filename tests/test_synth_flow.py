@@ -15,6 +15,12 @@ checks (tests/cmake/synth.cmake registers each as a ctest):
   models        scaling and SRAM models reproduce their published anchor points
   report        the table generator runs on the small results; bad inputs fail
   scaling       the hierarchical-vs-flat area error of the small configurations
+  power_sim     the simulated-activity power of the small units: SRAM reads equal
+                the stream's payload beats, the power is rebuilt from the kept
+                toggle counts, lies between no activity and one transition per
+                cycle, and names its stream; the VCD toggle counter and the
+                per-cell combination on hand-made inputs
+  reuse         flow.py --reuse decides by the inputs' contents, not their file times
   liberty_reader  synth/liberty.py on hand-written liberty snippets (quoted names,
                 attributes after nested groups, cells without function, missing
                 functions and malformed files reported)
@@ -123,6 +129,116 @@ def t_gls_real(work):
             continue
         p = gls(work, "small", unit, ["--cycles", "600"])
         check(p.returncode == 0 and "GLS PASS" in p.stdout, f"{unit}: netlist equals RTL on random vectors")
+
+
+VCD_TINY = """$timescale 1ps $end
+$scope module pwr_tb $end
+$scope module u_gl $end
+$var wire 1 ! a $end
+$var wire 3 " v [2:0] $end
+$var wire 1 # \\n[4] $end
+$upscope $end
+$upscope $end
+$enddefinitions $end
+#0
+x!
+b000 "
+0#
+#10
+0!
+b101 "
+1#
+#20
+1!
+b100 "
+1#
+#30
+0!
+b1 "
+0#
+"""
+
+
+def t_power_sim(work):
+    import power_sim
+    vcd = os.path.join(work, "tiny.vcd")
+    with open(vcd, "w") as f:
+        f.write(VCD_TINY)
+    t = power_sim.vcd_toggles(vcd)
+    expect = {"a": 2, "v[0]": 3, "v[1]": 0, "v[2]": 2, "n[4]": 2}
+    check(t == expect, f"VCD toggles {t} == {expect} (x -> 0 not counted, vectors per bit, escaped names)")
+    pa = {"i1": (1.0, 2.0, 0.5), "i2": (0.0, 0.0, 0.25)}
+    pb = {"i1": (3.0, 6.0, 0.5), "i2": (4.0, 8.0, 0.25)}
+    outs = {"i1": ("C", ["a"]), "i2": ("C", ["v[0]", "v[2]"])}
+    tot, unknown, _ = power_sim.combine(outs, {"a": 1, "v[0]": 2, "v[2]": 4}, 4, pa, pb)
+    # i1: a = 1/4 -> 1 + 2*0.25, 2 + 4*0.25; i2: a = mean(2/4, 4/4) = 0.75 -> 3, 6
+    check(abs(tot["internal_w"] - 4.5) < 1e-12 and abs(tot["switching_w"] - 9.0) < 1e-12
+          and tot["leakage_w"] == 0.75 and unknown == 0, f"per-cell combination {tot}")
+    import liberty
+    u = units(work, "small")
+    with open(os.path.join(work, "small", "units.json")) as f:
+        libp = json.load(f)["liberty"]
+    for name in ("pe_unit_g4", "preproc_lane_b8", "state_predictor"):
+        x = u.get(name, {})
+        sim = x.get("power_sim")
+        check(sim is not None and x["power"]["method"] == "simulated", f"{name}: power from the simulated stream")
+        if not sim:
+            continue
+        print(f"  {name}: {sim['total_w'] * 1e3:.4f} mW simulated, {x['power_propagated']['total_w'] * 1e3:.4f} mW "
+              f"propagated; {sim['stream_desc']}")
+        check(sim["cycles"] >= 100, f"{name}: {sim['cycles']} cycles simulated")
+        check(sim["instances_without_activity"] == 0,
+              f"{name}: every instance with an output found in the VCD ({sim['instances_without_activity']} not)")
+        prefix = os.path.join(work, "small", name)
+        pa = power_sim.parse_instance_power(prefix + ".power_a.txt")
+        pb = power_sim.parse_instance_power(prefix + ".power_b.txt")
+        lo = sum(sum(v) for v in pa.values())
+        hi = sum(sum(v) for v in pb.values())
+        check(lo < sim["total_w"] < hi, f"{name}: {sim['total_w']:.3e} W between no activity {lo:.3e} and one "
+              f"transition per cycle {hi:.3e}")
+        tog = {}
+        with open(os.path.join(prefix + ".power_sim", "toggles.txt")) as f:
+            for line in f:
+                n, c = line.split()
+                tog[n] = int(c)
+        summ = liberty.summarize(libp, liberty.read_text(libp))
+        again, _, _ = power_sim.combine(power_sim.instance_outputs(prefix + ".v", summ), tog, sim["cycles"], pa, pb)
+        check(abs(again["total_w"] - sim["total_w"]) <= 1e-9 * sim["total_w"],
+              f"{name}: power rebuilt from the kept toggle counts")
+    pe = u.get("pe_unit_g4", {}).get("power_sim")
+    if pe:
+        check("paper mix 35.8/59.3/4.9" in pe["stream_desc"] and "seed 1" in pe["stream_desc"],
+              "the PE stream names the paper's block mix and its seed")
+        with open(os.path.join(work, "small", "pe_unit_g4.power_sim", "stream.txt")) as f:
+            beats = [ln.split() for ln in f.read().split("\n")[2:] if ln.strip()]
+        payload = sum(1 for b in beats[pe["warmup_cycles"]:] if b[0] != "3")
+        check(pe["sram_reads"] == payload, f"weight reads {pe['sram_reads']} == payload beats after the warm-up "
+              f"{payload} (markers read nothing)")
+
+
+def t_reuse(work):
+    """--reuse keeps a netlist while the inputs' contents are unchanged, whatever their file times."""
+    d = os.path.join(work, "reuse")
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(d)
+    rtl = os.path.join(d, "synth_tiny_known.v")
+    shutil.copy(os.path.join(SYNTH, "tests", "rtl", "synth_tiny_known.v"), rtl)
+    cfg = os.path.join(d, "cfg.json")
+    with open(cfg, "w") as f:
+        json.dump({"units": [{"name": "k", "top": "synth_tiny_known", "files": [rtl]}]}, f)
+
+    def flow():
+        p = run([PY, os.path.join(SYNTH, "flow.py"), "--config", cfg, "--out", os.path.join(d, "out"), "--reuse"])
+        check(p.returncode == 0, "flow exits 0")
+        return units(d, "out")["k"]["reused_yosys_results"]
+    check(not flow(), "first run synthesizes")
+    check(flow(), "an unchanged unit is reused")
+    os.utime(rtl, None)
+    check(flow(), "a newer file time with the same contents is still reused")
+    with open(rtl, "a") as f:
+        f.write("// changed\n")
+    os.utime(rtl, (1, 1))  # an older file time must not hide the change
+    check(not flow(), "changed contents are synthesized again, even with an old file time")
 
 
 def t_liberty_sync(work):
@@ -320,7 +436,7 @@ def shared_liberty(name):
 def real_library_flow(work, lib, name_prefix, cell_models=None):
     out = os.path.join(work, "out")
     p = run([PY, os.path.join(SYNTH, "flow.py"), "--config", os.path.join(SYNTH, "config", "reallib_quick.json"),
-             "--out", out, "--liberty", lib])
+             "--out", out, "--liberty", lib] + (["--cell-models", cell_models] if cell_models else []))
     print(p.stdout + p.stderr)
     check(p.returncode == 0, "flow on the real library exits 0")
     if p.returncode != 0:
@@ -339,10 +455,17 @@ def real_library_flow(work, lib, name_prefix, cell_models=None):
           f"w_data_i arrives after the SRAM access time {pe['sta']['sram_input_delay_ns']} ns")
     check(acc["area_um2"] < pe["area_um2"], f"the accumulator-only PE ({acc['area_um2']:.0f} um2) is smaller than "
           f"the PE with its result FIFO ({pe['area_um2']:.0f} um2)")
+    for name in ("pe_unit_g2", "pe_unit_g2_acc"):
+        sim = u[name].get("power_sim")
+        check(sim is not None and sim["instances_without_activity"] == 0 and sim["sram_reads"] > 0,
+              f"{name}: power from a simulated stream, every instance annotated, weight reads counted")
     rep = run([PY, os.path.join(SYNTH, "report.py"), "--units", os.path.join(out, "units.json")])
     print(rep.stdout + rep.stderr)
     check(rep.returncode == 0 and f"Library: {data['library']['name']}" in rep.stdout
           and "Total, paper-eq. PE" in rep.stdout, "the table prints with the library's name")
+    check("logic power simulated on pe_unit_g2: paper mix 35.8/59.3/4.9" in rep.stdout
+          and "sensitivity, propagated" in rep.stdout and "reads per bank per cycle" in rep.stdout,
+          "the power lines name their stream, the propagated figure is a sensitivity line, SRAM reads simulated")
     extra = ["--cell-models", cell_models] if cell_models else []
     for unit in ("synth_tiny_counter", "pe_unit_g2", "pe_unit_g2_acc"):
         g = gls(work, "out", unit, ["--cycles", "400"] + extra, {"SPECVLA_SEEDS": "2"})
@@ -376,7 +499,8 @@ def t_osu018(work):
 
 CHECKS = {"run_flow": t_run_flow, "hand_count": t_hand_count, "gls_tiny": t_gls_tiny, "gls_real": t_gls_real,
           "liberty_sync": t_liberty_sync, "models": t_models, "report": t_report, "scaling": t_scaling,
-          "full": t_full, "liberty_reader": t_liberty_reader, "sky130": t_sky130, "osu018": t_osu018}
+          "full": t_full, "liberty_reader": t_liberty_reader, "sky130": t_sky130, "osu018": t_osu018,
+          "power_sim": t_power_sim, "reuse": t_reuse}
 
 
 def main():

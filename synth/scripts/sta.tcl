@@ -3,6 +3,8 @@
 #   lib netlist top clk_port period_ns activity out_load_pf report_prefix
 #   wire_load (a wire_load group of the library, or empty: none)
 #   sram_ports sram_access_ns (inputs fed by an SRAM read port, and its access time)
+#   inst_power (1: also the per-instance reports synth/power_sim.py combines
+#               with a simulation's toggle counts)
 # Constraints (docs/synth.md "Timing"): one ideal clock on clk_port; the inputs
 # in sram_ports arrive sram_access_ns after the clock edge (the SRAM model's
 # access time), every other input at the edge, and every output is captured at
@@ -46,3 +48,14 @@ close $f
 # clock toggles twice per period.
 set_power_activity -input -activity $activity -duty 0.5
 report_power -digits 8 > ${report_prefix}.power.txt
+
+# Per-instance power at activity 0 (A: leakage and clock-pin internal power;
+# clock pins always toggle twice per period) and at one transition per cycle
+# on every other pin (B). synth/power_sim.py scales B - A per instance with
+# the measured transitions per cycle of its outputs (docs/synth.md "Power").
+if {$inst_power} {
+  set_power_activity -global -activity 0.0 -duty 0.5
+  report_power -digits 10 -instances [get_cells *] > ${report_prefix}.power_a.txt
+  set_power_activity -global -activity 1.0 -duty 0.5
+  report_power -digits 10 -instances [get_cells *] > ${report_prefix}.power_b.txt
+}

@@ -3,15 +3,21 @@
 # configurations; the other quick checks read its results.
 set(_synth_work ${PROJECT_BINARY_DIR}/synth-test)
 set(_synth_py /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/test_synth_flow.py)
+# The simulated-activity power (synth/power_sim.py) takes its streams from this tool.
+set(_synth_env "SPECVLA_STREAM_TOOL=$<TARGET_FILE:specvla_icarus_vectors>")
 add_test(NAME synth_run_flow COMMAND ${_synth_py} run_flow ${_synth_work})
-set_tests_properties(synth_run_flow PROPERTIES LABELS "quick;synth" FIXTURES_SETUP synth_results TIMEOUT 1800)
-foreach(_c hand_count gls_tiny gls_real liberty_sync report scaling)
+set_tests_properties(synth_run_flow PROPERTIES LABELS "quick;synth" FIXTURES_SETUP synth_results TIMEOUT 1800
+                     ENVIRONMENT "${_synth_env}")
+foreach(_c hand_count gls_tiny gls_real liberty_sync report scaling power_sim)
   add_test(NAME synth_${_c} COMMAND ${_synth_py} ${_c} ${_synth_work})
   set_tests_properties(synth_${_c} PROPERTIES LABELS "quick;synth" FIXTURES_REQUIRED synth_results TIMEOUT 1200)
 endforeach()
+add_test(NAME synth_reuse COMMAND ${_synth_py} reuse ${PROJECT_BINARY_DIR}/synth-test-reuse)
+set_tests_properties(synth_reuse PROPERTIES LABELS "quick;synth" TIMEOUT 120)
 add_test(NAME synth_models COMMAND ${_synth_py} models ${_synth_work})
 set_tests_properties(synth_models PROPERTIES LABELS "quick;synth" TIMEOUT 60)
 add_test(NAME synth_full_table COMMAND ${_synth_py} full ${PROJECT_BINARY_DIR}/synth-long)
+set_tests_properties(synth_full_table PROPERTIES ENVIRONMENT "${_synth_env}")
 set_tests_properties(synth_full_table PROPERTIES LABELS "long;synth" TIMEOUT 7200)
 add_test(NAME synth_liberty_reader COMMAND ${_synth_py} liberty_reader ${PROJECT_BINARY_DIR}/synth-test-lib)
 set_tests_properties(synth_liberty_reader PROPERTIES LABELS "quick;synth" TIMEOUT 120)
@@ -19,5 +25,6 @@ set_tests_properties(synth_liberty_reader PROPERTIES LABELS "quick;synth" TIMEOU
 # osu018 from scripts/setup.sh osu018 (skipped if not fetched).
 foreach(_lib sky130 osu018)
   add_test(NAME synth_${_lib} COMMAND ${_synth_py} ${_lib} ${PROJECT_BINARY_DIR}/synth-test-${_lib})
-  set_tests_properties(synth_${_lib} PROPERTIES LABELS "quick;synth" SKIP_RETURN_CODE 77 TIMEOUT 1200)
+  set_tests_properties(synth_${_lib} PROPERTIES LABELS "quick;synth" SKIP_RETURN_CODE 77 TIMEOUT 1200
+                       ENVIRONMENT "${_synth_env}")
 endforeach()
