@@ -233,64 +233,65 @@ def _norm(name):
 
 
 def vcd_toggles(path):
-    """{net bit name: transitions}, and the number of dumped time steps."""
-    ids = {}       # code -> [(name, lsb-first bit names)]
+    """{net bit name: 0/1 transitions} of the nets in scope u_gl of a VCD."""
+    ids = {}       # code -> list of bit-name lists (LSB first; aliases share a code)
     scope = []
-    toggles = {}
-    last = {}
     with open(path) as f:
-        header = True
         for line in f:
-            if header:
-                t = line.split()
-                if not t:
-                    continue
-                if t[0] == "$scope":
-                    scope.append(t[2])
-                elif t[0] == "$upscope":
-                    scope.pop()
-                elif t[0] == "$var" and scope and scope[-1] == "u_gl":
-                    width, code, name = int(t[2]), t[3], _norm(t[4])
-                    rng = t[5] if len(t) > 6 and t[5].startswith("[") else None
-                    if width == 1:
-                        bits = [name if not rng else f"{name}{rng}"]
-                    else:
-                        m = re.match(r"\[(-?\d+):(-?\d+)\]", rng or "")
-                        hi, lo = (int(m.group(1)), int(m.group(2))) if m else (width - 1, 0)
-                        step = 1 if hi >= lo else -1
-                        bits = [f"{name}[{i}]" for i in range(lo, hi + step, step)]
-                    ids.setdefault(code, []).append(bits)
-                elif t[0] == "$enddefinitions":
-                    header = False
+            t = line.split()
+            if not t:
                 continue
+            if t[0] == "$scope":
+                scope.append(t[2])
+            elif t[0] == "$upscope":
+                scope.pop()
+            elif t[0] == "$var" and scope and scope[-1] == "u_gl":
+                width, code, name = int(t[2]), t[3], _norm(t[4])
+                rng = t[5] if len(t) > 6 and t[5].startswith("[") else None
+                m = re.match(r"\[(-?\d+)(?::(-?\d+))?\]", rng or "")
+                if m:
+                    hi = int(m.group(1))
+                    lo = int(m.group(2)) if m.group(2) is not None else hi
+                    step = 1 if hi >= lo else -1
+                    bits = [f"{name}[{i}]" for i in range(lo, hi + step, step)]
+                else:
+                    bits = [name] if width == 1 else [f"{name}[{i}]" for i in range(width)]
+                ids.setdefault(code, []).append(bits)
+            elif t[0] == "$enddefinitions":
+                break
+        counts = {code: [0] * len(v[0]) for code, v in ids.items()}
+        last = {}
+        for line in f:
             c = line[0] if line else ""
-            if c in "01xzXZ":
-                code, val = line[1:].strip(), line[0]
-                _change(ids, last, toggles, code, val)
+            if c == "0" or c == "1":
+                code = line[1:].rstrip("\n")
+                old = last.get(code)
+                last[code] = c
+                if old is not None and old != c and (old == "0" or old == "1") and code in counts:
+                    counts[code][0] += 1
+            elif c in "xzXZ":
+                last[line[1:].rstrip("\n")] = "x"
             elif c == "b":
                 val, code = line[1:].split()
-                _change(ids, last, toggles, code, val)
+                if code not in counts:
+                    continue
+                w = len(counts[code])
+                val = val.rjust(w, "0" if val[0] in "01" else val[0])[-w:]
+                old = last.get(code)
+                last[code] = val
+                if old is None or len(old) != w:
+                    continue
+                cnt = counts[code]
+                for i in range(w):
+                    a, b = old[w - 1 - i], val[w - 1 - i]
+                    if a != b and a in "01" and b in "01":
+                        cnt[i] += 1
+    toggles = {}
+    for code, lists in ids.items():
+        for bits in lists:
+            for i, n in enumerate(bits):
+                toggles[n] = counts[code][i]
     return toggles
-
-
-def _change(ids, last, toggles, code, val):
-    if code not in ids:
-        return
-    bits = ids[code]
-    w = len(bits[0])
-    val = val.rjust(w, "0" if val[0] in "01" else val[0])[-w:]
-    old = last.get(code)
-    last[code] = val
-    if old is None:
-        for names in bits:
-            for n in names:
-                toggles.setdefault(n, 0)
-        return
-    for i in range(w):
-        a, b = old[w - 1 - i], val[w - 1 - i]
-        if a != b and a in "01" and b in "01":
-            for names in bits:
-                toggles[names[i]] = toggles.get(names[i], 0) + 1
 
 
 _INST = re.compile(r"^\s*(\\?\S+)\s+(\\?\S+)\s*\((.*?)\);", re.S | re.M)

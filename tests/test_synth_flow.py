@@ -74,11 +74,13 @@ def units(work, cfg):
 
 def t_run_flow(work):
     # the quick suite skips the preprocessing hierarchical/flat pair (minutes on
-    # a loaded 2-core machine); make synth runs the whole small configuration
+    # a loaded 2-core machine); make synth runs the whole small configuration.
+    # --reuse: a rerun in the same build keeps netlists whose inputs' contents
+    # are unchanged (buffering, STA and power are redone); a fresh build synthesizes.
     quick_small = ["pe_unit_g4", "pe_line_small", "pe_line_small_flat", "preproc_lane_b8", "state_predictor"]
     for cfg in ("selftest", "small"):
         p = run([PY, os.path.join(SYNTH, "flow.py"), "--config", os.path.join(SYNTH, "config", cfg + ".json"),
-                 "--out", os.path.join(work, cfg)] + (["--only"] + quick_small if cfg == "small" else []))
+                 "--out", os.path.join(work, cfg), "--reuse"] + (["--only"] + quick_small if cfg == "small" else []))
         print(p.stdout + p.stderr)
         check(p.returncode == 0, f"flow on the {cfg} configuration exits 0")
 
