@@ -360,6 +360,7 @@ def simulate(unit_res, unit_cfg, data, summary, prefix, tool, seed, params, cell
     kind = unit_cfg["stream"]
     if kind not in STREAMS:
         raise PowerSimError(f"unit {unit_res['name']}: unknown stream {kind!r} (have {sorted(STREAMS)})")
+    prefix = os.path.abspath(prefix)  # the simulator runs inside the work folder
     work = prefix + ".power_sim"
     os.makedirs(work, exist_ok=True)
     netlist = prefix + ".v"
