@@ -19,7 +19,7 @@ done
 import json, sys
 j = json.load(open(sys.argv[1]))
 assert len(j["suites"]) == 7, len(j["suites"])
-assert all(len(s["summaries"]) == 6 for s in j["suites"])
+assert all(len(s["summaries"]) == 7 for s in j["suites"])  # v1-v4, v5 per hardware scenario (2), corki
 assert set(j["sweeps"]) == {"ts", "td", "tz", "th", "L"}, j["sweeps"].keys()
 PY
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then

@@ -4,6 +4,7 @@
 // tables (the README's main job, `make demo`). See docs/sw.md "CLI".
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -494,9 +495,13 @@ int main(int argc, char** argv) {
     const PolicyFactory pf = [&](TaskEnv& e, const PolicyParams& p) { return pol.make(e, p); };
 
     Progress prog;
-    if (run_table) prog.total += static_cast<int>(table_suites.size() * cfg.modes.size()) * cfg.episodes;
+    // v5 runs once per hardware scenario (evaluate_suite), so it counts that many times.
+    const size_t v5_runs = std::max<size_t>(1, hwv.size());
+    size_t table_runs = 0;
+    for (const auto& m : cfg.modes) table_runs += m == "v5" ? v5_runs : 1;
+    if (run_table) prog.total += static_cast<int>(table_suites.size() * table_runs) * cfg.episodes;
     for (const auto& sw : sweeps)
-      prog.total += static_cast<int>(cfg.suites.size() * (1 + sweep_values(sw).size())) * cfg.episodes;
+      prog.total += static_cast<int>(cfg.suites.size() * (1 + sweep_values(sw).size() * v5_runs)) * cfg.episodes;
     auto progress = [&](const std::string& w) { prog(w); };
 
     std::vector<SuiteResult> results;

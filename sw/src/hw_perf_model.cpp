@@ -27,9 +27,23 @@ double PerfModelHwTiming::svla_seconds(const std::vector<LinearShape>& layers, c
 double PerfModelHwTiming::svla_seconds(const std::vector<LinearShape>& layers,
                                        const std::vector<BlockStats>& per_layer) const {
   double t = p_.host_link_us * 1e-6;
+  // A paper-size call repeats a few layer shapes with the same block mix (224 layers, 7
+  // shapes): each distinct (shape, mix) is timed once; the sum is the same as layer by layer.
+  struct Seen {
+    LinearShape s;
+    BlockStats st;
+    double seconds;
+  };
+  std::vector<Seen> seen;
   for (size_t i = 0; i < layers.size(); ++i) {
     const BlockStats st = i < per_layer.size() ? per_layer[i] : BlockStats{0, 0, 1};  // dense: every block high
-    t += layer(layers[i], st).seconds + p_.regs_per_layer * p_.reg_write_ns * 1e-9;
+    const LinearShape& s = layers[i];
+    auto it = std::find_if(seen.begin(), seen.end(), [&](const Seen& x) {
+      return x.s.n == s.n && x.s.k == s.k && x.s.m == s.m && x.st.zero == st.zero && x.st.low == st.low &&
+             x.st.high == st.high;
+    });
+    if (it == seen.end()) it = seen.insert(seen.end(), Seen{s, st, layer(s, st).seconds});
+    t += it->seconds + p_.regs_per_layer * p_.reg_write_ns * 1e-9;
   }
   return t;
 }
