@@ -48,6 +48,24 @@ void random_layers(uint64_t base, int count, Mem kind) {
   }
 }
 
+// A one-layer workload (JSON) through the paper-size RTL, memory latency 30,
+// every frame bit-exact against the golden model (run_sequence; checked
+// here, with one step per frame); w gets the parsed workload.
+wl::SequenceReport run_full(const char* json, const std::string& name, uint64_t net_seed, wl::Workload& w) {
+  w = wl::parse_workload(json, name);
+  MemTiming mt;
+  mt.latency = 30;
+  w.hw = hw_of(w.hw.top, mt);
+  const auto net = wl::make_network(w, net_seed);
+  const auto frames = wl::generate_frames(w.gen, w.tokens, w.layers[0].k);
+  TopEngine<Vtop_full> rtl(name, w.hw.top, mt, false, false);
+  const wl::Engine e = rtl.engine();
+  wl::SequenceReport rep = wl::run_sequence(w, net, frames, &e);
+  EXPECT_TRUE(rep.mismatch.empty()) << name << ": " << rep.mismatch;
+  EXPECT_EQ(rep.steps.size(), frames.size()) << name;
+  return rep;
+}
+
 }  // namespace
 
 TEST(TopFull, RandomLayers) { random_layers(9000, 6, Mem::Latency); }
@@ -60,26 +78,40 @@ TEST(TopFull, RandomLayersNoisyMemory) { random_layers(9200, 3, Mem::Noisy); }
 // Three frames (a refresh, then two steady ones), every pass bit-exact, the
 // summed cycles equal to the model's.
 TEST(TopFull, DownProjKSplit) {
-  wl::Workload w = wl::parse_workload(
+  wl::Workload w;
+  const wl::SequenceReport rep = run_full(
       R"({"name": "downproj_slice", "tokens": 2, "layers": [{"name": "down_proj", "k": 11008, "m": 64}],
           "frames": {"generator": {"count": 3, "seed": 5, "drift": 0.01, "sparse": 0.1, "jump": 0.6}},
           "hw": {"dram": "ideal"}})",
-      "TopFull.DownProjKSplit");
-  MemTiming mt;
-  mt.latency = 30;
-  w.hw = hw_of(w.hw.top, mt);
-  const auto net = wl::make_network(w, 5);
-  const auto frames = wl::generate_frames(w.gen, w.tokens, w.layers[0].k);
-  TopEngine<Vtop_full> rtl("top_full_ksplit", w.hw.top, mt, false, false);
-  const wl::Engine e = rtl.engine();
-  const wl::SequenceReport rep = wl::run_sequence(w, net, frames, &e);
-  ASSERT_TRUE(rep.mismatch.empty()) << rep.mismatch;
-  ASSERT_EQ(rep.steps.size(), frames.size());
+      "top_full_ksplit", 5, w);
   for (const auto& s : rep.steps) {
     EXPECT_EQ(s.k_parts, 2);
     const double err = (static_cast<double>(s.timing.cycles) - s.rtl_cycles) / s.rtl_cycles;
     fmt::print("[perf] down_proj K split frame {}{}: rtl {} model {} err {:+.2f}%; blocks zero {} low {} high {}\n",
                s.frame, s.refresh ? " (refresh)" : "", s.rtl_cycles, s.timing.cycles, 100 * err, s.zero, s.low, s.high);
     EXPECT_EQ(err, 0.0) << "frame " << s.frame;
+  }
+}
+
+// A paper-size layer with several row groups and several tiles (issue 12):
+// 32 tokens x K 2048 -> 96 outputs (3 tiles) through the 8 KB block buffer
+// with condensed groups (a worst-case group would be 3 rows; the condensed
+// ones hold more). Three frames, every Y_t bit-exact, cycles equal to the
+// model's; the groups and tiles the run used are printed and checked.
+TEST(TopFull, GroupsAndTiles) {
+  wl::Workload w;
+  const wl::SequenceReport rep = run_full(
+      R"({"name": "groups_tiles", "tokens": 32, "layers": [{"name": "fc", "k": 2048, "m": 96}],
+          "frames": {"generator": {"count": 3, "seed": 7, "drift": 0.01, "sparse": 0.3, "jump": 0.1}},
+          "hw": {"dram": "ideal"}})",
+      "top_full_groups_tiles", 7, w);
+  for (const auto& s : rep.steps) {
+    fmt::print("[perf] groups_tiles frame {}{}: {} groups of <= {} rows (worst case {}), {} tiles, {}: rtl {} model {}\n",
+               s.frame, s.refresh ? " (refresh)" : "", s.timing.groups, s.timing.grp_rows,
+               max_group_rows(64, w.hw.top), s.timing.tiles, s.timing.tile_outer ? "tile outer" : "group outer",
+               s.rtl_cycles, s.timing.cycles);
+    EXPECT_GE(s.timing.groups, 2) << "frame " << s.frame;
+    EXPECT_GE(s.timing.tiles, 2) << "frame " << s.frame;
+    EXPECT_EQ(s.timing.cycles, static_cast<int64_t>(s.rtl_cycles)) << "frame " << s.frame;
   }
 }
