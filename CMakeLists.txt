@@ -21,6 +21,8 @@ find_package(benchmark QUIET)
 
 include(cmake/specvla_params.cmake)
 include(cmake/specvla_verilate.cmake)
+include(cmake/specvla_warnings.cmake)
+include(cmake/specvla_sanitize.cmake)
 
 enable_testing()
 # Default suite: `ctest -LE long`. Long regressions carry the label "long"; their
@@ -30,9 +32,15 @@ option(SPECVLA_LONG "Build the long regressions (full-size configurations)" OFF)
 
 add_subdirectory(model)
 add_subdirectory(tb)
-foreach(_d sw bench synth)
+foreach(_d sw bench synth fuzz)
   if(EXISTS "${PROJECT_SOURCE_DIR}/${_d}/CMakeLists.txt")
     add_subdirectory(${_d})
   endif()
 endforeach()
 add_subdirectory(tests)
+
+# -Wall -Wextra -Werror on every project target (not on Verilator's output);
+# in the sanitizer build, the sanitize tests and the targets left out.
+specvla_project_targets("${PROJECT_SOURCE_DIR}" _specvla_targets)
+specvla_apply_warnings("${_specvla_targets}")
+specvla_sanitize_targets("${_specvla_targets}")

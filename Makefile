@@ -7,8 +7,11 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 LONG  ?= OFF
 CTEST  = ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+# Sanitizer + fuzzing build (cmake/specvla_sanitize.cmake): Clang, ASan + UBSan, no RTL.
+SAN_BUILD ?= build-asan
+SAN_CXX   ?= clang++-14
 
-.PHONY: all help setup configure build test test-long lint demo bench synth synth-osu018 clean
+.PHONY: all help setup configure build test test-long test-sanitize sanitize-build lint demo bench synth synth-osu018 clean format format-check
 
 all: build ## same as build
 
@@ -24,15 +27,26 @@ configure: setup ## configure the CMake build (directory BUILD, default build/)
 build: configure ## build everything: libraries, Verilated models, tests, benchmarks, tools
 	@cmake --build $(BUILD) -j$(JOBS)
 
-# The default suite (everything not labelled "long").
-test: build ## build everything, then the default test suite (ctest -LE long)
+# The default suite (everything not labelled "long"), then the sanitizer build's
+# model / host-software tests and short fuzz runs.
+test: build ## build everything, the default test suite (ctest -LE long), then make test-sanitize
 	@$(CTEST) -LE long
+	@$(MAKE) --no-print-directory test-sanitize
+
+sanitize-build: setup ## configure + build build-asan (clang++-14, ASan + UBSan, no RTL, libFuzzer targets)
+	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=$(SAN_CXX) -DSPECVLA_SANITIZE=ON >/dev/null
+	@cmake --build $(SAN_BUILD) -j$(JOBS)
+
+# ASan + UBSan: model and host-software tests (label sanitize), fuzz replays and short fuzz runs (label fuzz).
+test-sanitize: sanitize-build ## ASan + UBSan model/sw tests (label sanitize), fuzz replays + short fuzz runs
+	@ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS) -L "sanitize|fuzz" -LE long
 
 # Long regressions: full-size configurations, 10^6+ block sweeps.
-test-long: setup ## long regressions: full-size configurations, 2x10^6-block sweeps, 500-seed runs (label "long")
+test-long: sanitize-build ## long regressions (label "long"): full-size configurations, 2x10^6-block sweeps, 500-seed runs, 10^6-execution fuzz runs
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DSPECVLA_LONG=ON >/dev/null
 	@cmake --build $(BUILD) -j$(JOBS)
 	@$(CTEST) -L long
+	@ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS) -L long -R "^fuzz_"
 
 lint: setup ## verilator --lint-only, yosys and iverilog on every rtl/*.v
 	@bash scripts/lint_rtl.sh
@@ -50,5 +64,13 @@ synth: build ## area / power / Fmax table (build/synth/synth_report.{txt,json})
 synth-osu018: build ## the same table on the OSU 0.18 um cells (fetched by scripts/setup.sh osu018)
 	@d=$$(bash scripts/setup.sh osu018) && LIBERTY=$$d/osu018_stdcells.lib cmake --build $(BUILD) --target synth
 
-clean: ## remove the build directory
-	rm -rf $(BUILD)
+# C++ formatting (.clang-format) of the lines changed since FORMAT_BASE (default: uncommitted).
+FORMAT_BASE ?= HEAD
+format-check: setup ## clang-format check of the C++ lines changed since FORMAT_BASE (default HEAD)
+	@bash scripts/format.sh --check $(FORMAT_BASE)
+
+format: setup ## clang-format the C++ lines changed since FORMAT_BASE (default HEAD)
+	@bash scripts/format.sh $(FORMAT_BASE)
+
+clean: ## remove the build directories (BUILD and SAN_BUILD)
+	rm -rf $(BUILD) $(SAN_BUILD)

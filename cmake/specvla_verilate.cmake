@@ -16,6 +16,13 @@ function(specvla_verilate target)
   if(NOT A_PREFIX)
     set(A_PREFIX "V${A_TOP}")
   endif()
+  if(SPECVLA_NO_RTL)
+    # Sanitizer build (cmake/specvla_sanitize.cmake): no Verilator run; targets
+    # that link this placeholder are left out of the build.
+    add_library(${target} INTERFACE)
+    set_target_properties(${target} PROPERTIES SPECVLA_RTL_PLACEHOLDER ON)
+    return()
+  endif()
   add_library(${target} STATIC)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   verilate(${target}
@@ -28,4 +35,9 @@ function(specvla_verilate target)
     OPT_FAST -O2
     ${_threads})
   target_link_libraries(${target} PUBLIC Threads::Threads)
+  # Generated code: no project warning flags (cmake/specvla_warnings.cmake), and
+  # its headers are system headers for the harnesses that include them.
+  set_target_properties(${target} PROPERTIES SPECVLA_GENERATED ON)
+  get_target_property(_inc ${target} INTERFACE_INCLUDE_DIRECTORIES)
+  set_property(TARGET ${target} APPEND PROPERTY INTERFACE_SYSTEM_INCLUDE_DIRECTORIES ${_inc})
 endfunction()

@@ -4,4 +4,3 @@ add_library(specvla_model STATIC ${SPECVLA_MODEL_SOURCES})
 target_include_directories(specvla_model PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}/include" "${SPECVLA_GEN_DIR}")
 target_link_libraries(specvla_model PUBLIC Eigen3::Eigen fmt::fmt)
-target_compile_options(specvla_model PRIVATE -Wall -Wextra)

@@ -44,6 +44,11 @@ REQ=(
   "nlohmann-json3-dev:/usr/include/nlohmann/json.hpp"
   "libcli11-dev:/usr/include/CLI/CLI.hpp"
   "python3-matplotlib:/usr/lib/python3/dist-packages/matplotlib/__init__.py"
+  # formatting (make format-check), libFuzzer targets (fuzz/), sharded regressions (scripts/regress)
+  "clang-format:/usr/bin/clang-format"
+  "clang-14:/usr/bin/clang++-14"
+  "libclang-rt-14-dev:/usr/lib/llvm-14/lib/clang/14.0.6/lib/linux/libclang_rt.fuzzer-x86_64.a"
+  "parallel:/usr/bin/parallel"
 )
 # Optional: installed as root (so CI builds and tests them), only reported otherwise;
 # the build detects them and works without (docs/sw.md "MuJoCo backend").

@@ -4,9 +4,9 @@ file(GLOB SPECVLA_SW_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/
 add_library(specvla_sw STATIC ${SPECVLA_SW_SOURCES})
 target_include_directories(specvla_sw PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(specvla_sw PUBLIC specvla_model Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_options(specvla_sw PRIVATE -Wall -Wextra)
 # The shipped policy weights (sw/data/policy.bin) are found from the source tree.
 target_compile_definitions(specvla_sw PRIVATE SPECVLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(specvla_sw PRIVATE CLI11::CLI11)  # sw/src/cli.cpp
 
 # Optional MuJoCo physics backend (docs/sw.md "MuJoCo backend"; Debian libmujoco-dev,
 # which scripts/setup.sh installs). AUTO: built when found; ON: required; OFF: never.

@@ -9,7 +9,6 @@ add_library(specvla_tb_cosim STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/cosim_run.cpp)
 target_link_libraries(specvla_tb_cosim PUBLIC specvla_tb_common specvla_sw specvla_vstate_predictor
   specvla_vpreproc_l2 vpe_array_l2p4)
-target_compile_options(specvla_tb_cosim PRIVATE -Wall -Wextra)
 
 add_executable(specvla_cosim ${CMAKE_CURRENT_SOURCE_DIR}/specvla_cosim.cpp)
 target_link_libraries(specvla_cosim PRIVATE specvla_tb_cosim CLI11::CLI11)

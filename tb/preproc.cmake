@@ -14,7 +14,6 @@ specvla_verilate(specvla_vpreproc_l8 TOP preproc PREFIX Vpreproc_l8
 
 add_library(specvla_tb_preproc STATIC ${CMAKE_CURRENT_SOURCE_DIR}/preproc_stim.cpp)
 target_link_libraries(specvla_tb_preproc PUBLIC specvla_tb_common)
-target_compile_options(specvla_tb_preproc PRIVATE -Wall -Wextra)
 
 add_executable(preproc_demo ${CMAKE_CURRENT_SOURCE_DIR}/preproc_demo.cpp)
 target_link_libraries(preproc_demo PRIVATE specvla_tb_preproc specvla_vpreproc_l8 CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -5,4 +5,3 @@ specvla_verilate(specvla_vstate_predictor TOP state_predictor PREFIX Vstate_pred
 
 add_library(specvla_tb_state_predictor STATIC ${CMAKE_CURRENT_SOURCE_DIR}/state_predictor_harness.cpp)
 target_link_libraries(specvla_tb_state_predictor PUBLIC specvla_tb_common specvla_vstate_predictor)
-target_compile_options(specvla_tb_state_predictor PRIVATE -Wall -Wextra)

@@ -33,7 +33,6 @@ endif()
 
 add_library(specvla_tb_top STATIC ${CMAKE_CURRENT_SOURCE_DIR}/top_mem.cpp)
 target_link_libraries(specvla_tb_top PUBLIC specvla_tb_common)
-target_compile_options(specvla_tb_top PRIVATE -Wall -Wextra)
 
 
 add_executable(specvla_workload ${CMAKE_CURRENT_SOURCE_DIR}/specvla_workload.cpp)

@@ -8,3 +8,5 @@ list(SORT SPECVLA_TEST_FRAGMENTS)
 foreach(_f IN LISTS SPECVLA_TEST_FRAGMENTS)
   include(${_f})
 endforeach()
+# Sanitizer build: the model / host-software script tests also carry label sanitize.
+specvla_sanitize_script_tests()

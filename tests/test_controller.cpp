@@ -78,7 +78,9 @@ TEST(Controller, DecisionsMatchThePaperFormulas) {
         close_call |= std::fabs(dist - t_d) <= eps_s;
         o.objects.push_back(s);
       }
-      if (!close_call) ASSERT_EQ(sp.active(o), o.gripper_state == 1 || near);
+      if (!close_call) {
+        ASSERT_EQ(sp.active(o), o.gripper_state == 1 || near);
+      }
     }
     EXPECT_GT(checked, 300);
   }

@@ -183,19 +183,31 @@ TEST(Dataflow, TimelineInvariants) {
         for (size_t i = 0; i < iv.size(); ++i) {
           sum += iv[i].t1 - iv[i].t0;
           if (iv[i].wasted) wasted += iv[i].t1 - iv[i].t0;
-          if (i) ASSERT_LE(iv[i - 1].t1, iv[i].t0 + 1e-12) << resource_name(res) << " overlaps at " << iv[i].t0;
+          if (i) {
+            ASSERT_LE(iv[i - 1].t1, iv[i].t0 + 1e-12) << resource_name(res) << " overlaps at " << iv[i].t0;
+          }
           ASSERT_LE(iv[i].t1, st.wall_s + 1e-12);
         }
         EXPECT_NEAR(sum, st.busy[res], 1e-9);
         EXPECT_NEAR(wasted, st.wasted[res], 1e-9);
       }
       EXPECT_NEAR(st.busy[ROBOT], st.env_steps * r.dp.period_s, 1e-9);
-      if (m != Mode::V4 && m != Mode::V5) EXPECT_EQ(st.rollbacks, 0);
+      if (m != Mode::V4 && m != Mode::V5) {
+        EXPECT_EQ(st.rollbacks, 0);
+      }
       // Only speculation wastes work (and corki's last streamed inference when the episode ends).
-      if (m != Mode::V4 && m != Mode::V5 && m != Mode::Corki) EXPECT_EQ(st.wasted[GPU1], 0.0);
-      if (m == Mode::Corki) EXPECT_LE(st.wasted[GPU1], r.tv() + 1e-12);
-      if (m != Mode::V4) EXPECT_EQ(st.busy[GPU2], 0.0);
-      if (m != Mode::V5) EXPECT_EQ(st.busy[HWM], 0.0);
+      if (m != Mode::V4 && m != Mode::V5 && m != Mode::Corki) {
+        EXPECT_EQ(st.wasted[GPU1], 0.0);
+      }
+      if (m == Mode::Corki) {
+        EXPECT_LE(st.wasted[GPU1], r.tv() + 1e-12);
+      }
+      if (m != Mode::V4) {
+        EXPECT_EQ(st.busy[GPU2], 0.0);
+      }
+      if (m != Mode::V5) {
+        EXPECT_EQ(st.busy[HWM], 0.0);
+      }
       EXPECT_EQ(st.active + st.inactive, st.committed);
     }
   }
@@ -224,7 +236,9 @@ TEST(Dataflow, StepHookReportsEveryRobotStep) {
         ASSERT_TRUE(e.predicted && e.expected);
         EXPECT_EQ(e.executed.v, e.predicted->v);  // v5 executes the action while verifying it
       }
-      if (e.rollback) EXPECT_FALSE(e.predicted.has_value());
+      if (e.rollback) {
+        EXPECT_FALSE(e.predicted.has_value());
+      }
     };
     r.env.reset(seed);
     const auto st = run_episode(Mode::V5, r.env, r.vla, r.svla, r.sp(1.0, 0.2), r.pf, r.dp, nullptr, hook);
@@ -235,7 +249,9 @@ TEST(Dataflow, StepHookReportsEveryRobotStep) {
     EXPECT_EQ(with_frame, st.svla_frames);
     total_rollbacks += rollbacks;
   }
-  if (testing::test_seeds(200, 6).size() > 1) EXPECT_GT(total_rollbacks, 0);  // the rollback path was exercised
+  if (testing::test_seeds(200, 6).size() > 1) {  // the rollback path was exercised
+    EXPECT_GT(total_rollbacks, 0);
+  }
 }
 
 // Per-layer statistics reported by the sVLA drive its timing (layers it does not

@@ -191,7 +191,9 @@ TEST(Svla, InterfaceStartsEpisodesDenseAndReportsBlockStats) {
         ASSERT_TRUE(std::isfinite(f.v[d]));
       }
       const SvlaFrameStats& st = sv.last_stats();
-      if (t == 0) EXPECT_TRUE(st.refresh) << "episode " << ep << " must start dense";
+      if (t == 0) {
+        EXPECT_TRUE(st.refresh) << "episode " << ep << " must start dense";
+      }
       refreshes += st.refresh;
       if (!st.refresh) {
         EXPECT_NEAR(st.frac_zero() + st.frac_low() + st.frac_high(), 1.0, 1e-12);

@@ -3,6 +3,7 @@
 //
 //   SPECVLA_SEED=<n>   replay one seed of the randomized tests (seed is printed)
 //   SPECVLA_SEEDS=<k>  number of seeds
+//   SPECVLA_BLOCKS_PER_SEED=<n>  blocks per seed of the random runs (scripts/regress shards)
 // A mismatch prints seed, lane, beat index, expected and received beats, and
 // the path of an FST waveform of the failing run (random runs go without trace
 // and are replayed with trace on failure).
@@ -204,22 +205,27 @@ std::string random_seed(uint64_t seed, int lanes, int64_t min_blocks, bool trace
 template <class V>
 void run_random(int lanes, uint64_t base, uint64_t n_seeds, int64_t blocks_per_seed, int64_t min_total) {
   const auto seeds = tb::seeds(base, n_seeds);
+  // SPECVLA_BLOCKS_PER_SEED: shard size of scripts/regress (one seed per shard).
+  const int64_t per_seed = static_cast<int64_t>(
+      parse_u64(env_or("SPECVLA_BLOCKS_PER_SEED", std::to_string(blocks_per_seed)), "SPECVLA_BLOCKS_PER_SEED"));
   int64_t blocks = 0;
   uint64_t cycles = 0;
   for (uint64_t s : seeds) {
-    const std::string m = random_seed<V>(s, lanes, blocks_per_seed, false, &blocks, &cycles);
+    const std::string m = random_seed<V>(s, lanes, per_seed, false, &blocks, &cycles);
     if (!m.empty()) {
       // Replay the same (deterministic) seed with a waveform.
       int64_t b2 = 0;
       uint64_t c2 = 0;
-      const std::string m2 = random_seed<V>(s, lanes, blocks_per_seed, true, &b2, &c2);
+      const std::string m2 = random_seed<V>(s, lanes, per_seed, true, &b2, &c2);
       ADD_FAILURE() << "replay: SPECVLA_SEED=" << s << "\n" << m << (m2.empty() ? "(replay passed?!)\n" : m2);
       return;
     }
   }
   fmt::print("[preproc_rtl] lanes={} seeds={} (first {}): {} blocks, {} cycles, all bit-exact\n", lanes, seeds.size(),
              seeds.front(), blocks, cycles);
-  if (seeds.size() == n_seeds) EXPECT_GE(blocks, min_total);
+  if (seeds.size() == n_seeds && per_seed == blocks_per_seed) {
+    EXPECT_GE(blocks, min_total);
+  }
 }
 
 // Reset in mid-stream: a stream is cut off after a random number of cycles

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 #include <fmt/format.h>
 
 #include "specvla/state_predictor.hpp"
+#include "specvla/wide_mul.hpp"
 #include "state_predictor_configs.hpp"
 #include "tb_seeds.hpp"
 
@@ -102,6 +104,39 @@ TEST(StatePredictorModel, Encodings) {
     ASSERT_GT(hi, x * x - 1.0L) << t;
     ASSERT_EQ(td - 1, static_cast<uint64_t>(std::floor(x * x))) << fmt::format("t_d = {:.17g}", t);
   }
+}
+
+// The portable 64 x 64 -> 128 product behind encode_td: hand values, and where
+// the compiler offers unsigned __int128, random operands against it.
+TEST(StatePredictorModel, WideMulExact) {
+  constexpr uint64_t MAX = ~uint64_t{0};
+  static_assert(specvla::mul_64x64(MAX, MAX).hi == MAX - 1 && specvla::mul_64x64(MAX, MAX).lo == 1,
+                "(2^64-1)^2 = 2^128 - 2^65 + 1");
+  static_assert(specvla::mul_64x64(uint64_t{1} << 32, uint64_t{1} << 32).hi == 1, "2^64");
+  static_assert(specvla::mul_64x64(uint64_t{1} << 32, uint64_t{1} << 32).lo == 0, "2^64");
+  const specvla::U128 v{0x0123456789abcdefull, 0xfedcba9876543210ull};
+  EXPECT_EQ(specvla::shr_low64(v, 0), v.lo);
+  EXPECT_EQ(specvla::shr_low64(v, 4), 0xffedcba987654321ull);
+  EXPECT_EQ(specvla::shr_low64(v, 64), v.hi);
+  EXPECT_EQ(specvla::shr_low64(v, 68), 0x00123456789abcdeull);
+  EXPECT_EQ(specvla::shr_low64(v, 127), 0u);
+  EXPECT_EQ(specvla::shr_low64(v, 128), 0u);
+#ifdef __SIZEOF_INT128__
+  for (const uint64_t seed : specvla::tb::seeds(11, 1)) {
+    fmt::print("WideMulExact seed {}\n", seed);
+    std::mt19937_64 rng(seed);
+    for (int i = 0; i < 100000; ++i) {
+      const uint64_t a = rng() >> (rng() % 64), b = rng() >> (rng() % 64);
+      const int sh = static_cast<int>(rng() % 130);
+      const unsigned __int128 ref = static_cast<unsigned __int128>(a) * b;
+      const specvla::U128 got = specvla::mul_64x64(a, b);
+      const auto at = [&] { return fmt::format("seed {} a {} b {} shift {}", seed, a, b, sh); };
+      ASSERT_EQ(got.hi, static_cast<uint64_t>(ref >> 64)) << at();
+      ASSERT_EQ(got.lo, static_cast<uint64_t>(ref)) << at();
+      ASSERT_EQ(specvla::shr_low64(got, sh), sh >= 128 ? 0 : static_cast<uint64_t>(ref >> sh)) << at();
+    }
+  }
+#endif
 }
 
 TEST(StatePredictorModel, FloatReferencesByHand) {

@@ -206,7 +206,9 @@ TEST_F(TraceFile, RoundTripKeepsEveryField) {
     EXPECT_EQ(a.verify, b.verify);
     EXPECT_EQ(a.rollback, b.rollback);
     EXPECT_EQ(a.l1.has_value(), b.l1.has_value());
-    if (a.l1) EXPECT_EQ(*a.l1, *b.l1);
+    if (a.l1) {
+      EXPECT_EQ(*a.l1, *b.l1);
+    }
     EXPECT_EQ(a.refresh, b.refresh);
     EXPECT_EQ(a.features, b.features);
   }

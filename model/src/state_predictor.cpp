@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "specvla/wide_mul.hpp"
+
 namespace specvla::sp {
 
 namespace {
@@ -77,13 +79,13 @@ uint64_t encode_td(double t_d) {
   const double x = std::ldexp(t_d, param::SP_C_FRAC);  // exact
   if (x >= std::ldexp(1.0, (param::SP_THR_W + 1) / 2)) return THR_MAX;  // x^2 >= 2^44 > THR_MAX
   if (x == 0.0) return 1;
-  // x = M * 2^E with M a 53-bit integer; floor(x^2) = (M^2) >> -2E, exactly in 128 bits.
+  // x = M * 2^E with M a 53-bit integer; floor(x^2) = (M^2) >> -2E, exact in 128 bits
+  // (portable product, specvla/wide_mul.hpp).
   int e = 0;
   const double m = std::frexp(x, &e);
   const auto mant = static_cast<uint64_t>(std::ldexp(m, 53));
   const int shift = -2 * (e - 53);  // > 0 because x < 2^22
-  const unsigned __int128 sq = static_cast<unsigned __int128>(mant) * mant;
-  const uint64_t fl = shift >= 128 ? 0 : static_cast<uint64_t>(sq >> shift);
+  const uint64_t fl = shr_low64(mul_64x64(mant, mant), shift);  // < 2^44: the high bits are zero
   return std::min<uint64_t>(fl + 1, THR_MAX);
 }
 

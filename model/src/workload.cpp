@@ -10,6 +10,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "specvla/json_num.hpp"
+
 namespace specvla::wl {
 namespace {
 using nlohmann::json;
@@ -21,11 +23,8 @@ using nlohmann::json;
 template <class T>
 T get(const json& j, const char* key, const T& dflt, const std::string& origin) {
   if (!j.contains(key)) return dflt;
-  try {
-    return j.at(key).get<T>();
-  } catch (const json::exception&) {
-    fail(origin, fmt::format("field '{}' has the wrong type ({})", key, j.at(key).dump()));
-  }
+  if (auto v = json_value<T>(j.at(key))) return *v;
+  fail(origin, fmt::format("field '{}' has the wrong type or is out of range ({})", key, j.at(key).dump()));
 }
 
 void check_keys(const json& j, std::initializer_list<const char*> known, const std::string& origin,

@@ -14,9 +14,9 @@
 #include <memory>
 #include <sstream>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "specvla/sw/cli.hpp"
 #include "specvla/sw/config.hpp"
 #include "specvla/sw/env.hpp"
 #include "specvla/sw/hw_perf_model.hpp"
@@ -323,109 +323,13 @@ void check_out_dir(const std::string& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "specvla_eval: SpecVLA evaluation (speculation metrics, ablation v1-v5 and Dadu-Corki-like baseline, "
-      "threshold / L sweeps) on a modeled GPU, the hardware module's timing model and the built-in robot "
-      "task environment. Without options: a short evaluation on built-in defaults, printing the tables."};
-  EvalConfig cfg;
-  std::string config_file, suite_opt, mode_opt;
-  bool no_plots = false, list = false;
-  app.add_option("--config", config_file, "JSON file with any of the settings below (keys as in docs/sw.md)");
-  app.add_option("--suite", suite_opt,
-                 "comma-separated suites, or 'all' (libero_spatial, libero_object, libero_goal, libero_10, "
-                 "maniskill_pickcube, maniskill_pushcube, maniskill_plugcharger)");
-  app.add_option("--modes", mode_opt, "comma-separated configurations (v1, v2, v3, v4, v5, corki)");
-  app.add_option("--device", cfg.device, "GPU profile: a100_pcie_80gb, h100_sxm, rtx_4090");
-  app.add_option("--workload", cfg.workload, "auto (OpenVLA-7B for LIBERO, RDT-1B for ManiSkill), openvla_7b, rdt_1b");
-  app.add_option("--episodes", cfg.episodes, "episodes per suite and configuration");
-  app.add_option("--seed", cfg.seed, "first episode seed (episode e uses seed + e)");
-  app.add_option("--L", cfg.L, "prediction length (actions per VLA chunk), paper: 8");
-  app.add_option("--ts", cfg.ts, "verification threshold T_s (paper: 5)");
-  app.add_option("--td", cfg.td, "state-prediction distance threshold T_d, metres (paper: 0.2)");
-  app.add_option("--tz", cfg.tz, "zero-block threshold T_z, feature units (paper: 0.2)");
-  app.add_option("--th", cfg.th, "high-precision threshold T_h, feature units (paper: 2)");
-  app.add_option("--noise", cfg.noise, "sensor noise: none, low_light, fog");
-  app.add_option("--env", cfg.env,
-                 "environment backend: kinematic (default) or mujoco (MuJoCo physics; libero_spatial, "
-                 "maniskill_pickcube, maniskill_pushcube; only in builds that found libmujoco-dev)");
-  app.add_option("--perturb", cfg.perturb, "object perturbations per episode");
-  app.add_option("--decoding", cfg.decoding, "OpenVLA chunk decoding: parallel (OFT-style) or autoregressive");
-  app.add_option("--svla-timing", cfg.svla_timing,
-                 "time the sVLA as 'policy' (the small network that runs) or 'openvla' (paper scale: "
-                 "OpenVLA-7B's decoder layers with the frame's block statistics)");
-  app.add_option("--hw-dram-gbps", cfg.hw_dram_gbps, "hardware module DRAM bandwidth, GB/s (assumption 25.6)");
-  app.add_option("--hw-model", cfg.hw_model,
-                 "hardware timing: 'analytic' (stand-in) or 'perf' (the accelerator top's cycle-level model, "
-                 "validated against the RTL; docs/perf_model.md)");
-  bool no_host = false;
-  app.add_option("--vla-model", cfg.vla_model,
-                 "learned (the trained network: VLA float, sVLA differential quantized; default) or expert_noise "
-                 "(perturbation experiment: expert plan + Gaussian error, random-feature sVLA)");
-  app.add_option("--policy", cfg.policy, "learned policy weights file (default: $SPECVLA_POLICY or sw/data/policy.bin)");
-  app.add_flag("--no-host-term", no_host, "GPU timing without the calibrated host/framework term (bare roofline)");
-  app.add_option("--hw-scenarios", cfg.hw_scenarios, "v5 hardware scenarios: paper_array, dse_27ms (comma list)");
-  app.add_option("--step-cap", cfg.step_cap, "step cap per episode (0: derived from the paper's path length)");
-  app.add_option("--out", cfg.out_dir, "write results.json, CSV files and PNG plots into this directory");
-  int trace_rows = 0, trace_cols = 0;
-  app.add_option("--trace", cfg.trace_file,
-                 "also write a co-simulation trace of one v5 episode (first suite, --seed) to this file");
-  app.add_option("--trace-rows", trace_rows, "feature rows kept per traced frame (0 = all)");
-  app.add_option("--trace-cols", trace_cols, "feature columns kept per traced frame (0 = all; multiple of 32)");
-  app.add_option("--sweep", cfg.sweep, "sweep one parameter (v5 vs v1): ts, td, tz, th, L");
-  app.add_flag("--full", cfg.full, "all suites, every configuration and all five sweeps (long)");
-  app.add_flag("--no-plots", no_plots, "with --out: do not run scripts/plot_eval.py");
-  app.add_flag("--calibration", list, "print only the GPU model's calibration and exit");
+  int rc = 0;
+  const auto cli = parse_eval_cli(std::vector<std::string>(argv, argv + argc), std::cout, std::cerr, rc);
+  if (!cli) return rc;
+  EvalConfig cfg = cli->cfg;
+  const bool no_plots = cli->no_plots, list = cli->calibration_only;
+  const int trace_rows = cli->trace_rows, trace_cols = cli->trace_cols;
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  try {
-    // Config file first, then explicit options override it.
-    if (!config_file.empty()) {
-      EvalConfig file_cfg;
-      load_config_file(config_file, file_cfg);
-      auto given = [&](const char* o) { return app.count(o) > 0; };
-      EvalConfig merged = file_cfg;
-      if (given("--device")) merged.device = cfg.device;
-      if (given("--workload")) merged.workload = cfg.workload;
-      if (given("--episodes")) merged.episodes = cfg.episodes;
-      if (given("--seed")) merged.seed = cfg.seed;
-      if (given("--L")) merged.L = cfg.L;
-      if (given("--ts")) merged.ts = cfg.ts;
-      if (given("--td")) merged.td = cfg.td;
-      if (given("--tz")) merged.tz = cfg.tz;
-      if (given("--th")) merged.th = cfg.th;
-      if (given("--noise")) merged.noise = cfg.noise;
-      if (given("--env")) merged.env = cfg.env;
-      if (given("--perturb")) merged.perturb = cfg.perturb;
-      if (given("--decoding")) merged.decoding = cfg.decoding;
-      if (given("--svla-timing")) merged.svla_timing = cfg.svla_timing;
-      if (given("--hw-dram-gbps")) merged.hw_dram_gbps = cfg.hw_dram_gbps;
-      if (given("--hw-model")) merged.hw_model = cfg.hw_model;
-      if (given("--vla-model")) merged.vla_model = cfg.vla_model;
-      if (given("--policy")) merged.policy = cfg.policy;
-      if (given("--hw-scenarios")) merged.hw_scenarios = cfg.hw_scenarios;
-      if (given("--step-cap")) merged.step_cap = cfg.step_cap;
-      merged.out_dir = cfg.out_dir;
-      merged.trace_file = cfg.trace_file;
-      merged.sweep = cfg.sweep;
-      merged.full = cfg.full;
-      cfg = merged;
-    }
-    auto split = [](const std::string& s) {
-      std::vector<std::string> v;
-      std::stringstream ss(s);
-      for (std::string x; std::getline(ss, x, ',');)
-        if (!x.empty()) v.push_back(x);
-      return v;
-    };
-    if (no_host) cfg.host_term = false;
-    if (!suite_opt.empty()) cfg.suites = suite_opt == "all" ? suites_of_env(cfg.env) : split(suite_opt);
-    if (!mode_opt.empty()) cfg.modes = split(mode_opt);
-    validate(cfg);
-    if (trace_rows < 0 || trace_cols < 0 || trace_cols % 32 != 0)
-      throw ConfigError("--trace-rows/--trace-cols must be >= 0 (0 = all) and --trace-cols a multiple of 32");
     if (!cfg.trace_file.empty()) {
       const fs::path parent = fs::absolute(cfg.trace_file).parent_path();
       if (!fs::is_directory(parent) || ::access(parent.c_str(), W_OK) != 0)

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "specvla/json_num.hpp"
 #include "specvla/sw/dataflow.hpp"
 #include "specvla/sw/env.hpp"
 #include "specvla/sw/gpu_model.hpp"
@@ -22,11 +23,9 @@ using json = nlohmann::json;
 
 template <class T>
 T get(const json& j, const std::string& key, const std::string& path) {
-  try {
-    return j.get<T>();
-  } catch (const json::exception&) {
-    throw ConfigError(fmt::format("{}: key '{}' has the wrong type ({})", path, key, j.type_name()));
-  }
+  if (auto v = json_value<T>(j)) return *v;
+  throw ConfigError(
+      fmt::format("{}: key '{}' has the wrong type or is out of range ({} {})", path, key, j.type_name(), j.dump()));
 }
 
 std::vector<std::string> str_list(const json& j, const std::string& key, const std::string& path) {
@@ -64,11 +63,18 @@ int paper_step_cap(const std::string& suite) {
 }
 
 void load_config_file(const std::string& path, EvalConfig& cfg) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(fmt::format("cannot read config file '{}'", path));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw ConfigError(fmt::format("cannot read config file '{}'", path));
+  parse_config_text(ss.str(), path, cfg);
+}
+
+void parse_config_text(const std::string& text, const std::string& path, EvalConfig& cfg) {
   json j;
   try {
-    j = json::parse(in, nullptr, true, /*ignore_comments=*/true);
+    j = json::parse(text, nullptr, true, /*ignore_comments=*/true);
   } catch (const json::parse_error& e) {
     throw ConfigError(fmt::format("{}: malformed JSON: {}", path, e.what()));
   }

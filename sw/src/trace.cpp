@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "specvla/fixed.hpp"
+#include "specvla/json_num.hpp"
 #include "specvla/params.hpp"
 
 namespace specvla::sw {
@@ -217,20 +218,9 @@ template <class T>
 T jget(const nlohmann::json& j, const char* key, const std::string& path) {
   if (!j.is_object() || !j.contains(key)) throw std::invalid_argument(fmt::format("missing field '{}{}'", path, key));
   const nlohmann::json& v = j.at(key);
-  try {
-    if constexpr (std::is_same_v<T, std::string>) {
-      if (!v.is_string()) throw std::invalid_argument("");
-    } else if constexpr (std::is_integral_v<T>) {
-      if (!v.is_number_integer()) throw std::invalid_argument("");
-      if constexpr (std::is_unsigned_v<T>)
-        if (v.is_number_integer() && !v.is_number_unsigned() && v.get<int64_t>() < 0) throw std::invalid_argument("");
-    } else {
-      if (!v.is_number()) throw std::invalid_argument("");
-    }
-    return v.get<T>();
-  } catch (const std::exception&) {
-    throw std::invalid_argument(fmt::format("field '{}{}' = {} has the wrong type", path, key, v.dump()));
-  }
+  if (auto r = json_value<T>(v)) return *r;
+  throw std::invalid_argument(
+      fmt::format("field '{}{}' = {} has the wrong type or is out of range", path, key, v.dump()));
 }
 
 std::array<double, ACTION_DIMS> jarr7(const nlohmann::json& j, const char* key, const std::string& path) {

@@ -4,7 +4,6 @@
 # larger frame size (DISABLED_ in the quick list, run with the long label).
 add_executable(test_cosim ${CMAKE_CURRENT_SOURCE_DIR}/test_cosim.cpp)
 target_link_libraries(test_cosim PRIVATE specvla_tb_cosim GTest::gtest_main)
-target_compile_options(test_cosim PRIVATE -Wall -Wextra)
 gtest_add_tests(TARGET test_cosim TEST_LIST _cosim_tests)
 set_tests_properties(${_cosim_tests} PROPERTIES LABELS "quick;rtl;cosim" TIMEOUT 900)
 

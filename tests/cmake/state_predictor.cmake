@@ -2,7 +2,6 @@
 # the RTL-vs-model cross-check (tb/state_predictor_harness.*).
 add_executable(test_state_predictor_model ${CMAKE_CURRENT_SOURCE_DIR}/test_state_predictor_model.cpp)
 target_link_libraries(test_state_predictor_model PRIVATE specvla_tb_seeds specvla_model GTest::gtest_main)
-target_compile_options(test_state_predictor_model PRIVATE -Wall -Wextra)
 # gtest_add_tests (static scan of TEST()) so that several labels can be set:
 # gtest_discover_tests(... PROPERTIES LABELS "a;b") keeps only the first one.
 gtest_add_tests(TARGET test_state_predictor_model TEST_LIST _sp_model_tests)
@@ -10,7 +9,6 @@ set_tests_properties(${_sp_model_tests} PROPERTIES LABELS "quick;model;state_pre
 
 add_executable(test_state_predictor_rtl ${CMAKE_CURRENT_SOURCE_DIR}/test_state_predictor_rtl.cpp)
 target_link_libraries(test_state_predictor_rtl PRIVATE specvla_tb_state_predictor GTest::gtest_main)
-target_compile_options(test_state_predictor_rtl PRIVATE -Wall -Wextra)
 gtest_add_tests(TARGET test_state_predictor_rtl TEST_LIST _sp_rtl_tests)
 set_tests_properties(${_sp_rtl_tests} PROPERTIES LABELS "quick;rtl;state_predictor")
 # Long regression: the same random cross-checks over 500 seeds (no extra Verilation).

@@ -59,6 +59,8 @@ int paper_step_cap(const std::string& suite);
 // Merges the keys of a JSON object file into cfg. Unknown key, wrong type,
 // unreadable or malformed file -> ConfigError naming the file and the key.
 void load_config_file(const std::string& path, EvalConfig& cfg);
+// The same on JSON text; `origin` names it in messages (load_config_file passes the path).
+void parse_config_text(const std::string& text, const std::string& origin, EvalConfig& cfg);
 // Checks every field (thresholds finite and >= 0, T_z <= T_h, L >= 1, known
 // names, ...). Throws ConfigError with the offending option. `have_mujoco`:
 // whether the MuJoCo backend is compiled in (mujoco_compiled(); a parameter so
