@@ -27,11 +27,10 @@ configure: setup ## configure the CMake build (directory BUILD, default build/)
 build: configure ## build everything: libraries, Verilated models, tests, benchmarks, tools
 	@cmake --build $(BUILD) -j$(JOBS)
 
-# The default suite (everything not labelled "long"), then the sanitizer build's
-# model / host-software tests and short fuzz runs.
-test: build ## build everything, the default test suite (ctest -LE long), then make test-sanitize
+# The default suite (everything not labelled "long"). The sanitizer build's
+# tests and short fuzz runs: make test-sanitize.
+test: build ## build everything, then the default test suite (ctest -LE long)
 	@$(CTEST) -LE long
-	@$(MAKE) --no-print-directory test-sanitize
 
 sanitize-build: setup ## configure + build build-asan (clang++-14, ASan + UBSan, no RTL, libFuzzer targets)
 	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=$(SAN_CXX) -DSPECVLA_SANITIZE=ON >/dev/null

@@ -425,7 +425,9 @@ TEST(PerfModel, DesignSpace) {
   EXPECT_TRUE(best->meets);
   EXPECT_LE(best->seconds, target);
   for (const auto& r : rows)
-    if (r.meets) EXPECT_GE(r.multipliers, best->multipliers);
+    if (r.meets) {
+      EXPECT_GE(r.multipliers, best->multipliers);
+    }
   // At the paper's operating point (256 tokens, paper mix, 16-bit weights):
   // 1.146e12 / 0.0273 s / 500 MHz = 84 k multipliers at least, and only an
   // HBM-class memory carries 12.96 GB of weights in time.
