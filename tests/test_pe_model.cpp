@@ -115,7 +115,9 @@ TEST(PeModel, RiddenRowEndsAndRotation) {
       }
       // A marker is a whole row of the lane: it follows a row end (or opens the stream).
       for (size_t j = 0; j < ridden[l].size(); ++j)
-        if (ridden[l][j].label == LABEL_MARKER) ASSERT_TRUE(j == 0 || ridden[l][j - 1].row_last) << "seed " << seed;
+        if (ridden[l][j].label == LABEL_MARKER) {
+          ASSERT_TRUE(j == 0 || ridden[l][j - 1].row_last) << "seed " << seed;
+        }
       ASSERT_LE(markers, rows);
     }
     const OutMat want = plain_product(ly);
