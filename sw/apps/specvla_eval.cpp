@@ -363,7 +363,11 @@ int main(int argc, char** argv) {
                        sc.key, sc.label, double(sc.multipliers), 1e3 * sc.svla_call_s, 1e3 * pp.busy_power_w,
                        sc.source);
           }
-      hw_ptr = std::make_unique<PerfModelHwTiming>(hwv.empty() ? PerfHwParams{} : scen.front().params);
+      // A named variable, not `cond ? PerfHwParams{} : ...`: GCC 12 -O3 reports the temporary's
+      // strings as maybe-uninitialized (-Werror).
+      PerfHwParams first;
+      if (!hwv.empty()) first = scen.front().params;
+      hw_ptr = std::make_unique<PerfModelHwTiming>(first);
     } else {
       AnalyticHwParams hp;
       hp.dram_gbps = cfg.hw_dram_gbps;
