@@ -16,7 +16,7 @@ SAN_CXX   ?= clang++-14
 all: build ## same as build
 
 help: ## this list
-	@awk -F':.*## ' '/^[a-zA-Z0-9_-]+:.*## / { printf "  make %-10s %s\n", $$1, $$2 }' $(firstword $(MAKEFILE_LIST))
+	@awk -F':.*## ' '/^[a-zA-Z0-9_-]+:.*## / { printf "  make %-15s %s\n", $$1, $$2 }' $(firstword $(MAKEFILE_LIST))
 
 setup: ## install the missing Debian packages (as root) or print the apt-get line
 	@bash scripts/setup.sh
@@ -32,22 +32,22 @@ build: configure ## build everything: libraries, Verilated models, tests, benchm
 test: build ## build everything, then the default test suite (ctest -LE long)
 	@$(CTEST) -LE long
 
-sanitize-build: setup ## configure + build build-asan (clang++-14, ASan + UBSan, no RTL, libFuzzer targets)
+sanitize-build: setup ## configure + build SAN_BUILD (default build-asan): clang++-14, ASan + UBSan, model + sw, no RTL
 	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=$(SAN_CXX) -DSPECVLA_SANITIZE=ON >/dev/null
 	@cmake --build $(SAN_BUILD) -j$(JOBS)
 
-# ASan + UBSan: model and host-software tests (label sanitize), fuzz replays and short fuzz runs (label fuzz).
-test-sanitize: sanitize-build ## ASan + UBSan model/sw tests (label sanitize), fuzz replays + short fuzz runs
+# ASan + UBSan: model and host-software tests (label sanitize) and the fuzz corpus replays
+# (label fuzz). The libFuzzer runs themselves are in the default suite (fuzz_*_short).
+test-sanitize: sanitize-build ## ASan + UBSan: model and sw tests, CLI scripts, fuzz corpus replays (labels sanitize, fuzz)
 	@ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS) -L "sanitize|fuzz" -LE long
 
-# Long regressions: full-size configurations, 10^6+ block sweeps.
-test-long: sanitize-build ## long regressions (label "long"): full-size configurations, 2x10^6-block sweeps, 500-seed runs, 10^6-execution fuzz runs
+# Long regressions: full-size configurations, 10^6+ block sweeps, 10^6-execution fuzz runs.
+test-long: setup ## long regressions (label "long"): full-size configurations, 2x10^6-block sweeps, 500-seed runs, 10^6-execution fuzz runs
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DSPECVLA_LONG=ON >/dev/null
 	@cmake --build $(BUILD) -j$(JOBS)
 	@$(CTEST) -L long
-	@ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS) -L long -R "^fuzz_"
 
-lint: setup ## verilator --lint-only, yosys and iverilog on every rtl/*.v
+lint: setup ## verilator -Wall (+/- SPECVLA_ASSERT), yosys, iverilog on every rtl/*.v; verilator -Wall on every tested configuration
 	@bash scripts/lint_rtl.sh
 
 # The main job: builds only its own targets, then results/report.html.

@@ -2,8 +2,9 @@
 # build-asan): AddressSanitizer + UndefinedBehaviorSanitizer on all project code,
 # any finding aborts the test. Only the model and host-software tests are built
 # (no Verilator models: specvla_verilate() defines empty placeholders, and every
-# target that links one is left out of the build). With Clang the same build
-# also instruments for libFuzzer and builds the fuzz targets (fuzz/, label fuzz).
+# target that links one is left out of the build). With Clang the same tree also
+# defines the libFuzzer binaries (fuzz/); the default build's fuzz tests build and
+# run them in <build>/fuzz-asan.
 #
 # Label "sanitize": one ctest per test executable that needs no RTL (the whole
 # GoogleTest binary under the sanitizers) plus the host-software CLI scripts.
@@ -14,8 +15,7 @@ if(SPECVLA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    set(SPECVLA_FUZZ ON)
-    add_compile_options(-fsanitize=fuzzer-no-link)
+    set(SPECVLA_FUZZ ON)  # fuzz/: the libFuzzer binaries (their own sources carry the coverage hooks)
   else()
     message(STATUS "SPECVLA_SANITIZE with ${CMAKE_CXX_COMPILER_ID}: no libFuzzer targets (configure with clang++-14 for them)")
   endif()

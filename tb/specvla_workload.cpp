@@ -435,7 +435,7 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return app.exit(e) == 0 ? 0 : 2;  // --help is 0; every usage error exits 2, like a bad workload
   }
   wl::Workload w = wl::load_workload(name, dir);
   if (frames > 0) w.gen.count = frames;

@@ -49,6 +49,8 @@ expect_fail "Could not convert|--L" --L abc
 expect_fail "cannot read config file" --config "$TMP/missing.json"
 echo '{ "ts": 5, ' >"$TMP/malformed.json"
 expect_fail "malformed JSON" --config "$TMP/malformed.json"
+echo '{ "episodes": 1E400 }' >"$TMP/overflow.json"   # nlohmann out_of_range, not parse_error (found by fuzz_workload)
+expect_fail "overflow.json: malformed JSON: .*number overflow" --config "$TMP/overflow.json"
 echo '{ "ts": 5, "tss": 1 }' >"$TMP/unknown.json"
 expect_fail "unknown key 'tss'" --config "$TMP/unknown.json"
 echo '{ "L": "eight" }' >"$TMP/type.json"

@@ -57,7 +57,7 @@ Workload parse_workload(const std::string& text, const std::string& origin) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number too large for a double
     fail(origin, fmt::format("malformed JSON: {}", e.what()));
   }
   check_keys(j, {"name", "tokens", "layers", "repeat", "chain", "thresholds", "step", "refresh_period",

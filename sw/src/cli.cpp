@@ -57,7 +57,8 @@ void add_options(CLI::App& app, Raw& r) {
   app.add_option("--vla-model", cfg.vla_model,
                  "learned (the trained network: VLA float, sVLA differential quantized; default) or expert_noise "
                  "(perturbation experiment: expert plan + Gaussian error, random-feature sVLA)");
-  app.add_option("--policy", cfg.policy, "learned policy weights file (default: $SPECVLA_POLICY or sw/data/policy.bin)");
+  app.add_option("--policy", cfg.policy,
+                 "learned policy weights file (default: $SPECVLA_POLICY or sw/data/policy.bin)");
   app.add_flag("--no-host-term", r.no_host, "GPU timing without the calibrated host/framework term (bare roofline)");
   app.add_option("--hw-scenarios", cfg.hw_scenarios, "v5 hardware scenarios: paper_array, dse_27ms (comma list)");
   app.add_option("--step-cap", cfg.step_cap, "step cap per episode (0: derived from the paper's path length)");
@@ -128,7 +129,8 @@ std::optional<EvalCli> parse_eval_cli(const std::vector<std::string>& argv, std:
     EvalCli& c = r.cli;
     if (!r.config_file.empty()) c.cfg = merge_config_file(app, r.config_file, c.cfg);
     if (r.no_host) c.cfg.host_term = false;
-    if (!r.suite_opt.empty()) c.cfg.suites = r.suite_opt == "all" ? suites_of_env(c.cfg.env) : split_commas(r.suite_opt);
+    if (!r.suite_opt.empty())
+      c.cfg.suites = r.suite_opt == "all" ? suites_of_env(c.cfg.env) : split_commas(r.suite_opt);
     if (!r.mode_opt.empty()) c.cfg.modes = split_commas(r.mode_opt);
     validate(c.cfg);
     if (c.trace_rows < 0 || c.trace_cols < 0 || c.trace_cols % 32 != 0)

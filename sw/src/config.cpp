@@ -75,7 +75,7 @@ void parse_config_text(const std::string& text, const std::string& path, EvalCon
   json j;
   try {
     j = json::parse(text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number too large for a double
     throw ConfigError(fmt::format("{}: malformed JSON: {}", path, e.what()));
   }
   if (!j.is_object()) throw ConfigError(fmt::format("{}: the top level must be a JSON object", path));

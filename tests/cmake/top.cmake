@@ -15,20 +15,26 @@ target_link_libraries(test_perf_model PRIVATE specvla_model GTest::gtest_main)
 target_compile_definitions(test_perf_model PRIVATE SPECVLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 specvla_gtest(test_perf_model LABELS quick model top)
 
-# The workload command: bad input gives a clear error and a non-zero exit.
-foreach(_case "unknown;no_such_workload" "malformed;${PROJECT_SOURCE_DIR}/tests/data/top_malformed.json"
-              "missing_file;/nonexistent/w.json" "bad_option;rtl_small;--frobnicate")
+# The workload command: bad input gives exit status 2 and a message naming the problem
+# (tests/expect_run.py checks both; WILL_FAIL alone would also pass on a crash).
+set(_expect /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/expect_run.py)
+foreach(_case "unknown|error: unknown workload 'no_such_workload': cannot open .*no_such_workload.json|no_such_workload"
+              "malformed|error: .*top_malformed.json: malformed JSON|${PROJECT_SOURCE_DIR}/tests/data/top_malformed.json"
+              "missing_file|error: unknown workload '/nonexistent/w.json': cannot open /nonexistent/w.json|/nonexistent/w.json"
+              "number_overflow|top_number_overflow.json: malformed JSON: .*number overflow|${PROJECT_SOURCE_DIR}/tests/data/top_number_overflow.json"
+              "bad_option|argument was not expected: --frobnicate|rtl_small;--frobnicate")
+  string(REPLACE "|" ";" _case "${_case}")
   list(GET _case 0 _n)
-  list(SUBLIST _case 1 -1 _args)
-  add_test(NAME workload_bad_${_n} COMMAND specvla_workload ${_args})
-  set_tests_properties(workload_bad_${_n} PROPERTIES WILL_FAIL TRUE LABELS "quick;top")
+  list(GET _case 1 _re)
+  list(SUBLIST _case 2 -1 _args)
+  add_test(NAME workload_bad_${_n} COMMAND ${_expect} 2 "${_re}" $<TARGET_FILE:specvla_workload> ${_args})
+  set_tests_properties(workload_bad_${_n} PROPERTIES LABELS "quick;top")
 endforeach()
 # Configurations the hardware cannot run: the message names the limit (and a non-zero exit).
 add_test(NAME workload_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_workload_cli.sh $<TARGET_FILE:specvla_workload>
          ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(workload_cli PROPERTIES LABELS "quick;top")
 # Exit status and output both checked (tests/expect_run.py).
-set(_expect /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/expect_run.py)
 add_test(NAME workload_rtl_small COMMAND ${_expect} 0 "bit-exact with the golden model.*exact, to the cycle"
   $<TARGET_FILE:specvla_workload> rtl_small --rtl)
 set_tests_properties(workload_rtl_small PROPERTIES LABELS "quick;rtl;top")
