@@ -48,7 +48,8 @@ if(SPECVLA_FUZZ)
   # coverage instrumentation, so the default suite builds 16 files, not 27.
   set(_m "${PROJECT_SOURCE_DIR}/model/src")
   set(_s "${PROJECT_SOURCE_DIR}/sw/src")
-  add_library(specvla_fuzz_code STATIC
+  # Built only on request (fuzz/fuzz_build.sh names the targets), not by `make sanitize-build`.
+  add_library(specvla_fuzz_code STATIC EXCLUDE_FROM_ALL
     ${_m}/fixed.cpp ${_m}/preproc.cpp ${_m}/pe_array.cpp ${_m}/perf_model.cpp ${_m}/top.cpp
     ${_m}/workload.cpp ${_m}/state_predictor.cpp
     ${_s}/trace.cpp ${_s}/config.cpp ${_s}/cli.cpp ${_s}/controller.cpp ${_s}/dataflow.cpp
@@ -60,7 +61,7 @@ if(SPECVLA_FUZZ)
   target_link_libraries(specvla_fuzz_code PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
                         PRIVATE CLI11::CLI11)
   foreach(_n trace workload config)
-    add_executable(fuzz_${_n} "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${_n}.cpp")
+    add_executable(fuzz_${_n} EXCLUDE_FROM_ALL "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${_n}.cpp")
     target_link_options(fuzz_${_n} PRIVATE -fsanitize=fuzzer)
     target_link_libraries(fuzz_${_n} PRIVATE specvla_fuzz_code)
   endforeach()
