@@ -17,8 +17,8 @@ induction length, the induction step proves that no run of k states satisfying
 every assertion can be followed by one that violates any. Nothing else is
 assumed: the inputs are free in every step, and registers without a reset
 start with arbitrary values. A proof passes only if Yosys reports the
-induction as proven ("Induction step proven
-proven"); a failing base case or reaching the step limit fails.
+induction as proven ("Induction step proven: SUCCESS!"); a failing base case
+("model found for base case") or reaching the step limit fails.
 
 Structural checks ("comb_free"): an output that must come from registers only
 (no combinational path from any input) is checked on the elaborated netlist: its
@@ -55,17 +55,44 @@ def M(file, old, new, why):
 # Small parameters: the invariants do not depend on the data widths, and the
 # buffer depths are the real ones (or the smallest ones the tests use).
 PROOFS = {
+    "prim_fifo_sync": P(
+        "prim_fifo_sync", ["prim_fifo_sync.v"], {"Width": 2, "Depth": 3}, 10,
+        {
+            "push_when_full": M("prim_fifo_sync.v", "wire push = wvalid_i & wready_o;", "wire push = wvalid_i;",
+                                "a write into a full FIFO lands (overwrites the oldest word)"),
+            "pop_when_empty": M("prim_fifo_sync.v", "wire pop  = rvalid_o & rready_i;", "wire pop  = rready_i;",
+                                "a read of an empty FIFO moves the read pointer"),
+            "wrap_late": M("prim_fifo_sync.v", "ptr_inc = (ptr == LastPtr) ?", "ptr_inc = (ptr > LastPtr) ?",
+                           "the pointers wrap one entry past the last (non-power-of-two depth)"),
+            "read_write_pointer": M("prim_fifo_sync.v", "assign rdata_o = mem_q[rptr_q];",
+                                    "assign rdata_o = mem_q[wptr_q];", "the head is read at the write pointer"),
+        }),
+    "prim_fifo_sync_d1": P(
+        "prim_fifo_sync", ["prim_fifo_sync.v"], {"Width": 2, "Depth": 1}, 10,
+        {
+            "push_when_full": M("prim_fifo_sync.v", "wire push = wvalid_i & wready_o;", "wire push = wvalid_i;",
+                                "a write into a full FIFO lands (overwrites the oldest word)"),
+        }),
+    "prim_fifo_sync_d4": P(
+        "prim_fifo_sync", ["prim_fifo_sync.v"], {"Width": 2, "Depth": 4}, 10,
+        {
+            "push_when_full": M("prim_fifo_sync.v", "wire push = wvalid_i & wready_o;", "wire push = wvalid_i;",
+                                "a write into a full FIFO lands (overwrites the oldest word)"),
+        }),
     "preproc_lane": P(
-        "preproc_lane", ["preproc_lane.v", "preproc_adder_tree.v"],
+        "preproc_lane", ["preproc_lane.v", "preproc_adder_tree.v", "prim_fifo_sync.v"],
         {"Block": 4, "XW": 3, "ThrW": 6, "QmW": 2, "QshW": 2, "LpW": 2, "HpW": 4, "BidxW": 2},
         12,
         {
             "credit_off_by_one": M("preproc_lane.v", "assign in_ready_o = (in_flight < FifoDepth",
                                    "assign in_ready_o = (in_flight <= FifoDepth",
                                    "accepts a sixth block in flight: buffer overflow"),
-            "pop_without_ready": M("preproc_lane.v", "wire out_fire = out_valid_o & out_ready_i;",
-                                   "wire out_fire = out_valid_o;",
-                                   "drops the head beat while the output is stalled"),
+            "pop_without_ready": M("preproc_lane.v", "assign fifo_rd_req = out_ready_i & (~head_high | phase_q);",
+                                   "assign fifo_rd_req = ~head_high | phase_q;",
+                                   "drops the head block while the output is stalled"),
+            "phase_without_ready": M("preproc_lane.v", "wire out_fire = out_valid_o & out_ready_i;",
+                                     "wire out_fire = out_valid_o;",
+                                     "a stalled high block's beat changes from the low to the high half"),
             "ready_from_output": M("preproc_lane.v", "assign in_ready_o = (in_flight < FifoDepth[CredW-1:0]);",
                                    "assign in_ready_o = (in_flight < FifoDepth[CredW-1:0]) | out_ready_i;",
                                    "in_ready_o depends combinationally on out_ready_i"),
@@ -84,13 +111,28 @@ PROOFS = {
                                   "term_q <= s2_valid_q & ~s2_mode_q & s2_lt_q;",
                                   "repeats the termination pulse while an accepting result waits"),
         }),
+    "pe_line": P(
+        "pe_line", ["pe_line.v", "pe_unit.v", "prim_fifo_sync.v"],
+        {"G": 2, "PePerLine": 3, "LpW": 2, "WW": 2, "AccW": 8, "LabelW": 2, "BidxW": 1, "TileW": 1, "ResDepth": 2},
+        10,
+        {
+            "admit_when_full": M("pe_line.v", "wire            room   = rows_q < ResDepth[CntW-1:0];",
+                                 "wire            room   = rows_q <= ResDepth[CntW-1:0];",
+                                 "admits a row end while ResDepth rows are pending: result FIFO overflow"),
+            "admit_and_pop": M("pe_line.v", "else if (pop && !admit) rows_q <= rows_q - 1'b1;",
+                               "else if (pop) rows_q <= rows_q - 1'b1;",
+                               "a row end admitted in the cycle of a pop is not counted"),
+            "push_from_stage1": M("pe_unit.v", "wire push = ps_last_q;", "wire push = last_q;",
+                                  "the row sum is pushed a cycle early, before its last partial sum"),
+        }),
     "top_out_acc": P(
-        "top_out_acc", ["top_out_acc.v"],
+        "top_out_acc", ["top_out_acc.v", "prim_fifo_sync.v"],
         {"PePerLine": 6, "AccW": 4, "MemW": 32, "YW": 6, "SlotW": 8, "FDepth": 3},
         12,
         {
-            "push_when_full": M("top_out_acc.v", "wire           push = push_i & (cnt_q < FDepth[CntW-1:0]);",
-                                "wire           push = push_i;", "a read response is written into a full FIFO"),
+            "valid_without_yprev": M("top_out_acc.v", "assign wr_valid_o = pe_valid_i & (refresh_i | yf_valid);",
+                                     "assign wr_valid_o = pe_valid_i;",
+                                     "a Y_t word is offered before its Y_{t-1} word has arrived"),
             "row_done_early": M("top_out_acc.v", "assign pe_ready_o = fire & last;", "assign pe_ready_o = fire;",
                                 "the row result is popped after its first word"),
             "pop_without_ready": M("top_out_acc.v", "wire           pop = wr_valid_o & wr_ready_i & ~refresh_i;",
@@ -182,14 +224,17 @@ def sat(proof, rtl, work):
     "open" (the induction step still fails at the step limit)."""
     script = (read_script(proof, rtl) + "flatten; memory_map; opt_clean; async2sync; dffunmap; opt_clean; "
               f"sat -tempinduct -prove-asserts -set-assumes -set-at 1 rst_ni 0 -seq 1 -maxsteps {proof['maxsteps']} "
-              "-show-ports -verify")
+              "-show-ports")
+    # No -verify: with it, Yosys 0.23 can stop on a failing base case before it
+    # prints the model (seen on prim_fifo_sync), so the outcome is read from the
+    # log lines, which sat prints in every case.
     p = subprocess.run(["yosys", "-p", script], cwd=work, capture_output=True, text=True)
     log = p.stdout + p.stderr
-    if "Induction step proven: SUCCESS!" in log and p.returncode == 0:
+    if p.returncode == 0 and "Induction step proven: SUCCESS!" in log:
         return "proven", log
-    if p.returncode != 0 and "model found for base case: FAIL!" in log:
+    if p.returncode == 0 and "model found for base case: FAIL!" in log:
         return "cex", log
-    if p.returncode != 0 and "proof did fail" in log:
+    if p.returncode == 0 and "Reached maximum number of time steps -> proof failed." in log:
         return "open", log
     raise ToolError(f"yosys sat ended abnormally:\n{log[-4000:]}")
 

@@ -16,6 +16,7 @@
 // row; res_data_o holds its PePerLine sums (column p at [p*AccW +: AccW]);
 // res_pop_i (only while res_valid_o) removes it from every PE.
 `include "specvla_params.vh"
+`include "prim_assert.vh"
 
 module pe_line #(
   parameter integer G         = `SPECVLA_PE_G,
@@ -69,6 +70,10 @@ module pe_line #(
   wire [(PePerLine+1)*AddrW-1:0]  ch_addr;
   wire [PePerLine:0]              ch_last;
   wire [PePerLine-1:0]            res_v;
+`ifdef SPECVLA_FORMAL
+  wire [PePerLine-1:0]            f_ps_last;   // per PE: row end in stage 2
+  wire [PePerLine*CntW-1:0]       f_depth;     // per PE: rows in its result FIFO
+`endif
 
   assign ch_v[0]                = accept;
   assign ch_label[0 +: LabelW]  = in_label_i;
@@ -101,6 +106,11 @@ module pe_line #(
         .res_valid_o (res_v[p]),
         .res_data_o  (res_data_o[p*AccW +: AccW]),
         .res_pop_i   (pop)
+`ifdef SPECVLA_FORMAL
+        ,
+        .f_ps_last_o (f_ps_last[p]),
+        .f_depth_o   (f_depth[p*CntW +: CntW])
+`endif
       );
     end
   endgenerate
@@ -116,10 +126,41 @@ module pe_line #(
                     (^res_v);
   /* verilator lint_on UNUSED */
 
-`ifdef SPECVLA_ASSERT
-  always @(posedge clk_i) begin
-    if (res_pop_i && !res_valid_o) $error("pe_line: pop without a finished row");
-    if (res_valid_o && !(&res_v)) $error("pe_line: last PE finished a row before an earlier PE");
+  // ---- assertions (simulation: SPECVLA_ASSERT; proofs: SPECVLA_FORMAL, formal/formal.py) ----
+  // The user pops only a finished row; when the last PE has finished the oldest
+  // row, every PE has.
+  `PRIM_ASSUME(PopOnlyFinished_M, !(res_pop_i && !res_valid_o))
+  `PRIM_ASSERT(LastPeFinishesLast_A, !res_valid_o || (&res_v))
+  if ((ResDepth & (ResDepth + 1)) != 0) begin : g_rows_range   // 2^k - 1: every count is in range
+    `PRIM_ASSERT(RowsInRange_A, rows_q <= ResDepth[CntW-1:0])
+  end
+  // cover points (make coverage): a row end refused (admission stall), a beat
+  // for another tile than the previous beat (tile switch)
+  `PRIM_COVER(AdmitStall_C, in_valid_i && in_last_i && !room)
+`ifdef SPECVLA_COVER
+  reg [TileW-1:0] cov_tile_q;
+  always @(posedge clk_i) if (accept) cov_tile_q <= in_tile_i;
+  `PRIM_COVER(TileSwitch_C, accept && in_tile_i != cov_tile_q)
+`endif
+`ifdef SPECVLA_FORMAL
+  // Row admission accounts for every row: for each PE p, the rows admitted and
+  // not popped (rows_q) are those in p's result FIFO, p's stage-2 row end and
+  // the row ends in the stage registers of PEs 0..p. With rows_q <= ResDepth
+  // this proves that no PE's FIFO overflows (pe_unit's ResNoOverflow_A) and
+  // that every PE's FIFO holds the row when the last one does.
+  localparam integer SumW = CntW + $clog2(PePerLine + 2) + 1;
+  wire [(PePerLine+1)*SumW-1:0] f_ends;   // [p]: row ends in the stage registers of PEs 0..p-1
+  assign f_ends[0 +: SumW] = {SumW{1'b0}};
+  genvar fp;
+  for (fp = 0; fp < PePerLine; fp = fp + 1) begin : g_f_rows
+    assign f_ends[(fp+1)*SumW +: SumW] = f_ends[fp*SumW +: SumW] + {{(SumW-1){1'b0}}, ch_last[fp+1]};
+    wire [SumW-1:0] held = {{(SumW-CntW){1'b0}}, f_depth[fp*CntW +: CntW]} + {{(SumW-1){1'b0}}, f_ps_last[fp]}
+                           + f_ends[(fp+1)*SumW +: SumW];
+    `PRIM_ASSERT(RowsAccounted_A, {{(SumW-CntW){1'b0}}, rows_q} == held)
+    if (fp + 1 < PePerLine) begin : g_next
+      // PE p's stage-2 row end and PE p+1's stage-1 row end are the same beat's
+      `PRIM_ASSERT(RowEndMoves_A, f_ps_last[fp] == ch_last[fp+2])
+    end
   end
 `endif
 endmodule

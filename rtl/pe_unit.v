@@ -13,7 +13,8 @@
 //    and registers the block partial sum (pipeline stage 2);
 //  * accumulates the partial sum (shifted left by LpW for label 2) into an
 //    AccW-bit accumulator that restarts at 0 after each row's last beat
-//    (stage 3), and pushes the finished row sum into a small result FIFO.
+//    (stage 3), and pushes the finished row sum into a small result FIFO
+//    (rtl/prim_fifo_sync.v).
 //
 // The FIFO is popped by the line for all its PEs at once. The line admits a
 // row's last beat only while fewer than ResDepth rows are admitted and not yet
@@ -24,6 +25,7 @@
 // row sum is on res_data_o in the cycle res_valid_o pulses, res_pop_i is
 // ignored. pe_line needs ResDepth >= 1.
 `include "specvla_params.vh"
+`include "prim_assert.vh"
 
 // mem2reg: block_sum's tree array is a set of wires to Yosys (told, not warned).
 (* mem2reg *)
@@ -58,11 +60,16 @@ module pe_unit #(
   output wire                res_valid_o,   // FIFO not empty
   output wire [AccW-1:0]     res_data_o,    // oldest row sum
   input  wire                res_pop_i
+`ifdef SPECVLA_FORMAL
+  ,
+  // State the line's proof (formal/formal.py "pe_line") needs: row results held.
+  output wire                f_ps_last_o,   // a row end in stage 2 (pushed at the next edge)
+  output wire [$clog2(ResDepth + 1)-1:0] f_depth_o   // rows in the result FIFO
+`endif
 );
   localparam integer ProdW = WW + LpW + 1;              // s5 x s16 -> s21
   localparam integer LogG  = $clog2(G);
   localparam integer PsW   = ProdW + LogG;              // block partial sum
-  localparam integer PtrW  = (ResDepth > 1) ? $clog2(ResDepth) : 1;
   localparam integer CntW  = (ResDepth > 0) ? $clog2(ResDepth + 1) : 1;
   localparam [LabelW-1:0] LabelHiLo = 1;
   localparam [LabelW-1:0] LabelHiHi = 2;
@@ -169,51 +176,45 @@ module pe_unit #(
 
   wire push = ps_last_q;
 
-  function automatic [PtrW-1:0] ptr_inc(input [PtrW-1:0] ptr);
-    ptr_inc = (ptr == ResDepth[PtrW-1:0] - 1'b1) ? {PtrW{1'b0}} : ptr + 1'b1;
-  endfunction
-
   if (ResDepth == 0) begin : g_no_fifo
     assign res_valid_o = push;
     assign res_data_o  = acc_sum;
     wire unused_pop = res_pop_i;
   end else begin : g_fifo
-    reg [AccW-1:0] mem_q [0:ResDepth-1];
-    reg [PtrW-1:0] wptr_q;
-    reg [PtrW-1:0] rptr_q;
-    reg [CntW-1:0] cnt_q;
-    wire           pop  = res_pop_i & (cnt_q != {CntW{1'b0}});
-
-    always @(posedge clk_i or negedge rst_ni) begin
-      if (!rst_ni) begin
-        wptr_q <= {PtrW{1'b0}};
-        rptr_q <= {PtrW{1'b0}};
-        cnt_q  <= {CntW{1'b0}};
-      end else begin
-        if (push) wptr_q <= ptr_inc(wptr_q);
-        if (pop) rptr_q <= ptr_inc(rptr_q);
-        if (push && !pop) cnt_q <= cnt_q + 1'b1;
-        else if (pop && !push) cnt_q <= cnt_q - 1'b1;
-      end
-    end
-
-    // Storage without reset (data only; the pointers qualify it).
-    always @(posedge clk_i) begin
-      if (push) mem_q[wptr_q] <= acc_sum;
-    end
-
-    assign res_valid_o = cnt_q != {CntW{1'b0}};
-    assign res_data_o  = mem_q[rptr_q];
-
-`ifdef SPECVLA_ASSERT
-    always @(posedge clk_i) begin
-      if (push && !pop && cnt_q == ResDepth[CntW-1:0])
-        $error("pe_unit: result FIFO overflow (line admission broken)");
-      if (res_pop_i && cnt_q == {CntW{1'b0}})
-        $error("pe_unit: pop of an empty result FIFO");
-    end
+    wire           wready;
+    wire [CntW-1:0] depth;
+    prim_fifo_sync #(
+      .Width (AccW),
+      .Depth (ResDepth)
+    ) u_fifo (
+      .clk_i    (clk_i),
+      .rst_ni   (rst_ni),
+      .wvalid_i (push),
+      .wready_o (wready),
+      .wdata_i  (acc_sum),
+      .rvalid_o (res_valid_o),
+      .rready_i (res_pop_i),
+      .rdata_o  (res_data_o),
+      .depth_o  (depth)
+    );
+    // The line's row admission keeps a push from meeting a full FIFO; the line
+    // pops only a finished row.
+    `PRIM_ASSERT(ResNoOverflow_A, !(push && !wready))
+    `PRIM_ASSERT(ResNoPopEmpty_A, !(res_pop_i && !res_valid_o))
+    `PRIM_COVER(ResFifoFull_C, !wready)
+    /* verilator lint_off UNUSED */
+    wire unused_chk = ^{wready, depth};   // read by the assertions and proofs only
+    /* verilator lint_on UNUSED */
+`ifdef SPECVLA_FORMAL
+    assign f_depth_o = depth;
 `endif
   end
+
+  // A row end in stage 1 is always a beat (pe_line's proof relies on it).
+  `PRIM_ASSERT(LastIsBeat_A, !last_q || v_q)
+`ifdef SPECVLA_FORMAL
+  assign f_ps_last_o = ps_last_q;
+`endif
 
 `ifdef SPECVLA_ASSERT
   initial begin

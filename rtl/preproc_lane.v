@@ -15,7 +15,8 @@
 //   2 comparators               S < T_z, S > T_h (22 bits)
 //   Block (32) multipliers      17 x 16 bits signed x unsigned (quantizer)
 //   Block (32) round/shift/saturate units (34-bit add, arithmetic shift, clamp)
-//   a FifoDepth (5) entry block buffer of Block*8 + 19 bits each (output skid)
+//   a FifoDepth (5) entry block buffer of Block*8 + 19 bits each (output skid;
+//   rtl/prim_fifo_sync.v)
 //
 // Pipeline (one block per cycle, no stall inside the pipeline):
 //   S1  residual dX = cur - prev                                  (register s1_*)
@@ -41,6 +42,7 @@
 //
 // Requirements: Block a power of two, >= 4.
 `include "specvla_params.vh"
+`include "prim_assert.vh"
 
 module preproc_lane #(
   parameter integer Block  = `SPECVLA_BLOCK,
@@ -88,8 +90,7 @@ module preproc_lane #(
   localparam integer CmpW     = (ThrW > SumW) ? ThrW : SumW;
   localparam integer EntW     = 2 + Block * HpW + BidxW + 1;  // kind, codes, bidx, row_last
   localparam integer FifoDepth = 5;                   // 3 pipeline stages + 2 (full rate)
-  localparam integer PtrW     = 3;                    // $clog2(FifoDepth)
-  localparam integer CntW     = 3;                    // holds 0..FifoDepth
+  localparam integer CntW     = 3;                    // $clog2(FifoDepth + 1): holds 0..FifoDepth
   // Credit count: buffer occupancy plus the (up to 3) blocks in S1..S3. Wide
   // enough for any value of its operands (7 + 3), so a broken invariant shows
   // as a count above FifoDepth instead of wrapping back below it.
@@ -109,8 +110,8 @@ module preproc_lane #(
 
   // ---- flow control -------------------------------------------------------------
   reg             s1_valid_q, s2_valid_q, s3_valid_q;
-  reg  [CntW-1:0] fifo_cnt_q;
-  wire [CredW-1:0] in_flight = {{(CredW-CntW){1'b0}}, fifo_cnt_q} + {{(CredW-1){1'b0}}, s1_valid_q}
+  wire [CntW-1:0] fifo_cnt;   // block buffer occupancy
+  wire [CredW-1:0] in_flight = {{(CredW-CntW){1'b0}}, fifo_cnt} + {{(CredW-1){1'b0}}, s1_valid_q}
                                + {{(CredW-1){1'b0}}, s2_valid_q} + {{(CredW-1){1'b0}}, s3_valid_q};
   assign in_ready_o = (in_flight < FifoDepth[CredW-1:0]);
   wire in_fire = in_valid_i & in_ready_o;
@@ -245,20 +246,35 @@ module preproc_lane #(
   wire [EntW-1:0] fifo_din = {kind, codes, s3_bidx_q, s3_last_q};
 
   // ---- block buffer (FIFO) and beat expansion -------------------------------------------
-  reg [FifoDepth*EntW-1:0] fifo_q;
-  reg [PtrW-1:0]           wr_ptr_q, rd_ptr_q;
-  reg                      phase_q;   // 1: the high-bit beat of a high block is next
+  // The credit count keeps a write from meeting a full buffer (FifoNoDrop_A).
+  reg                 phase_q;   // 1: the high-bit beat of a high block is next
+  wire [EntW-1:0]     head;
+  wire                fifo_wready;
+  wire                fifo_rd_req;   // the head leaves with this beat (if the output fires)
 
-  wire [EntW-1:0]     head      = fifo_q[rd_ptr_q*EntW +: EntW];
+  prim_fifo_sync #(
+    .Width (EntW),
+    .Depth (FifoDepth)
+  ) u_fifo (
+    .clk_i    (clk_i),
+    .rst_ni   (rst_ni),
+    .wvalid_i (fifo_wr),
+    .wready_o (fifo_wready),
+    .wdata_i  (fifo_din),
+    .rvalid_o (out_valid_o),
+    .rready_i (fifo_rd_req),
+    .rdata_o  (head),
+    .depth_o  (fifo_cnt)
+  );
+
   wire [1:0]          head_kind = head[EntW-1 -: 2];
   wire [Block*HpW-1:0] head_code = head[EntW-3 -: Block*HpW];
   wire [BidxW-1:0]    head_bidx = head[1 +: BidxW];
   wire                head_last = head[0];
   wire                head_high = (head_kind == KindHigh);
 
-  assign out_valid_o = (fifo_cnt_q != {CntW{1'b0}});
   wire out_fire = out_valid_o & out_ready_i;
-  wire fifo_rd  = out_fire & (~head_high | phase_q);
+  assign fifo_rd_req = out_ready_i & (~head_high | phase_q);
 
   reg [LabelW-1:0] label;
   always @* begin
@@ -279,77 +295,45 @@ module preproc_lane #(
     end
   endgenerate
 
-  function automatic [PtrW-1:0] ptr_inc(input [PtrW-1:0] p);
-    ptr_inc = (p == FifoDepth[PtrW-1:0] - 1'b1) ? {PtrW{1'b0}} : p + 1'b1;
-  endfunction
-
-  always @(posedge clk_i) begin
-    if (fifo_wr) fifo_q[wr_ptr_q*EntW +: EntW] <= fifo_din;
-  end
-
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       s1_valid_q <= 1'b0;
       s2_valid_q <= 1'b0;
       s3_valid_q <= 1'b0;
-      fifo_cnt_q <= {CntW{1'b0}};
-      wr_ptr_q   <= {PtrW{1'b0}};
-      rd_ptr_q   <= {PtrW{1'b0}};
       phase_q    <= 1'b0;
     end else begin
       s1_valid_q <= in_fire;
       s2_valid_q <= s1_valid_q;
       s3_valid_q <= s2_valid_q;
-      if (fifo_wr) wr_ptr_q <= ptr_inc(wr_ptr_q);
-      if (fifo_rd) rd_ptr_q <= ptr_inc(rd_ptr_q);
-      fifo_cnt_q <= fifo_cnt_q + {{(CntW-1){1'b0}}, fifo_wr} - {{(CntW-1){1'b0}}, fifo_rd};
       if (out_fire & head_high) phase_q <= ~phase_q;
     end
   end
 
-`ifdef SPECVLA_FORMAL
-  // Handshake and buffer invariants, proven by formal/formal.py (Yosys SAT
-  // k-induction from reset, every input free).
+  // ---- assertions (simulation: SPECVLA_ASSERT; proofs: SPECVLA_FORMAL, formal/formal.py) ----
+  // With u_fifo's own (count, pointers, queue order): credit <= depth, so no
+  // block is ever dropped; the second beat of a high block is pending only while
+  // that block is the head; a stalled output beat stays valid and unchanged.
   localparam integer OutW = LabelW + BidxW + 1 + Block * LpW;
-  wire [OutW-1:0] f_out = {out_label_o, out_bidx_o, out_row_last_o, out_data_o};
-  reg             f_stall_q;   // last cycle: out_valid_o & ~out_ready_i, out of reset
-  reg [OutW-1:0]  f_out_q;
-  always @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) f_stall_q <= 1'b0;
-    else         f_stall_q <= out_valid_o & ~out_ready_i;
-  end
-  always @(posedge clk_i) f_out_q <= f_out;
-  // Pointer distance (wr - rd) mod FifoDepth.
-  wire [PtrW:0] f_dist = (wr_ptr_q >= rd_ptr_q) ? {1'b0, wr_ptr_q} - {1'b0, rd_ptr_q}
-                                                : {1'b0, wr_ptr_q} + FifoDepth[PtrW:0] - {1'b0, rd_ptr_q};
-  always @* begin
-    // credit <= depth: blocks in S1..S3 plus buffered entries never exceed the buffer
-    assert (in_flight <= FifoDepth[CredW-1:0]);
-    // no overflow, no underflow of the block buffer
-    assert (!(fifo_wr && !fifo_rd && fifo_cnt_q == FifoDepth[CntW-1:0]));
-    assert (!(fifo_rd && fifo_cnt_q == {CntW{1'b0}}));
-    // pointers inside the buffer and consistent with the occupancy
-    assert (wr_ptr_q < FifoDepth[PtrW-1:0] && rd_ptr_q < FifoDepth[PtrW-1:0]);
-    assert ({1'b0, f_dist} == ((fifo_cnt_q == FifoDepth[CntW-1:0]) ? {(PtrW+1){1'b0}} : {1'b0, fifo_cnt_q}));
-    // the second beat of a high block is pending only while that block is the head
-    assert (!phase_q || (out_valid_o && head_high));
-    // a stalled output beat stays valid and unchanged
-    if (f_stall_q) assert (out_valid_o && f_out == f_out_q);
-  end
-`endif
+  wire [OutW-1:0] out_beat = {out_label_o, out_bidx_o, out_row_last_o, out_data_o};
+  `PRIM_ASSERT(CreditInRange_A, in_flight <= FifoDepth[CredW-1:0])
+  `PRIM_ASSERT(FifoNoDrop_A, !(fifo_wr && !fifo_wready))
+  `PRIM_ASSERT(PhaseAtHighHead_A, !phase_q || (out_valid_o && head_high))
+  `PRIM_ASSERT_STABLE(OutStable_A, out_valid_o, out_ready_i, out_beat, OutW)
+  `PRIM_ASSERT_KNOWN(OutValidKnown_A, out_valid_o)
+  `PRIM_ASSERT_KNOWN(InReadyKnown_A, in_ready_o)
+  // cover points (make coverage): buffer full, input refused for credit, a
+  // zero block that closes its row (row marker), the second beat of a high block
+  `PRIM_COVER(FifoFull_C, fifo_cnt == FifoDepth[CntW-1:0])
+  `PRIM_COVER(CreditStall_C, in_valid_i && !in_ready_o)
+  `PRIM_COVER(RowMarker_C, fifo_wr && is_zero)
+  `PRIM_COVER(HighSecondBeat_C, out_fire && head_high && phase_q)
+  /* verilator lint_off UNUSED */
+  wire unused_chk = ^{out_beat, fifo_wready};   // read by the assertions only
+  /* verilator lint_on UNUSED */
 
 `ifdef SPECVLA_ASSERT
   initial begin
     if (Block < 4 || (Block & (Block - 1)) != 0) $error("preproc_lane: Block must be a power of two >= 4");
-  end
-  always @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      // nothing to check in reset
-    end else begin
-      if (fifo_wr && !fifo_rd && fifo_cnt_q == FifoDepth[CntW-1:0]) $error("preproc_lane: block buffer overflow");
-      if (fifo_rd && fifo_cnt_q == {CntW{1'b0}}) $error("preproc_lane: block buffer underflow");
-      if (in_flight > FifoDepth[CredW-1:0]) $error("preproc_lane: credit count above buffer depth");
-    end
   end
 `endif
 endmodule

@@ -25,6 +25,7 @@
 // cfg_* must be stable while busy_o is high (between the first beat of a
 // transaction and the hand-over of its result).
 `include "specvla_params.vh"
+`include "prim_assert.vh"
 
 module state_predictor #(
   parameter integer Dims      = `SPECVLA_SP_DIMS,
@@ -272,29 +273,29 @@ module state_predictor #(
   end
   assign busy_o = txn_open_q | s1_valid_q | s2_valid_q | out_valid_q;
 
-`ifdef SPECVLA_FORMAL
-  // Result-stream invariants, proven by formal/formal.py (Yosys SAT k-induction
-  // from reset, every input free).
+  // ---- assertions (simulation: SPECVLA_ASSERT; proofs: SPECVLA_FORMAL, formal/formal.py) ----
+  // Result-stream invariants, proven by k-induction from reset with every input free.
   localparam integer OutW = 3 + CntW + DistW;
-  wire [OutW-1:0] f_out = {out_mode_q, out_accept_q, out_active_q, out_count_q, out_dist_q};
-  reg             f_stall_q;   // last cycle: out_valid_o & ~out_ready_i, out of reset
-  reg [OutW-1:0]  f_out_q;
-  always @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) f_stall_q <= 1'b0;
-    else         f_stall_q <= out_valid_o & ~out_ready_i;
-  end
-  always @(posedge clk_i) f_out_q <= f_out;
+  wire [OutW-1:0] out_res = {out_mode_q, out_accept_q, out_active_q, out_count_q, out_dist_q};
+  // a result is loaded only into a free (or just read) output register
+  `PRIM_ASSERT(LoadIntoFree_A, !(load && out_valid_q && !out_ready_i))
+  // a stalled result stays valid and unchanged
+  `PRIM_ASSERT_STABLE(OutStable_A, out_valid_o, out_ready_i, out_res, OutW)
+  `PRIM_ASSERT(AcceptOnlyVerify_A, !(out_accept_q && out_mode_q))
+  `PRIM_ASSERT(ActiveOnlyState_A, !(out_active_q && !out_mode_q))
+  // busy_o covers every beat in flight
+  `PRIM_ASSERT(BusyCoversPipe_A, busy_o || (!s1_valid_q && !s2_valid_q && !out_valid_q))
+  // cover points (make coverage): the termination pulse, a stalled result
+  `PRIM_COVER(Terminate_C, terminate_o)
+  `PRIM_COVER(OutStall_C, out_valid_o && !out_ready_i)
+  /* verilator lint_off UNUSED */
+  wire unused_chk = ^out_res;   // read by the assertions only
+  /* verilator lint_on UNUSED */
+`ifdef SPECVLA_FORMAL
+  // terminate_o: one pulse with each new accepting verification result (the
+  // result was not already waiting in the previous cycle)
   always @* begin
-    // a result is loaded only into a free (or just read) output register
-    assert (!(load && out_valid_q && !out_ready_i));
-    // a stalled result stays valid and unchanged
-    if (f_stall_q) assert (out_valid_o && f_out == f_out_q);
-    // terminate_o: one pulse with each new accepting verification result
-    if (terminate_o) assert (out_valid_o && out_accept_o && !out_mode_o && !f_stall_q);
-    assert (!(out_accept_q && out_mode_q));
-    assert (!(out_active_q && !out_mode_q));
-    // busy_o covers every beat in flight
-    if (!busy_o) assert (!s1_valid_q && !s2_valid_q && !out_valid_q);
+    if (terminate_o) assert (!rst_ni || (out_valid_o && out_accept_o && !out_mode_o && !OutStable_A.stall_q));
   end
 `endif
 

@@ -8,10 +8,11 @@
 //   Y_t = sat_YW( Y_{t-1} + (dY << dy_shift) )       computed in 64 bits
 //
 // Y_{t-1} comes from the matching words of a FIFO that the top fills with
-// read responses (prefetched in output order); in a refresh frame
+// read responses (prefetched in output order, rtl/prim_fifo_sync.v); in a refresh frame
 // (refresh_i = 1) Y_{t-1} = 0 and the FIFO is not used. A slot is Y_W bits
 // sign-extended to SlotW; slots of columns >= PePerLine are written as 0.
 `include "specvla_params.vh"
+`include "prim_assert.vh"
 
 module top_out_acc #(
   parameter integer PePerLine = `SPECVLA_PE_PER_LINE,
@@ -42,33 +43,29 @@ module top_out_acc #(
   localparam integer Slots = MemW / SlotW;
   localparam integer Wpt   = (PePerLine + Slots - 1) / Slots;
   localparam integer JW    = (Wpt > 1) ? $clog2(Wpt) : 1;
-  localparam integer CntW  = $clog2(FDepth + 1);
-  localparam integer PtrW  = (FDepth > 1) ? $clog2(FDepth) : 1;
   localparam integer PadW  = Wpt * Slots * AccW;
 
   // ---- Y_{t-1} FIFO ----------------------------------------------------------
-  reg [MemW-1:0] fifo [0:FDepth-1];
-  reg [PtrW-1:0] wp_q, rp_q;
-  reg [CntW-1:0] cnt_q;
+  // A response pushed while the FIFO is full would be dropped; the top pushes
+  // only while count_o < FDepth (YfNoOverflow_M).
   wire           pop = wr_valid_o & wr_ready_i & ~refresh_i;
-  wire           push = push_i & (cnt_q < FDepth[CntW-1:0]);
-  always @(posedge clk_i) begin
-    if (push) fifo[wp_q] <= push_data_i;
-  end
-  always @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      wp_q  <= {PtrW{1'b0}};
-      rp_q  <= {PtrW{1'b0}};
-      cnt_q <= {CntW{1'b0}};
-    end else begin
-      if (push) wp_q <= (wp_q == FDepth[PtrW-1:0] - 1'b1) ? {PtrW{1'b0}} : wp_q + 1'b1;
-      if (pop)  rp_q <= (rp_q == FDepth[PtrW-1:0] - 1'b1) ? {PtrW{1'b0}} : rp_q + 1'b1;
-      if (push && !pop) cnt_q <= cnt_q + 1'b1;
-      else if (pop && !push) cnt_q <= cnt_q - 1'b1;
-    end
-  end
-  assign count_o = cnt_q;
-  wire [MemW-1:0] yprev = refresh_i ? {MemW{1'b0}} : fifo[rp_q];
+  wire           yf_valid, yf_wready;
+  wire [MemW-1:0] yf_head;
+  prim_fifo_sync #(
+    .Width (MemW),
+    .Depth (FDepth)
+  ) u_fifo (
+    .clk_i    (clk_i),
+    .rst_ni   (rst_ni),
+    .wvalid_i (push_i),
+    .wready_o (yf_wready),
+    .wdata_i  (push_data_i),
+    .rvalid_o (yf_valid),
+    .rready_i (pop),
+    .rdata_o  (yf_head),
+    .depth_o  (count_o)
+  );
+  wire [MemW-1:0] yprev = refresh_i ? {MemW{1'b0}} : yf_head;
 
   // ---- Word counter -----------------------------------------------------------
   reg [JW-1:0] j_q;
@@ -78,7 +75,7 @@ module top_out_acc #(
     if (!rst_ni) j_q <= {JW{1'b0}};
     else if (fire) j_q <= last ? {JW{1'b0}} : j_q + 1'b1;
   end
-  assign wr_valid_o = pe_valid_i & (refresh_i | (cnt_q != {CntW{1'b0}}));
+  assign wr_valid_o = pe_valid_i & (refresh_i | yf_valid);
   assign pe_ready_o = fire & last;
   assign wr_last_o  = last;
 
@@ -109,40 +106,33 @@ module top_out_acc #(
   wire unused_hi = ^yprev;  // bits above Y_W of each slot are sign copies
   /* verilator lint_on UNUSED */
 
+  // ---- assertions (simulation: SPECVLA_ASSERT; proofs: SPECVLA_FORMAL, formal/formal.py) ----
+  // With u_fifo's own: the word index stays inside the row; a row result is
+  // popped only with its last word. The top never pushes into a full FIFO.
+  `PRIM_ASSUME(YfNoOverflow_M, !(push_i && !yf_wready))
+  `PRIM_ASSERT(WordInRow_A, {1'b0, j_q} < Wpt[JW:0])
+  `PRIM_ASSERT(RowLeavesWithLast_A, !pe_ready_o || (fire && wr_last_o))
+  // cover points (make coverage): Y_{t-1} FIFO full, a Y_t word stalled
+  `PRIM_COVER(YfFifoFull_C, !yf_wready)
+  `PRIM_COVER(WrStall_C, wr_valid_o && !wr_ready_i)
+  /* verilator lint_off UNUSED */
+  wire unused_chk = yf_wready;   // read by the assertions only
+  /* verilator lint_on UNUSED */
+
 `ifdef SPECVLA_FORMAL
-  // FIFO and output-handshake invariants, proven by formal/formal.py (Yosys SAT
-  // k-induction from reset). Environment assumption: while a Y_t word is
-  // stalled the PE array holds its row result and the top its configuration.
-  reg                      f_stall_q;
-  reg [MemW:0]             f_wr_q;
-  reg [PePerLine*AccW+4:0] f_in_q;
+  // Output handshake, proven under an environment assumption: while a Y_t word
+  // is stalled the PE array holds its row result and the top its configuration.
+  reg                       f_stall_q;
+  reg [PePerLine*AccW+4:0]  f_in_q;
   wire [PePerLine*AccW+4:0] f_in = {refresh_i, dy_shift_i, pe_data_i};
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) f_stall_q <= 1'b0;
     else         f_stall_q <= wr_valid_o & ~wr_ready_i;
   end
-  always @(posedge clk_i) begin
-    f_wr_q <= {wr_last_o, wr_data_o};
-    f_in_q <= f_in;
-  end
-  wire [PtrW:0] f_dist = (wp_q >= rp_q) ? {1'b0, wp_q} - {1'b0, rp_q}
-                                        : {1'b0, wp_q} + FDepth[PtrW:0] - {1'b0, rp_q};
+  always @(posedge clk_i) f_in_q <= f_in;
   always @* begin
     if (f_stall_q) assume (pe_valid_i && f_in == f_in_q);
-    assert (cnt_q <= FDepth[CntW-1:0]);
-    assert (wp_q < FDepth[PtrW-1:0] && rp_q < FDepth[PtrW-1:0]);
-    assert ({{(CntW > PtrW + 1 ? CntW - PtrW - 1 : 0){1'b0}}, f_dist} ==
-            ((cnt_q == FDepth[CntW-1:0]) ? {CntW{1'b0}} : cnt_q));
-    assert (!(pop && cnt_q == {CntW{1'b0}}));        // no FIFO underflow
-    assert (j_q <= Wpt[JW-1:0] - 1'b1);               // word index inside the row
-    if (pe_ready_o) assert (fire && wr_last_o);       // a row leaves with its last word
-    if (f_stall_q) assert (wr_valid_o && {wr_last_o, wr_data_o} == f_wr_q);
   end
-`endif
-
-`ifdef SPECVLA_ASSERT
-  always @(posedge clk_i) begin
-    if (push_i && cnt_q >= FDepth[CntW-1:0]) $error("top_out_acc: Y_{t-1} FIFO overflow");
-  end
+  `PRIM_ASSERT_STABLE(WrStable_A, wr_valid_o, wr_ready_i, {wr_last_o, wr_data_o}, MemW + 1)
 `endif
 endmodule

@@ -6,6 +6,7 @@
 // bit 3 (CONDENSED) makes GRP_ROWS a cap and sizes each row group by the
 // beats the block buffer actually holds (rtl/top_row_admit.v).
 `include "specvla_params.vh"
+`include "prim_assert.vh"
 
 module top_regfile #(
   parameter integer ThrW   = `SPECVLA_THR_W,
@@ -136,6 +137,14 @@ module top_regfile #(
       end
     endcase
   end
+  // cover points (make coverage): each rejected configuration, by the code the
+  // top reports in STATUS.ERR_CODE (specvla_top: 1 zero shape, 2 weight buffer,
+  // 3 block buffer), and a configuration write refused while busy
+  `PRIM_COVER(RejectShape_C, err_code_i == 4'd1)
+  `PRIM_COVER(RejectWbuf_C, err_code_i == 4'd2)
+  `PRIM_COVER(RejectBbuf_C, err_code_i == 4'd3)
+  `PRIM_COVER(WriteWhileBusy_C, reg_we_i && busy_i)
+
 `ifdef SPECVLA_FORMAL
   // Error paths, proven by formal/formal.py (Yosys SAT k-induction from reset):
   // a write while busy changes nothing and starts nothing; reads of unmapped

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Lints the RTL with the three tools the kit promises to support:
 #   1. every rtl/*.v file at its default parameters: Verilator 5.006 --lint-only -Wall
-#      (zero warnings), with and without +define+SPECVLA_ASSERT; Yosys 0.23
+#      (zero warnings), with and without +define+SPECVLA_ASSERT and with the coverage
+#      build's +define+SPECVLA_ASSERT +define+SPECVLA_COVER; Yosys 0.23
 #      read_verilog -sv; Icarus Verilog 11 -g2012;
 #   2. every Verilated configuration the tests build (each specvla_verilate() call in
 #      tb/*.cmake, long-only ones included), with its own top, parameters and defines,
@@ -33,6 +34,9 @@ for f in "${files[@]}"; do
   top=$(basename "$f"); top=${top%.*}
   verilator_lint "$f" --top-module "$top" "$f"
   verilator_lint "$f +define+SPECVLA_ASSERT" --top-module "$top" +define+SPECVLA_ASSERT "$f"
+  # the coverage build's defines (make coverage: cover points as well)
+  verilator_lint "$f +define+SPECVLA_ASSERT +define+SPECVLA_COVER" --top-module "$top" +define+SPECVLA_ASSERT \
+    +define+SPECVLA_COVER "$f"
   if ! out=$(yosys -q -p "read_verilog -sv -Irtl $f" 2>&1) || echo "$out" | grep -qi 'warning\|error'; then
     echo "FAIL yosys $f"; echo "$out" | sed 's/^/  /'; fail=1
   fi
@@ -70,7 +74,7 @@ if [ "$nconf" -eq 0 ]; then
 fi
 
 if [ $fail -eq 0 ]; then
-  echo "lint: ${#files[@]} RTL files clean under verilator -Wall (with and without SPECVLA_ASSERT)," \
+  echo "lint: ${#files[@]} RTL files clean under verilator -Wall (plain, SPECVLA_ASSERT, +SPECVLA_COVER)," \
        "yosys read_verilog -sv, iverilog -g2012; $nconf Verilated test configurations clean under" \
        "verilator -Wall; $nlint Verilator runs, 0 warnings"
 fi

@@ -4,7 +4,8 @@
 set(SPECVLA_PE_RTL
   "${PROJECT_SOURCE_DIR}/rtl/pe_array.v"
   "${PROJECT_SOURCE_DIR}/rtl/pe_line.v"
-  "${PROJECT_SOURCE_DIR}/rtl/pe_unit.v")
+  "${PROJECT_SOURCE_DIR}/rtl/pe_unit.v"
+  "${PROJECT_SOURCE_DIR}/rtl/prim_fifo_sync.v")
 # 2 lines x 4 PEs, default depth.
 specvla_verilate(vpe_array_l2p4 TOP pe_array PREFIX Vpe_array_l2p4 SOURCES ${SPECVLA_PE_RTL}
   PARAMS -DSPECVLA_ASSERT -GLines=2 -GPePerLine=4)

@@ -3,7 +3,8 @@
 set(SPECVLA_PREPROC_RTL
   ${PROJECT_SOURCE_DIR}/rtl/preproc.v
   ${PROJECT_SOURCE_DIR}/rtl/preproc_lane.v
-  ${PROJECT_SOURCE_DIR}/rtl/preproc_adder_tree.v)
+  ${PROJECT_SOURCE_DIR}/rtl/preproc_adder_tree.v
+  ${PROJECT_SOURCE_DIR}/rtl/prim_fifo_sync.v)
 
 # LANES = 2: the quick regression configuration.
 specvla_verilate(specvla_vpreproc_l2 TOP preproc PREFIX Vpreproc_l2

@@ -17,7 +17,8 @@ set(SPECVLA_TOP_RTL
   ${PROJECT_SOURCE_DIR}/rtl/pe_array.v
   ${PROJECT_SOURCE_DIR}/rtl/pe_line.v
   ${PROJECT_SOURCE_DIR}/rtl/pe_unit.v
-  ${PROJECT_SOURCE_DIR}/rtl/state_predictor.v)
+  ${PROJECT_SOURCE_DIR}/rtl/state_predictor.v
+  ${PROJECT_SOURCE_DIR}/rtl/prim_fifo_sync.v)
 # 2 lanes x 4 PEs, 16-entry block buffer lanes, 4-entry weight banks (K <= 256).
 specvla_verilate(specvla_vtop_l2p4 TOP specvla_top PREFIX Vtop_l2p4 SOURCES ${SPECVLA_TOP_RTL}
   PARAMS -GLanes=2 -GPePerLine=4 -GBbDepth=16 -GWbDepth=4 -GMaxOut=8 -GYfDepth=4 +define+SPECVLA_ASSERT)

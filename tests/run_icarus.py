@@ -17,7 +17,7 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-RTL = {"preproc": ["preproc.v", "preproc_lane.v", "preproc_adder_tree.v"],
+RTL = {"preproc": ["preproc.v", "preproc_lane.v", "preproc_adder_tree.v", "prim_fifo_sync.v"],
        "state_predictor": ["state_predictor.v"]}
 
 
