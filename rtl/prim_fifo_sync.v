@@ -82,7 +82,9 @@ module prim_fifo_sync #(
   end
   `PRIM_ASSERT(PtrInRange_A, wptr_x < Depth[CntW:0] && rptr_x < Depth[CntW:0])
   `PRIM_ASSERT(PtrDistIsCount_A, ptr_dist == cnt_mod)
-  `PRIM_ASSERT_KNOWN(CtrlKnown_A, {wvalid_i, rready_i})
+  // (rready_i may be X while the FIFO is empty: users derive it from the head)
+  `PRIM_ASSERT_KNOWN(WvalidKnown_A, wvalid_i)
+  `PRIM_ASSERT_KNOWN(RreadyKnown_A, rvalid_o ? rready_i : 1'b0)
   `PRIM_ASSERT_KNOWN(RdataKnown_A, rvalid_o ? rdata_o : {Width{1'b0}})
   /* verilator lint_off UNUSED */
   wire unused_dist = ^{ptr_dist, cnt_mod, wptr_x, rptr_x};   // read by the assertions only

@@ -5,7 +5,8 @@ against the golden model (a second, 4-state simulator next to Verilator).
     run_icarus.py <preproc|state_predictor> <specvla_icarus_vectors> <work dir> [--frames F]
 
 Compiles tb/icarus/<block>_tb.v with the RTL under Icarus Verilog (4-state:
-registers without reset start as X), then per seed writes golden-model vectors
+registers without reset start as X; with SPECVLA_ASSERT, so a failing named
+assertion of the RTL, X checks included, fails the run), then per seed writes golden-model vectors
 (specvla_icarus_vectors) and simulates them. Seeds: SPECVLA_SEED=<s> runs that
 seed only, SPECVLA_SEEDS=<n> (default 3) runs seeds 1..n; each is printed. On a
 failure the first mismatch is printed and the seed is rerun with an FST
@@ -37,7 +38,10 @@ def main():
     os.makedirs(a.work, exist_ok=True)
     tb = f"{a.block}_tb"
     sim = os.path.join(a.work, tb + ".vvp")
-    cmd = ["iverilog", "-g2012", "-I", os.path.join(ROOT, "rtl"), "-o", sim,
+    # SPECVLA_ASSERT: the RTL's named assertions (rtl/prim_assert.vh) run in the
+    # 4-state simulation too, X checks (PRIM_ASSERT_KNOWN) included.
+    cmd = ["iverilog", "-g2012", "-DSPECVLA_ASSERT", "-I", os.path.join(ROOT, "rtl"),
+           "-I", os.path.join(ROOT, "tb", "icarus"), "-o", sim,
            os.path.join(ROOT, "tb", "icarus", tb + ".v")] + [os.path.join(ROOT, "rtl", f) for f in RTL[a.block]]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0 or p.stdout.strip() or p.stderr.strip():
@@ -55,9 +59,10 @@ def main():
                            cwd=a.work)
         out = r.stdout + r.stderr
         lines = [ln for ln in out.splitlines() if ln.startswith("ICARUS")]
-        for ln in lines:
+        failed_asserts = [ln for ln in out.splitlines() if ln.startswith("ERROR:")]  # $error of an assertion
+        for ln in lines + failed_asserts[:5]:
             print("  " + ln)
-        if any(ln.startswith("ICARUS PASS") for ln in lines) and r.returncode == 0:
+        if any(ln.startswith("ICARUS PASS") for ln in lines) and r.returncode == 0 and not failed_asserts:
             continue
         if not lines:
             print(f"run_icarus: simulation ended abnormally:\n{out}", file=sys.stderr)

@@ -13,6 +13,7 @@
 // Prints "ICARUS PASS ..." or "ICARUS MISMATCH ..." (first failure) and
 // "ICARUS FAIL ..."; the runner turns that into the exit status.
 module preproc_tb;
+`include "bench_io.vh"
   localparam integer Lanes = 2, B = 32, XW = 16, LpW = 4, LabelW = 2, BidxW = 16, ThrW = 22, QmW = 16,
                      QshW = 5;
   localparam integer MaxN = 8192;  // blocks (and beats / 2) per lane and frame
@@ -56,7 +57,6 @@ module preproc_tb;
   reg [B*XW-1:0] h_cur, h_prev;
   reg [B*LpW-1:0] h_data;
   reg [BeatW-1:0] got;
-  reg [1023:0] path;
 
   task automatic fail_once(input [8*64-1:0] what);
     begin
@@ -111,21 +111,8 @@ module preproc_tb;
   endtask
 
   initial begin
-    if (!$value$plusargs("seed=%d", seed)) seed = 1;
+    open_vectors("preproc_tb.fst", fd, seed);
     seed0 = seed;
-    if (!$value$plusargs("vectors=%s", path)) begin
-      $display("ICARUS FAIL: +vectors=FILE missing");
-      $finish;
-    end
-    if ($test$plusargs("dump")) begin
-      $dumpfile("preproc_tb.fst");
-      $dumpvars(0, preproc_tb);
-    end
-    fd = $fopen(path, "r");
-    if (fd == 0) begin
-      $display("ICARUS FAIL: cannot open %0s", path);
-      $finish;
-    end
     errors = 0; blocks = 0; beats = 0; cycles = 0; frame = 0;
     in_valid = {Lanes{1'b0}}; out_ready = {Lanes{1'b0}}; presenting = {Lanes{1'b0}};
     tz = 0; th = 0; qm = 0; qsh = 0;

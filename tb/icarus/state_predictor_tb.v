@@ -13,6 +13,7 @@
 // must be low once a batch is done. Prints "ICARUS PASS ..." or
 // "ICARUS MISMATCH ..." (first failure) and "ICARUS FAIL ...".
 module state_predictor_tb;
+`include "bench_io.vh"
   localparam integer Dims = 7, InW = 16, CoefW = 24, ThrW = 44, DistW = 43, CntW = 16;
   localparam integer MaxB = 4096, MaxR = 1024;
   localparam integer ResW = 3 + CntW + DistW;
@@ -49,7 +50,6 @@ module state_predictor_tb;
   reg [Dims*InW-1:0] v_a, v_b;
   reg presenting, fresh, stalled;
   reg [ResW-1:0] got;
-  reg [1023:0] path;
 
   task automatic fail_once(input [8*64-1:0] what);
     begin
@@ -102,21 +102,8 @@ module state_predictor_tb;
   endtask
 
   initial begin
-    if (!$value$plusargs("seed=%d", seed)) seed = 1;
+    open_vectors("state_predictor_tb.fst", fd, seed);
     seed0 = seed;
-    if (!$value$plusargs("vectors=%s", path)) begin
-      $display("ICARUS FAIL: +vectors=FILE missing");
-      $finish;
-    end
-    if ($test$plusargs("dump")) begin
-      $dumpfile("state_predictor_tb.fst");
-      $dumpvars(0, state_predictor_tb);
-    end
-    fd = $fopen(path, "r");
-    if (fd == 0) begin
-      $display("ICARUS FAIL: cannot open %0s", path);
-      $finish;
-    end
     errors = 0; cycles = 0; batch = 0; total = 0; pulses = 0; accepts = 0;
     in_valid = 1'b0; out_ready = 1'b0; presenting = 1'b0; fresh = 1'b0;
     coef = 0; ts = 0; td = 0;
