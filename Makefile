@@ -11,7 +11,7 @@ CTEST  = ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 SAN_BUILD ?= build-asan
 SAN_CXX   ?= clang++-14
 
-.PHONY: all help setup configure build test test-long test-sanitize sanitize-build lint demo bench synth synth-osu018 clean format format-check
+.PHONY: all help setup configure build test test-long test-sanitize sanitize-build lint coverage demo bench synth synth-osu018 clean format format-check
 
 all: build ## same as build
 
@@ -49,6 +49,11 @@ test-long: setup ## long regressions (label "long"): full-size configurations, 2
 
 lint: setup ## verilator -Wall (+/- SPECVLA_ASSERT), yosys, iverilog on every rtl/*.v; verilator -Wall on every tested configuration
 	@bash scripts/lint_rtl.sh
+
+# RTL coverage in its own build directory (COV_BUILD), so the default build stays fast.
+COV_BUILD ?= build-cov
+coverage: setup ## RTL line/toggle/cover-point table of the quick RTL tests (own build dir build-cov); fails below 95 % line or a cover point not hit
+	@bash scripts/coverage.sh $(COV_BUILD) $(JOBS)
 
 # The main job: builds only its own targets, then results/report.html.
 demo: configure ## the main job: short evaluation + preprocessing RTL demo -> results/report.html

@@ -5,6 +5,11 @@
 # table has the speed before and after, together with the RTL changes).
 # PAPER_SIZE marks the paper's configurations: they get SPECVLA_VERILATOR_THREADS threads.
 set(SPECVLA_VERILATOR_THREADS 1 CACHE STRING "Verilator --threads for the paper-size configurations (1 = single-threaded)")
+# The coverage build (make coverage, its own build directory build-cov): every
+# configuration Verilated with --coverage (line, toggle, user cover points) and
+# +define+SPECVLA_COVER (the PRIM_COVER points of rtl/prim_assert.vh); the
+# harnesses write the counts (tb/tb_common.hpp, SPECVLA_COVERAGE_DIR).
+option(SPECVLA_COVERAGE "Verilate with --coverage and the cover points (make coverage)" OFF)
 # -Wall without -Wno-fatal: any Verilator warning on a tested configuration fails
 # the build (scripts/lint_rtl.sh checks the same configurations without building).
 function(specvla_verilate target)
@@ -23,6 +28,12 @@ function(specvla_verilate target)
     set_target_properties(${target} PROPERTIES SPECVLA_RTL_PLACEHOLDER ON)
     return()
   endif()
+  set(_cov)
+  set(_cov_args)
+  if(SPECVLA_COVERAGE)
+    set(_cov COVERAGE)
+    set(_cov_args +define+SPECVLA_COVER)
+  endif()
   add_library(${target} STATIC)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   verilate(${target}
@@ -31,7 +42,8 @@ function(specvla_verilate target)
     PREFIX ${A_PREFIX}
     INCLUDE_DIRS "${PROJECT_SOURCE_DIR}/rtl"
     TRACE_FST
-    VERILATOR_ARGS -Wall --x-assign unique --x-initial unique -O3 ${A_PARAMS}
+    ${_cov}
+    VERILATOR_ARGS -Wall --x-assign unique --x-initial unique -O3 ${A_PARAMS} ${_cov_args}
     OPT_FAST -O2
     ${_threads})
   target_link_libraries(${target} PUBLIC Threads::Threads)

@@ -8,6 +8,9 @@
 //   SPECVLA_XSEED=<n>  seed of the random initial values of every register and
 //                      memory without reset (Verilated with --x-initial unique;
 //                      default 1, printed by every Dut; 0 = all zeros)
+//   SPECVLA_COVERAGE_DIR  coverage build only (-DSPECVLA_COVERAGE=ON, make coverage):
+//                      where each process writes its merged coverage counts
+//                      (default: <build>/coverage)
 #pragma once
 #include <cstdint>
 #include <cstdlib>
@@ -19,6 +22,13 @@
 #include <fmt/format.h>
 #include <verilated.h>
 #include <verilated_fst_c.h>
+#if SPECVLA_COVERAGE
+#include <unistd.h>
+
+#include <fstream>
+#include <unordered_map>
+#include <verilated_cov.h>
+#endif
 
 #include "tb_bits.hpp"
 #include "tb_seeds.hpp"
@@ -33,6 +43,50 @@ inline std::filesystem::path wave_dir() {
 #endif
   return env_or("SPECVLA_WAVE_DIR", dflt);
 }
+
+#if SPECVLA_COVERAGE
+// Coverage counts of every Dut of this process, summed per coverage point and
+// written once, at exit, to <SPECVLA_COVERAGE_DIR>/cov-<pid>.dat (Verilator's
+// format, read by verilator_coverage and scripts/coverage_report.py). A
+// context's counters live in its model, so each Dut hands its counts over
+// before the model goes; one file per process instead of one per Dut keeps the
+// coverage run to a few hundred files. A function-local static: it must
+// outlive every Dut, and only the process exit may write it.
+class CoverageSink {
+ public:
+  static CoverageSink& get() {
+    static CoverageSink sink;
+    return sink;
+  }
+  void add(VerilatedContext& ctx) {
+    const auto tmp = dir_ / fmt::format(".tmp-{}.dat", ::getpid());
+    ctx.coveragep()->write(tmp.c_str());
+    std::ifstream in(tmp);
+    std::string line;
+    while (std::getline(in, line)) {
+      const auto end = line.rfind('\'');
+      if (line.rfind("C '", 0) != 0 || end < 3) continue;
+      counts_[line.substr(2, end - 1)] += std::stoull(line.substr(end + 1));
+    }
+    std::filesystem::remove(tmp);
+  }
+  CoverageSink(const CoverageSink&) = delete;
+  CoverageSink& operator=(const CoverageSink&) = delete;
+  ~CoverageSink() {
+    if (counts_.empty()) return;
+    std::ofstream out(dir_ / fmt::format("cov-{}.dat", ::getpid()));
+    out << "# SystemC::Coverage-3\n";
+    for (const auto& [key, n] : counts_) out << "C " << key << ' ' << n << '\n';
+  }
+
+ private:
+  CoverageSink() : dir_(env_or("SPECVLA_COVERAGE_DIR", std::string(SPECVLA_BUILD_DIR) + "/coverage")) {
+    std::filesystem::create_directories(dir_);
+  }
+  std::filesystem::path dir_;
+  std::unordered_map<std::string, uint64_t> counts_;
+};
+#endif
 
 // The x-initial seed of this process (SPECVLA_XSEED, default 1).
 inline uint64_t x_seed() { return parse_u64(env_or("SPECVLA_XSEED", "1"), "SPECVLA_XSEED"); }
@@ -81,6 +135,9 @@ class Dut {
     Verilated::threadContextp(ctx_.get());
     if (fst_) fst_->close();
     m_->final();
+#if SPECVLA_COVERAGE
+    CoverageSink::get().add(*ctx_);
+#endif
     if (fst_ && !keep_) std::filesystem::remove(path_);
   }
   Model* operator->() { return m_.get(); }
