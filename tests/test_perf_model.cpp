@@ -24,6 +24,36 @@ top::TopConfig small() {
   return c;
 }
 
+// One random layer step (two drifting frames of rows x k features) through
+// the golden preprocessing at the paper's thresholds, and its beat counts.
+struct RandomLayer {
+  PreprocConfig pp;
+  BeatCounts bc;
+};
+
+RandomLayer random_layer(uint64_t seed, int rows, int k, int lanes) {
+  wl::FrameGen g;
+  g.count = 2;
+  g.seed = seed;
+  g.drift = 0.004 + 0.002 * (seed % 5);
+  const wl::Frames f = wl::generate_frames(g, rows, k);
+  FeatMat a(rows, k), b(rows, k);
+  for (int n = 0; n < rows; ++n)
+    for (int i = 0; i < k; ++i) {
+      a(n, i) = feature_to_fixed(f[1](n, i));
+      b(n, i) = feature_to_fixed(f[0](n, i));
+    }
+  RandomLayer l;
+  l.pp.tz = encode_tz(0.2);
+  l.pp.th = encode_th(2.0);
+  const auto qs = choose_quant_step(2.0 / 128);
+  l.pp.qm = qs.m;
+  l.pp.qsh = qs.sh;
+  const QuantizedResidual qr = quantize_residual(a, b, l.pp);
+  l.bc = beat_counts(condense(qr, lanes), qr, lanes);
+  return l;
+}
+
 TEST(PerfModel, StreamEndHandDerived) {
   DramConfig d;  // 64 B/cycle, latency 4
   EXPECT_EQ(stream_end(0, d, 16), 0);
@@ -210,28 +240,10 @@ TEST(PerfModel, AnalyticVsExact) {
     hw.top.condensed_groups = cond;
     double worst = 0;
     for (uint64_t seed = 1; seed <= 20; ++seed) {
-      std::mt19937_64 rng(seed);
-      wl::FrameGen g;
-      g.count = 2;
-      g.seed = seed;
-      g.drift = 0.004 + 0.002 * (seed % 5);
       const int rows = 2 + static_cast<int>(seed % 7), k = 256, m = 4 + static_cast<int>(seed % 9);
-      const wl::Frames f = wl::generate_frames(g, rows, k);
-      FeatMat a(rows, k), b(rows, k);
-      for (int n = 0; n < rows; ++n)
-        for (int i = 0; i < k; ++i) {
-          a(n, i) = feature_to_fixed(f[1](n, i));
-          b(n, i) = feature_to_fixed(f[0](n, i));
-        }
-      PreprocConfig pp;
-      pp.tz = encode_tz(0.2);
-      pp.th = encode_th(2.0);
-      const auto qs = choose_quant_step(2.0 / 128);
-      pp.qm = qs.m;
-      pp.qsh = qs.sh;
-      const QuantizedResidual qr = quantize_residual(a, b, pp);
-      const auto st = condense(qr, hw.top.lanes);
-      const BeatCounts bc = beat_counts(st, qr, hw.top.lanes);
+      const RandomLayer l = random_layer(seed, rows, k, hw.top.lanes);
+      const PreprocConfig& pp = l.pp;
+      const BeatCounts& bc = l.bc;
       const double nb = static_cast<double>(bc.zero + bc.low + bc.high);
       const top::LayerRegs r = top::make_regs(rows, k / 32, m, pp, 0, false, hw.top);
       const LayerTiming ex = layer_timing(r, m, bc, hw);
@@ -256,26 +268,10 @@ TEST(PerfModel, AnalyticVsExactCondensed) {
   hw.top.bb_depth = 512;
   double worst = 0;
   for (uint64_t seed = 1; seed <= 20; ++seed) {
-    wl::FrameGen g;
-    g.count = 2;
-    g.seed = seed;
-    g.drift = 0.004 + 0.002 * (seed % 5);
     const int rows = 48 + static_cast<int>(seed % 19), k = 256, m = 4 + static_cast<int>(seed % 9);
-    const wl::Frames f = wl::generate_frames(g, rows, k);
-    FeatMat a(rows, k), b(rows, k);
-    for (int n = 0; n < rows; ++n)
-      for (int i = 0; i < k; ++i) {
-        a(n, i) = feature_to_fixed(f[1](n, i));
-        b(n, i) = feature_to_fixed(f[0](n, i));
-      }
-    PreprocConfig pp;
-    pp.tz = encode_tz(0.2);
-    pp.th = encode_th(2.0);
-    const auto qs = choose_quant_step(2.0 / 128);
-    pp.qm = qs.m;
-    pp.qsh = qs.sh;
-    const QuantizedResidual qr = quantize_residual(a, b, pp);
-    const BeatCounts bc = beat_counts(condense(qr, hw.top.lanes), qr, hw.top.lanes);
+    const RandomLayer l = random_layer(seed, rows, k, hw.top.lanes);
+    const PreprocConfig& pp = l.pp;
+    const BeatCounts& bc = l.bc;
     const double nb = static_cast<double>(bc.zero + bc.low + bc.high);
     const top::LayerRegs r = top::make_regs(rows, k / 32, m, pp, 0, false, hw.top);
     ASSERT_TRUE(r.condensed);
