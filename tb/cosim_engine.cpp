@@ -1,15 +1,19 @@
 // Co-simulation engine: RTL in the loop, golden model as the checker (cosim_engine.hpp).
 #include "cosim_engine.hpp"
 
+#include <array>
 #include <cmath>
 #include <functional>
+#include <tuple>
 #include <utility>
 
 #include <fmt/format.h>
 
-#include "preproc_harness.hpp"  // compare_streams
 #include "specvla/fixed.hpp"
 #include "specvla/params.hpp"
+#include "specvla/perf_model.hpp"
+#include "top_harness.hpp"  // counter indices
+#include "top_util.hpp"
 
 namespace specvla::cosim {
 
@@ -32,9 +36,9 @@ void Setup::check() const {
 sw::AnalyticHwParams modeled_params(double clock_hz) {
   sw::AnalyticHwParams hp;
   hp.clock_hz = clock_hz;
-  hp.lanes = LAYER_LANES;
-  hp.pe_lines = LAYER_LANES;
-  hp.pe_per_line = LAYER_PE_PER_LINE;
+  hp.lanes = top_config().lanes;
+  hp.pe_lines = top_config().lanes;
+  hp.pe_per_line = top_config().pe_per_line;
   return hp;
 }
 
@@ -91,15 +95,49 @@ FeatMat HostLayers::layer2_input() const {
 // ---- engine -------------------------------------------------------------------------------
 
 Engine::Engine(const Setup& s, const EngineOptions& o)
-    : s_(s), o_(o), modeled_(modeled_params(s.clock_hz)) {
+    : s_(s), o_(o), dram_(dram_model(o.dram)), tc_(top_config()), modeled_(modeled_params(s.clock_hz)) {
   s_.check();
-  sp_ = std::make_unique<SpUnit>(o_.wave_prefix + "_state_predictor", o_.waves);
-  sp_->set_config(s_.sp_cfg);
-  layer_ = std::make_unique<LayerUnit>(o_.wave_prefix + "_layer", o_.waves);
+  top_ = std::make_unique<TopUnit>(o_.wave_prefix + "_top", o_.waves, dram_);
+  top_->set_sp_config(s_.sp_cfg);
+  setup_buffers();
 }
 Engine::~Engine() = default;
 
-uint64_t Engine::simulated_cycles() const { return sp_->sim_cycles() + layer_->sim_cycles(); }
+uint64_t Engine::simulated_cycles() const { return top_->sim_cycles(); }
+
+uint32_t Engine::alloc(int64_t words) {
+  const uint32_t a = next_addr_;
+  if (words < 1 || static_cast<uint64_t>(a) + static_cast<uint64_t>(words) > (uint64_t{1} << 31))
+    throw std::invalid_argument(fmt::format("co-simulation: DRAM buffers exceed 2^31 words ({} more)", words));
+  next_addr_ = a + static_cast<uint32_t>(words);
+  return a;
+}
+
+// The driver's DRAM layout, written once: per layer and K slice the padded
+// weights, two X buffers (frame parity: X_t and X_{t-1} alternate), a zero X
+// buffer (the X_{t-1} of later K passes of a refresh frame, numerics §10.3),
+// and two Y buffers (Y_{t-1} and Y_t alternate, every pass adding into Y).
+void Engine::setup_buffers() {
+  auto& mem = top_->dram();
+  for (int l = 0; l < 2; ++l) {
+    LayerBufs& b = bufs_[l];
+    const pe::WeightMat& w = s_.w[l];
+    b.slices = top::k_slices(w.rows(), tc_);
+    b.tiles = top::tiles_for(static_cast<int>(w.cols()), tc_);
+    for (const top::KSlice& sl : b.slices) {
+      b.wp.push_back(top::pad_weights(w.middleRows(sl.k0, sl.k), sl.k_blocks, b.tiles, tc_));
+      const int64_t xw = int64_t{s_.rows} * sl.k_blocks;
+      b.w_base.push_back(alloc(b.wp.back().cols() * int64_t{sl.k_blocks}));
+      mem.load_weights(b.w_base.back(), b.wp.back(), sl.k_blocks);
+      b.x_base.push_back({alloc(xw), alloc(xw)});
+      b.zero_base.push_back(alloc(xw));
+      mem.load_features(b.zero_base.back(), FeatMat::Zero(s_.rows, sl.k), sl.k_blocks);
+    }
+    const int64_t yw = int64_t{s_.rows} * b.tiles * tc_.words_per_tile();
+    b.y_base = {alloc(yw), alloc(yw)};
+    b.y = top::YMat::Zero(s_.rows, int64_t{b.tiles} * tc_.pe_per_line);
+  }
+}
 
 StepLog& Engine::entry(int64_t step) {
   if (!log_.empty() && step < log_.back().step)
@@ -133,11 +171,11 @@ std::string sp_str(const SpResult& r) {
   if (r.state) return fmt::format("state{{active={}, count={}, min_dist={}}}", int(r.active), r.count, r.dist);
   return fmt::format("verify{{accept={}, dist={}}}", int(r.accept), r.dist);
 }
-// Re-runs a state predictor transaction on a fresh traced unit and keeps its waveform.
-std::string sp_wave(const std::string& name, const sp::Config& cfg, const std::function<SpResult(SpUnit&)>& txn,
-                    const SpResult& first) {
-  SpUnit u(name, true);
-  u.set_config(cfg);
+// Re-runs a state predictor transaction on a fresh traced top and keeps its waveform.
+std::string sp_wave(const std::string& name, const DramModel& d, const sp::Config& cfg,
+                    const std::function<SpResult(TopUnit&)>& txn, const SpResult& first) {
+  TopUnit u(name, true, d);
+  u.set_sp_config(cfg);
   const SpResult r = txn(u);
   const bool same = sp_str(r) == sp_str(first) && r.cycles == first.cycles && r.terminate_pulses == first.terminate_pulses;
   return u.keep_wave() + (same ? " (re-simulated from reset; same result)" : " (re-simulated from reset: the result differs, history-dependent fault)");
@@ -154,10 +192,10 @@ sp::EnvResult Engine::state(const sw::Observation& obs) {
   std::vector<sp::CoordRaw> objs;
   for (const auto& o : obs.objects) objs.push_back(sp::coords_to_fixed(o.pos));
   const sp::EnvResult want = sp::predict_state_raw(s_.sp_cfg, closed, g, objs);
-  const auto txn = [&](SpUnit& u) { return u.state(closed, g, objs); };
-  const SpResult r = txn(*sp_);
+  const auto txn = [&](TopUnit& u) { return u.state(closed, g, objs); };
+  const SpResult r = txn(*top_);
   auto fail = [&](const std::string& where, const std::string& exp) {
-    const std::string wave = o_.waves ? sp_->keep_wave() : sp_wave(fmt::format("{}_step{}_state", o_.wave_prefix, obs.step), s_.sp_cfg, txn, r);
+    const std::string wave = o_.waves ? top_->keep_wave() : sp_wave(fmt::format("{}_step{}_state", o_.wave_prefix, obs.step), dram_, s_.sp_cfg, txn, r);
     throw Mismatch(obs.step, "state predictor (environmental state)", 0, where, exp, sp_str(r), wave);
   };
   const std::string exp = fmt::format("state{{active={}, count={}, min_dist={}}} (specvla::sp::predict_state_raw)",
@@ -188,13 +226,13 @@ sp::VerifyResult Engine::verify(const sw::Action& predicted, const sw::Action& e
   const bool fault = fault_now(FaultKind::SpThreshold);
   if (fault) {  // the RTL gets the opposite threshold: its decision must flip
     cfg.ts = want.accept ? 0 : sp::THR_MAX;
-    sp_->set_config(cfg);
+    top_->set_sp_config(cfg);
   }
-  const auto txn = [&](SpUnit& u) { return u.verify(a, b); };
-  const SpResult r = txn(*sp_);
-  if (fault) sp_->set_config(s_.sp_cfg);
+  const auto txn = [&](TopUnit& u) { return u.verify(a, b); };
+  const SpResult r = txn(*top_);
+  if (fault) top_->set_sp_config(s_.sp_cfg);
   auto fail = [&](const std::string& where, const std::string& exp) {
-    const std::string wave = o_.waves ? sp_->keep_wave() : sp_wave(fmt::format("{}_step{}_verify", o_.wave_prefix, cur_step_), cfg, txn, r);
+    const std::string wave = o_.waves ? top_->keep_wave() : sp_wave(fmt::format("{}_step{}_verify", o_.wave_prefix, cur_step_), dram_, cfg, txn, r);
     throw Mismatch(cur_step_, "state predictor (verification)", 0, where, exp, sp_str(r) + (fault ? " [injected fault: T_s register]" : ""), wave);
   };
   const std::string exp = fmt::format("verify{{accept={}, dist={}}} (specvla::sp::verify)", int(want.accept), want.dist_raw);
@@ -216,22 +254,180 @@ sp::VerifyResult Engine::verify(const sw::Action& predicted, const sw::Action& e
   return out;
 }
 
+// One K pass of a layer as the driver runs it: the registers, the bases, and
+// the DRAM images at those bases (what a re-simulation needs).
+struct Engine::Pass {
+  top::LayerRegs regs;
+  top::tb::Bases bases;
+  FeatMat cur, prev;  // the slice of X_t and of X_{t-1} (zeros in a refresh frame)
+  pe::WeightMat wp;   // the weights the RTL reads (an injected fault changes them)
+  top::YMat yprev;    // Y_{t-1} (the partial Y of the earlier passes); empty on a refresh pass
+};
+
 namespace {
-std::string beat_str(const std::vector<std::vector<Beat>>& s, int lane, size_t i) {
-  if (lane >= static_cast<int>(s.size()) || i >= s[lane].size()) return "(no beat)";
-  return to_string(s[lane][i]);
+// What a layer run ended with: counters and Y_t read back (or why not).
+struct PassOutcome {
+  TopRun run;
+  top::YMat y;
+  std::string y_error;  // a malformed Y word (top::tb::Memory::read_y)
+};
+
+PassOutcome run_pass(TopUnit& u, const top::LayerRegs& r, const top::tb::Bases& b, int tiles, const top::TopConfig& c) {
+  PassOutcome o;
+  o.run = u.run_layer(r, b, 50'000'000);
+  if (o.run.timeout || o.run.err) return o;
+  try {
+    o.y = u.dram().read_y(b.y, r.rows, tiles, c);
+  } catch (const std::runtime_error& e) {
+    o.y_error = e.what();
+  }
+  return o;
 }
-// Row of beat i of a lane stream: row_last beats before it.
-int row_of(const std::vector<Beat>& lane, size_t i) {
-  int r = 0;
-  for (size_t j = 0; j < i && j < lane.size(); ++j) r += lane[j].row_last;
-  return r;
+
+bool same_outcome(const PassOutcome& a, const PassOutcome& b) {
+  return a.run.timeout == b.run.timeout && a.run.err == b.run.err && a.run.cnt == b.run.cnt &&
+         a.y_error == b.y_error && a.y.rows() == b.y.rows() && a.y.cols() == b.y.cols() && (a.y.size() == 0 || a.y == b.y);
 }
-bool same_result(const LayerResult& a, const LayerResult& b) {
-  return a.streams == b.streams && a.out.rows() == b.out.rows() && a.out.cols() == b.out.cols() &&
-         (a.out.size() == 0 || a.out == b.out) && a.pre_cycles == b.pre_cycles && a.pe_cycles == b.pe_cycles;
+
+// Re-simulates one pass from reset on a fresh traced top: the same images at
+// the same bases, the same registers; keeps the FST and says whether the
+// result was the same.
+std::string pass_wave(const std::string& name, const DramModel& d, const top::TopConfig& c, int tiles,
+                      const top::LayerRegs& r, const top::tb::Bases& b, const FeatMat& cur, const FeatMat& prev,
+                      const pe::WeightMat& wp, const top::YMat& yprev, const PassOutcome& first) {
+  TopUnit u(name, true, d);
+  auto& mem = u.dram();
+  mem.load_features(b.xcur, cur, r.k_blocks);
+  if (!r.refresh) {
+    mem.load_features(b.xprev, prev, r.k_blocks);
+    mem.load_y(b.yprev, yprev, r.tiles, c);
+  }
+  mem.load_weights(b.w, wp, r.k_blocks);
+  const PassOutcome again = run_pass(u, r, b, tiles, c);
+  return u.keep_wave() + (same_outcome(first, again) ? " (layer pass re-simulated from reset; same result)"
+                                                     : " (layer pass re-simulated from reset: the result differs)");
 }
 }  // namespace
+
+// One sVLA layer of a frame on the top: every K pass programmed and run, its
+// counters, Y_t and cycles checked against the golden model (top::layer_step)
+// and the performance model; dy gets Y_t - Y_{t-1} of the whole layer.
+void Engine::run_layer(int64_t step, int l, const FeatMat& x, const FeatMat& prev, bool refresh, LayerLog& ll,
+                       pe::OutMat& dy) {
+  LayerBufs& B = bufs_[l];
+  auto& mem = top_->dram();
+  const int par = static_cast<int>(frame_ % 2);
+  const pe::WeightMat& W = s_.w[l];
+  PreprocConfig cfg = s_.pre;
+  std::string fault;
+  const bool pre_fault = fault_now(FaultKind::PreThreshold);
+  if (pre_fault) {
+    cfg.tz = cfg.th = 0;
+    fault = " [injected fault: T_z = T_h = 0 programmed]";
+  }
+  const bool pe_fault = fault_now(FaultKind::PeWeight);
+  if (pe_fault) fault = " [injected fault: weight bit 3 of column 0 flipped]";
+  const top::YMat y0 = refresh ? top::YMat::Zero(s_.rows, int64_t{B.tiles} * tc_.pe_per_line) : B.y;
+  top::YMat y = B.y;
+  const perf::HwConfig hw = top::tb::hw_of(tc_, dram_.timing);
+  ll = LayerLog{};
+  ll.ran = true;
+  ll.k_parts = static_cast<int>(B.slices.size());
+  for (size_t i = 0; i < B.slices.size(); ++i) {
+    const top::KSlice& sl = B.slices[i];
+    Pass ps;
+    const bool rpass = refresh && i == 0;
+    ps.regs = top::make_regs(s_.rows, sl.k_blocks, static_cast<int>(W.cols()), s_.pre, 0, rpass, tc_);
+    ps.regs.pp = cfg;  // what the driver programs (differs from s_.pre only under an injected fault)
+    ps.cur = x.middleCols(sl.k0, sl.k);
+    ps.prev = refresh ? FeatMat(FeatMat::Zero(s_.rows, sl.k)) : FeatMat(prev.middleCols(sl.k0, sl.k));
+    ps.wp = B.wp[i];
+    if (pe_fault)
+      for (int k = 0; k < ps.wp.rows(); ++k) ps.wp(k, 0) = static_cast<int16_t>(ps.wp(k, 0) ^ 0x8);
+    if (!rpass) ps.yprev = y;
+    ps.bases.xcur = B.x_base[i][par];
+    ps.bases.xprev = refresh ? B.zero_base[i] : B.x_base[i][1 - par];
+    ps.bases.w = B.w_base[i];
+    ps.bases.yprev = B.y_base[B.y_cur];
+    ps.bases.y = B.y_base[1 - B.y_cur];
+    // The driver's writes: this frame's features; faulty weights for one layer.
+    mem.load_features(ps.bases.xcur, ps.cur, sl.k_blocks);
+    if (pe_fault) mem.load_weights(ps.bases.w, ps.wp, sl.k_blocks);
+    const PassOutcome got = run_pass(*top_, ps.regs, ps.bases, B.tiles, tc_);
+    if (pe_fault) mem.load_weights(ps.bases.w, B.wp[i], sl.k_blocks);
+    B.y_cur = 1 - B.y_cur;  // Y_t of this pass is the Y_{t-1} of the next pass / frame
+
+    // The golden model runs the pass with the registers the host meant (s_.pre).
+    top::LayerRegs gr = ps.regs;
+    gr.pp = s_.pre;
+    const top::StepResult ref = top::layer_step(ps.cur, rpass ? ps.cur : ps.prev, B.wp[i], y, gr, tc_);
+    const std::string pass_name = ll.k_parts > 1 ? fmt::format(", K pass {}/{}", i + 1, ll.k_parts) : "";
+    const auto fail = [&](const std::string& where, const std::string& exp, const std::string& gotv) {
+      const std::string wave =
+          o_.waves ? top_->keep_wave()
+                   : pass_wave(fmt::format("{}_step{}_layer{}_pass{}", o_.wave_prefix, step, l + 1, i + 1), dram_, tc_,
+                               B.tiles, ps.regs, ps.bases, ps.cur, ps.prev, ps.wp, ps.yprev, got);
+      throw Mismatch(step, "sVLA layer on specvla_top", l + 1, where + pass_name, exp, gotv + fault, wave);
+    };
+    if (got.run.timeout) fail("layer run", "BUSY falls (layer done)", "still busy after 50000000 cycles (timeout)");
+    if (got.run.err)
+      fail("STATUS after START", "ERR = 0 (the registers fit the top)",
+           fmt::format("ERR = 1, ERR_CODE {}: {}", got.run.err_code, top::regs_error_text(ps.regs, tc_)));
+    const top::tb::ExpectedCounters ec = top::tb::expected_counters(ref, ps.regs, tc_);
+    using top::tb::Counter;
+    const std::array<std::tuple<const char*, uint32_t, uint32_t>, 3> cnts{
+        {{"counter BLK_LOW (low blocks)", ec.blk_low, got.run.cnt[Counter::BLK_LOW]},
+         {"counter BLK_HIGH (high blocks)", ec.blk_high, got.run.cnt[Counter::BLK_HIGH]},
+         {"counter PE_BEATS (PE input beats)", ec.pe_beats, got.run.cnt[Counter::PE_BEATS]}}};
+    for (const auto& [what, want, have] : cnts)
+      if (want != have) fail(what, fmt::format("{} (specvla::top::layer_step's residual and streams)", want), fmt::format("{}", have));
+    if (!got.y_error.empty()) fail("Y_t in DRAM", "sign-extended Y_W-bit slots, zero padding", got.y_error);
+    for (int n = 0; n < ref.y.rows(); ++n)
+      for (int m = 0; m < ref.y.cols(); ++m)
+        if (got.y(n, m) != ref.y(n, m))
+          fail(fmt::format("output Y_t row {}, column {} (tile {})", n, m, m / tc_.pe_per_line),
+               fmt::format("{} (specvla::top::layer_step)", ref.y(n, m)), fmt::format("{}", got.y(n, m)));
+    const perf::BeatCounts bc = perf::beat_counts(ref.streams, ref.qr, tc_.lanes);
+    const perf::LayerTiming lt = perf::layer_timing(ps.regs, W.cols(), bc, hw);
+    const auto& cnt = got.run.cnt;
+    if (cnt[Counter::CYCLES] != cnt[Counter::PRE_CYC] + cnt[Counter::WLOAD_CYC] + cnt[Counter::COMP_CYC])
+      fail("counters CYCLES = PRE + WLOAD + COMP", "equal",
+           fmt::format("{} != {} + {} + {}", cnt[Counter::CYCLES], cnt[Counter::PRE_CYC], cnt[Counter::WLOAD_CYC], cnt[Counter::COMP_CYC]));
+    if (static_cast<int64_t>(cnt[Counter::CYCLES]) != lt.cycles)
+      fail("RTL cycle counter (CNT0) vs the performance model",
+           fmt::format("{} cycles (perf::layer_timing: pre {} wload {} comp {}, DRAM {})", lt.cycles, lt.pre_cycles,
+                       lt.wload_cycles, lt.comp_cycles, dram_.preset),
+           fmt::format("{} cycles (pre {} wload {} comp {})", cnt[Counter::CYCLES], cnt[Counter::PRE_CYC],
+                       cnt[Counter::WLOAD_CYC], cnt[Counter::COMP_CYC]));
+    ll.cycles += cnt[Counter::CYCLES];
+    ll.pre_cycles += cnt[Counter::PRE_CYC];
+    ll.wload_cycles += cnt[Counter::WLOAD_CYC];
+    ll.comp_cycles += cnt[Counter::COMP_CYC];
+    ll.modeled_cycles += static_cast<double>(lt.cycles);
+    ll.dram_bytes += static_cast<int64_t>(lt.dram_read_bytes + lt.dram_write_bytes);
+    y = ref.y;
+  }
+  // The layer's dY: what the host adds into its H. Equal to the plain int64
+  // product of the whole residual (all K passes) unless Y saturated.
+  const QuantizedResidual qr = quantize_residual(x, refresh ? FeatMat(FeatMat::Zero(x.rows(), x.cols())) : prev, s_.pre);
+  const pe::OutMat plain = qr.q.cast<int64_t>() * W.cast<int64_t>();
+  dy = pe::OutMat(s_.rows, W.cols());
+  for (int n = 0; n < dy.rows(); ++n)
+    for (int m = 0; m < dy.cols(); ++m) {
+      dy(n, m) = y(n, m) - y0(n, m);
+      if (dy(n, m) != plain(n, m))
+        throw Mismatch(step, "sVLA layer on specvla_top", l + 1, fmt::format("dY = Y_t - Y_t-1 row {}, column {}", n, m),
+                       fmt::format("{} (plain int64 product q * W)", plain(n, m)),
+                       fmt::format("{} (Y_t {}, Y_t-1 {}: {})", dy(n, m), y(n, m), y0(n, m),
+                                   y(n, m) == top::Y_MAX || y(n, m) == top::Y_MIN ? "Y saturated" : "model bug"),
+                       "(none: the RTL's Y_t equals the golden model's)");
+    }
+  for (int i = 0; i < qr.cls.size(); ++i) {
+    const auto c = static_cast<BlockClass>(qr.cls.data()[i]);
+    (c == BlockClass::Zero ? ll.zero : c == BlockClass::Low ? ll.low : ll.high) += 1;
+  }
+  B.y = y;
+}
 
 void Engine::svla_frame(int64_t step, const FeatMat& x1, bool refresh, HostLayers& host) {
   cur_step_ = std::max(cur_step_, step);
@@ -247,78 +443,13 @@ void Engine::svla_frame(int64_t step, const FeatMat& x1, bool refresh, HostLayer
   x[0] = x1;
   for (int l = 0; l < 2; ++l) {
     if (l == 1) x[1] = host.layer2_input();
-    const FeatMat prev = refresh ? FeatMat(FeatMat::Zero(x[l].rows(), x[l].cols())) : prev_[l];
-    const pe::WeightMat& W = s_.w[l];
-    PreprocConfig cfg = s_.pre;
-    pe::WeightMat wr;
-    const pe::WeightMat* w_rtl = &W;
-    std::string fault;
-    if (fault_now(FaultKind::PreThreshold)) {
-      cfg.tz = cfg.th = 0;
-      fault = " [injected fault: T_z = T_h = 0 programmed]";
-    }
-    if (fault_now(FaultKind::PeWeight)) {
-      wr = W;
-      for (int k = 0; k < wr.rows(); ++k) wr(k, 0) = static_cast<int16_t>(wr(k, 0) ^ 0x8);
-      w_rtl = &wr;
-      fault = " [injected fault: weight bit 3 of column 0 flipped]";
-    }
-    const LayerResult res = layer_->run(x[l], prev, cfg, *w_rtl);
-    const auto fail = [&](const std::string& where, const std::string& exp, const std::string& got) {
-      std::string wave;
-      if (o_.waves) {
-        wave = layer_->keep_wave();
-      } else {
-        LayerUnit u(fmt::format("{}_step{}_layer{}", o_.wave_prefix, step, l + 1), true);
-        const LayerResult again = u.run(x[l], prev, cfg, *w_rtl);
-        wave = u.keep_wave() + (same_result(res, again) ? " (layer re-simulated from reset; same result)"
-                                                         : " (layer re-simulated from reset: the result differs)");
-      }
-      throw Mismatch(step, "sVLA layer on preprocessing + PE array", l + 1, where, exp, got + fault, wave);
-    };
-    const QuantizedResidual qr = quantize_residual(x[l], prev, s_.pre);
-    const auto want = condense(qr, LAYER_LANES);
-    if (!res.protocol.empty()) fail("preprocessing output handshake", "valid/ready rules of numerics.md §6", res.protocol.front());
-    if (res.pre_timeout) fail("preprocessing module", "all blocks processed", "timeout");
-    if (const auto mm = specvla::tb::compare_streams(want, res.streams)) {
-      const auto& lane = mm->index < want[mm->lane].size() ? want[mm->lane] : res.streams[mm->lane];
-      const uint32_t bidx = mm->index < lane.size() ? lane[mm->index].bidx : 0;
-      fail(fmt::format("condensed stream: row {}, block {} (lane {}, beat {})", row_of(lane, mm->index), bidx, mm->lane,
-                       mm->index),
-           beat_str(want, mm->lane, mm->index) + " (specvla::condense)", beat_str(res.streams, mm->lane, mm->index));
-    }
-    const pe::ArrayConfig ac = layer_array_config();
-    const pe::LayerShape shape{static_cast<int>(x[l].rows()), static_cast<int>(x[l].cols() / p::BLOCK),
-                               static_cast<int>(W.cols())};
-    const pe::OutMat gold = pe::layer_output(want, W, shape, ac);
-    if (res.pe_timeout || res.out.rows() != gold.rows() || res.out.cols() != gold.cols() ||
-        res.pe_outputs != int64_t{pe::tiles(shape, ac)} * shape.rows)
-      fail("PE array", fmt::format("{} row results", int64_t{pe::tiles(shape, ac)} * shape.rows), fmt::format("{} row results{}", res.pe_outputs, res.pe_timeout ? " (timeout)" : ""));
-    for (int n = 0; n < gold.rows(); ++n)
-      for (int m = 0; m < gold.cols(); ++m)
-        if (res.out(n, m) != gold(n, m))
-          fail(fmt::format("output dY row {}, column {} (tile {})", n, m, m / ac.pe_per_line),
-               fmt::format("{} (specvla::pe::layer_output)", gold(n, m)), fmt::format("{}", res.out(n, m)));
-    const pe::OutMat plain = qr.q.cast<int64_t>() * W.cast<int64_t>();
-    if (plain != gold) fail("golden model vs plain int64 product q * W", "equal", "different (model bug)");
-    const pe::CycleReport cr = pe::cycles(want, shape, ac);
-    if (res.pe_cycles != cr.cycles)
-      fail("PE array cycle count", fmt::format("{} cycles (specvla::pe::cycles)", cr.cycles), fmt::format("{} cycles", res.pe_cycles));
-    LayerLog& ll = L.layer[l];
-    ll.ran = true;
-    ll.pre_cycles = res.pre_cycles;
-    ll.pe_cycles = res.pe_cycles;
-    for (int i = 0; i < qr.cls.size(); ++i) {
-      const auto c = static_cast<BlockClass>(qr.cls.data()[i]);
-      (c == BlockClass::Zero ? ll.zero : c == BlockClass::Low ? ll.low : ll.high) += 1;
-    }
-    const double nb = static_cast<double>(ll.zero + ll.low + ll.high);
-    ll.modeled_cycles = modeled_.layer_cycles(sw::LinearShape{shape.rows, static_cast<int>(W.rows()), shape.cols},
-                                              sw::BlockStats{ll.zero / nb, ll.low / nb, ll.high / nb});
-    host.apply(l, x[l], refresh, res.out);
+    pe::OutMat dy;
+    run_layer(step, l, x[l], refresh ? x[l] : prev_[l], refresh, L.layer[l], dy);
+    host.apply(l, x[l], refresh, dy);
   }
   prev_ = {x[0], x[1]};
   have_prev_ = true;
+  ++frame_;
 }
 
 // ---- adapters ---------------------------------------------------------------------------------

@@ -1,8 +1,10 @@
 // The co-simulation engine (docs/cosim.md): every state prediction,
-// verification and sVLA layer of an episode goes to the Verilated RTL
-// (cosim_rtl.hpp), and every result, stream, output tensor and cycle count is
-// compared with the golden model as it happens. The first difference throws
-// Mismatch (step, unit, layer, block, expected vs got, FST waveform path).
+// verification and sVLA layer of an episode goes to the Verilated accelerator
+// top (cosim_rtl.hpp), programmed through its registers with the layer images
+// in its DRAM model as a driver would; every result, output tensor, counter
+// and cycle count is compared with the golden model and the performance model
+// as it happens. The first difference throws Mismatch (step, unit, layer,
+// where, expected vs got, FST waveform path).
 //
 // Adapters put the engine behind the host software's interfaces:
 //   RtlStatePredictor  the controller's StatePredictorAdapter (decisions from the RTL)
@@ -37,16 +39,20 @@ struct Setup {
   void check() const;
 };
 
-// The analytic stand-in configured like the co-simulated RTL (2 lanes, 2 x 4 PEs).
+// The analytic stand-in configured like the co-simulated RTL (2 lanes, 2 x 4
+// PEs): the state predictor's modeled cycles and the pooled readout layer.
 sw::AnalyticHwParams modeled_params(double clock_hz);
 
+// One sVLA layer of a frame on the top, summed over its K passes.
 struct LayerLog {
   bool ran = false;
-  int64_t pre_cycles = 0;    // RTL: preprocessing module
-  int64_t pe_cycles = 0;     // RTL: PE array (checked equal to specvla::pe::cycles)
-  double modeled_cycles = 0; // analytic stand-in (AnalyticHwTiming::layer_cycles) for this layer
+  int k_parts = 0;           // passes of the host's K split (top::k_slices)
+  int64_t cycles = 0;        // RTL: CNT0 (cycles busy, START .. done) over the passes
+  int64_t pre_cycles = 0, wload_cycles = 0, comp_cycles = 0;  // RTL: CNT7..9
+  double modeled_cycles = 0; // performance model (perf::layer_timing, exact beat counts); checked equal
+  int64_t dram_bytes = 0;    // words the top read and wrote x 64 (perf model's count, RTL-checked cycles)
   int64_t zero = 0, low = 0, high = 0;  // block classes
-  int64_t rtl_cycles() const { return pre_cycles + pe_cycles; }
+  int64_t rtl_cycles() const { return cycles; }
 };
 
 struct StepLog {
@@ -76,6 +82,7 @@ class Mismatch : public std::runtime_error {
 
 struct EngineOptions {
   Fault fault;
+  std::string dram = "ddr4-3200";  // perf::dram_preset of the memory model (latency, bandwidth)
   bool waves = false;  // trace every unit for the whole run (slower); else only re-simulated failures
   std::string wave_prefix = "cosim";
 };
@@ -107,8 +114,9 @@ class Engine {
   sp::VerifyResult verify(const sw::Action& predicted, const sw::Action& expected);
   // The sVLA's hardware work on one frame: layer 1 on x1 (residual against the
   // previous frame, or X_{t-1} = 0 on refresh), layer 2 on ReLU(H1) computed
-  // by `host`, which is updated with the RTL's outputs.
+  // by `host`, which is updated with the RTL's outputs (dY = Y_t - Y_{t-1}).
   void svla_frame(int64_t step, const FeatMat& x1, bool refresh, HostLayers& host);
+  const DramModel& dram() const { return dram_; }
 
   const std::vector<StepLog>& log() const { return log_; }
   const StepLog& last() const { return log_.back(); }
@@ -123,12 +131,29 @@ class Engine {
   int64_t take_verify_cycles();
 
  private:
+  // The driver's DRAM buffers of one sVLA layer (word addresses).
+  struct LayerBufs {
+    std::vector<top::KSlice> slices;
+    std::vector<pe::WeightMat> wp;                // padded weights of each slice
+    std::vector<uint32_t> w_base, zero_base;      // per slice
+    std::vector<std::array<uint32_t, 2>> x_base;  // per slice and frame parity
+    std::array<uint32_t, 2> y_base{};             // Y ping-pong
+    int y_cur = 0;                                // the buffer that holds Y_{t-1}
+    int tiles = 0;
+    top::YMat y;                                  // Y_{t-1} (golden model; the RTL's is checked equal)
+  };
+  struct Pass;
   StepLog& entry(int64_t step);
   bool fault_now(FaultKind k);
+  uint32_t alloc(int64_t words);
+  void setup_buffers();
+  void run_layer(int64_t step, int l, const FeatMat& x, const FeatMat& prev, bool refresh, LayerLog& ll,
+                 pe::OutMat& dy);
   Setup s_;
   EngineOptions o_;
-  std::unique_ptr<SpUnit> sp_;
-  std::unique_ptr<LayerUnit> layer_;
+  DramModel dram_;
+  top::TopConfig tc_;
+  std::unique_ptr<TopUnit> top_;
   sw::AnalyticHwTiming modeled_;
   std::vector<StepLog> log_;
   int64_t cur_step_ = -1;
@@ -136,6 +161,9 @@ class Engine {
   bool state_fresh_ = false, verify_fresh_ = false;
   std::array<FeatMat, 2> prev_;
   bool have_prev_ = false;
+  std::array<LayerBufs, 2> bufs_;
+  uint32_t next_addr_ = 0x1000;
+  int64_t frame_ = 0;  // frames run (the X buffer parity)
 };
 
 // The controller's decisions made by the RTL.

@@ -1,23 +1,22 @@
-// Verilated units of the co-simulation (cosim_rtl.hpp).
+// The Verilated accelerator top of the co-simulation (cosim_rtl.hpp).
 #include "cosim_rtl.hpp"
 
-#include <random>
 #include <stdexcept>
+#include <tuple>
 
 #include <fmt/format.h>
 
-#include "Vpe_array_l2p4.h"
-#include "Vpreproc_l2.h"
-#include "Vstate_predictor.h"
-#include "pe_array_tb.hpp"
-#include "preproc_harness.hpp"
+#include "Vtop_l2p4.h"
+#include "specvla/perf_model.hpp"
 #include "tb_common.hpp"
+#include "top_harness.hpp"
 
 namespace specvla::cosim {
 
 namespace p = specvla::param;
-using specvla::tb::get_bits;
 using specvla::tb::set_bits;
+namespace ttb = specvla::top::tb;
+static_assert(std::tuple_size_v<decltype(TopRun::cnt)> == ttb::NCOUNTERS, "TopRun holds every counter");
 
 FaultKind parse_fault(const std::string& s) {
   if (s == "none") return FaultKind::None;
@@ -37,18 +36,39 @@ std::string to_string(FaultKind k) {
   return "?";
 }
 
+top::TopConfig top_config() {
+  top::TopConfig c;  // tb/top.cmake: specvla_vtop_l2p4 (-GLanes=2 -GPePerLine=4 -GBbDepth=16 -GWbDepth=4 -GMaxOut=8 -GYfDepth=4)
+  c.lanes = 2;
+  c.pe_per_line = 4;
+  c.bb_depth = 16;
+  c.wb_depth = 4;
+  c.max_out = 8;
+  c.yf_depth = 4;
+  return c;
+}
+
+DramModel dram_model(const std::string& preset) {
+  const perf::DramConfig d = perf::dram_preset(preset);
+  DramModel m;
+  m.preset = preset;
+  m.preset_bytes_per_cycle = d.bytes_per_cycle;
+  m.timing.latency = d.latency;
+  const double port = p::MEM_W / 8.0;  // one word per cycle
+  m.clipped = d.bytes_per_cycle > port;
+  m.timing.bytes_per_cycle = m.clipped ? port : d.bytes_per_cycle;
+  return m;
+}
+
 // Verilator 5.006 erases a model's scopes through the *thread's* current
 // context (Verilated::threadContextp(), set by the last model constructed),
 // not the model's own one: destroying models in any other order than the
 // reverse of construction makes it lock a freed context (a hang). Every unit
 // therefore points the thread at a context that lives for the whole process,
-// holding no scopes, before its models are destroyed.
+// holding no scopes, before its model is destroyed.
 void safe_teardown() {
   static VerilatedContext* const anchor = new VerilatedContext;  // never destroyed on purpose
   Verilated::threadContextp(anchor);
 }
-
-// ---- state predictor -------------------------------------------------------------
 
 namespace {
 struct SpBeat {
@@ -57,30 +77,30 @@ struct SpBeat {
 };
 }  // namespace
 
-struct SpUnit::Impl {
-  specvla::tb::Dut<Vstate_predictor> dut;
-  Impl(const std::string& name, bool trace) : dut(name, trace) {
-    auto& v = dut.m();
-    v.clk_i = 0;
-    v.in_valid_i = 0;
-    v.out_ready_i = 1;
-    dut.reset();
-  }
+struct TopUnit::Impl {
+  ttb::TopHarness<Vtop_l2p4> h;
+  ttb::Memory mem;
+  Impl(const std::string& name, bool trace, const DramModel& d) : h(name, top_config(), trace), mem(d.timing) {}
+
   void drive(const SpBeat& b) {
-    auto& v = dut.m();
-    v.in_mode_i = b.mode;
-    v.in_hdr_i = b.hdr;
-    v.in_last_i = b.last;
-    v.in_gs_i = b.gs;
+    auto& v = h.dut().m();
+    v.sp_in_mode_i = b.mode;
+    v.sp_in_hdr_i = b.hdr;
+    v.sp_in_last_i = b.last;
+    v.sp_in_gs_i = b.gs;
     for (int k = 0; k < sp::DIMS; ++k) {
-      set_bits(v.in_a_i, p::SP_IN_W * k, p::SP_IN_W, static_cast<uint16_t>(b.a[k]));
-      set_bits(v.in_b_i, p::SP_IN_W * k, p::SP_IN_W, static_cast<uint16_t>(b.b[k]));
+      set_bits(v.sp_in_a_i, p::SP_IN_W * k, p::SP_IN_W, static_cast<uint16_t>(b.a[k]));
+      set_bits(v.sp_in_b_i, p::SP_IN_W * k, p::SP_IN_W, static_cast<uint16_t>(b.b[k]));
     }
   }
   // Presents the beats back to back with the output always ready, until the
-  // transaction's one result has been taken.
-  SpResult run(const std::vector<SpBeat>& beats) {
+  // transaction's one result has been taken. The memory port is idle.
+  SpResult run_sp(const std::vector<SpBeat>& beats) {
+    auto& dut = h.dut();
     auto& v = dut.m();
+    v.rd_req_ready_i = 0;
+    v.rd_rsp_valid_i = 0;
+    v.wr_ready_i = 0;
     SpResult r;
     r.beats = static_cast<int>(beats.size());
     size_t bi = 0;
@@ -88,65 +108,68 @@ struct SpUnit::Impl {
     for (int64_t cyc = 0; cyc < 100000 && !got; ++cyc) {
       const bool valid = bi < beats.size();
       if (valid) drive(beats[bi]);
-      v.in_valid_i = valid;
-      v.out_ready_i = 1;
+      v.sp_in_valid_i = valid;
+      v.sp_out_ready_i = 1;
       dut.eval();
-      const bool fire = valid && v.in_ready_o;
-      if (v.terminate_o) {
+      const bool fire = valid && v.sp_in_ready_o;
+      if (v.sp_terminate_o) {
         ++r.terminate_pulses;
-        if (!v.out_valid_o) r.terminate_outside = true;
+        if (!v.sp_out_valid_o) r.terminate_outside = true;
       }
-      if (v.out_valid_o) {
-        r.state = v.out_mode_o;
-        r.accept = v.out_accept_o;
-        r.active = v.out_active_o;
-        r.count = v.out_count_o;
-        r.dist = v.out_dist_o;
+      if (v.sp_out_valid_o) {
+        r.state = v.sp_out_mode_o;
+        r.accept = v.sp_out_accept_o;
+        r.active = v.sp_out_active_o;
+        r.count = v.sp_out_count_o;
+        r.dist = v.sp_out_dist_o;
         r.cycles = cyc + 1;
         got = true;
       }
       dut.tick();
       if (fire) ++bi;
     }
-    v.in_valid_i = 0;
+    v.sp_in_valid_i = 0;
     dut.eval();
-    if (!got) throw std::runtime_error("state predictor RTL: no result within 100000 cycles (hang)");
+    if (!got) throw std::runtime_error("state predictor RTL (specvla_top sp_* ports): no result within 100000 cycles (hang)");
     return r;
   }
 };
 
-SpUnit::SpUnit(const std::string& name, bool trace) : impl_(std::make_unique<Impl>(name, trace)) {}
-SpUnit::~SpUnit() {
+TopUnit::TopUnit(const std::string& name, bool trace, const DramModel& dram)
+    : impl_(std::make_unique<Impl>(name, trace, dram)) {}
+TopUnit::~TopUnit() {
   safe_teardown();
   impl_.reset();
 }
-std::string SpUnit::keep_wave() { return impl_->dut.keep(); }
-uint64_t SpUnit::sim_cycles() const { return impl_->dut.cycle(); }
+std::string TopUnit::keep_wave() { return impl_->h.dut().keep(); }
+uint64_t TopUnit::sim_cycles() const { return impl_->h.dut().cycle(); }
+top::tb::Memory& TopUnit::dram() { return impl_->mem; }
 
-void SpUnit::set_config(const sp::Config& c) {
-  auto& v = impl_->dut.m();
-  for (int k = 0; k < sp::DIMS; ++k) set_bits(v.cfg_coef_i, p::SP_COEF_W * k, p::SP_COEF_W, c.coef[k]);
-  v.cfg_ts_i = c.ts;
-  v.cfg_td_i = c.td;
-  impl_->dut.eval();
+void TopUnit::set_sp_config(const sp::Config& c) {
+  auto& h = impl_->h;
+  for (int k = 0; k < sp::DIMS; ++k) h.reg_write(ttb::reg::SP_COEF0 + k, c.coef[k]);
+  h.reg_write(ttb::reg::SP_TS_LO, static_cast<uint32_t>(c.ts));
+  h.reg_write(ttb::reg::SP_TS_HI, static_cast<uint32_t>(c.ts >> 32));
+  h.reg_write(ttb::reg::SP_TD_LO, static_cast<uint32_t>(c.td));
+  h.reg_write(ttb::reg::SP_TD_HI, static_cast<uint32_t>(c.td >> 32));
 }
 
-SpResult SpUnit::verify(const sp::ActionRaw& predicted, const sp::ActionRaw& expected) {
+SpResult TopUnit::verify(const sp::ActionRaw& predicted, const sp::ActionRaw& expected) {
   SpBeat b;
   b.a = predicted;
   b.b = expected;
   b.last = true;
-  return impl_->run({b});
+  return impl_->run_sp({b});
 }
 
-SpResult SpUnit::state(bool closed, const sp::CoordRaw& g, const std::vector<sp::CoordRaw>& objs) {
+SpResult TopUnit::state(bool closed, const sp::CoordRaw& g, const std::vector<sp::CoordRaw>& objs) {
   std::vector<SpBeat> beats;
-  SpBeat h;
-  h.mode = h.hdr = true;
-  h.gs = closed;
-  for (int k = 0; k < 3; ++k) h.a[k] = g[k];
-  h.last = objs.empty();
-  beats.push_back(h);
+  SpBeat hd;
+  hd.mode = hd.hdr = true;
+  hd.gs = closed;
+  for (int k = 0; k < 3; ++k) hd.a[k] = g[k];
+  hd.last = objs.empty();
+  beats.push_back(hd);
   for (size_t i = 0; i < objs.size(); ++i) {
     SpBeat o;
     o.mode = true;
@@ -154,79 +177,19 @@ SpResult SpUnit::state(bool closed, const sp::CoordRaw& g, const std::vector<sp:
     o.last = i + 1 == objs.size();
     beats.push_back(o);
   }
-  return impl_->run(beats);
+  return impl_->run_sp(beats);
 }
 
-// ---- layer path ---------------------------------------------------------------------
-
-pe::ArrayConfig layer_array_config() {
-  pe::ArrayConfig c;
-  c.lines = LAYER_LANES;
-  c.pe_per_line = LAYER_PE_PER_LINE;
-  c.res_depth = 16;  // rtl/pe_array.v default ResDepth (tb/pe.cmake: vpe_array_l2p4)
-  return c;
-}
-
-struct LayerUnit::Impl {
-  specvla::tb::PreprocHarness<Vpreproc_l2> pre;
-  pe::tb::PeArrayTb<Vpe_array_l2p4> pe;
-  Impl(const std::string& name, bool trace)
-      : pre(name + "_preproc", LAYER_LANES, trace), pe(name + "_pe", layer_array_config(), trace) {}
-};
-
-LayerUnit::LayerUnit(const std::string& name, bool trace) : impl_(std::make_unique<Impl>(name, trace)) {}
-LayerUnit::~LayerUnit() {
-  safe_teardown();
-  impl_.reset();
-}
-
-std::string LayerUnit::keep_wave() {
-  const std::string a = impl_->pre.dut().keep();
-  const std::string b = impl_->pe.keep_wave();
-  return a + " and " + b;
-}
-uint64_t LayerUnit::sim_cycles() const { return impl_->pre.dut().cycle() + impl_->pe.sim_cycles(); }
-
-LayerResult LayerUnit::run(const FeatMat& cur, const FeatMat& prev, const PreprocConfig& cfg,
-                           const pe::WeightMat& w) {
-  if (cur.rows() != prev.rows() || cur.cols() != prev.cols() || cur.cols() % p::BLOCK != 0 ||
-      w.rows() != cur.cols())
-    throw std::invalid_argument(fmt::format("layer unit: frames {}x{} / {}x{}, weights {}x{} do not fit", cur.rows(),
-                                            cur.cols(), prev.rows(), prev.cols(), w.rows(), w.cols()));
-  LayerResult r;
-  auto& pre = impl_->pre;
-  pre.reset();
-  pre.set_config(cfg);
-  std::mt19937_64 rng(1);  // no bubbles/stalls: the generator is never consulted
-  const auto in = specvla::tb::lane_inputs(cur, prev, LAYER_LANES);
-  size_t blocks = 0;
-  for (const auto& l : in) blocks += l.size();
-  const int drain = specvla::tb::PreprocHarness<Vpreproc_l2>::kMinDrain + 8;
-  const auto pr = pre.run(in, specvla::tb::Traffic{}, rng, 64 * blocks + 1000, std::nullopt, drain);
-  r.streams = pr.got;
-  r.pre_cycles = static_cast<int64_t>(pr.cycles) - drain;
-  r.pre_timeout = pr.timeout;
-  r.protocol = pr.protocol;
-  if (r.pre_timeout) return r;
-
-  const pe::LayerShape shape{static_cast<int>(cur.rows()), static_cast<int>(cur.cols() / p::BLOCK),
-                             static_cast<int>(w.cols())};
-  // The PE array needs every active line to close every row; a malformed
-  // stream from the preprocessing RTL would hang it, so check that first (the
-  // caller's stream comparison reports the actual difference).
-  const int act = pe::active_lines(shape, layer_array_config());
-  for (int l = 0; l < LAYER_LANES; ++l) {
-    int rows = 0;
-    for (const Beat& b : r.streams[l]) rows += b.row_last;
-    if ((l < act && rows != shape.rows) || (l >= act && !r.streams[l].empty())) return r;
-  }
-  pe::tb::RunOptions o;
-  const auto pr2 = impl_->pe.run(r.streams, w, shape, o);
-  r.out = pr2.out;
-  r.pe_cycles = pr2.cycles;
-  r.pe_outputs = pr2.outputs;
-  r.pe_timeout = pr2.timeout;
-  return r;
+TopRun TopUnit::run_layer(const top::LayerRegs& r, const top::tb::Bases& b, uint64_t max_cycles) {
+  auto& h = impl_->h;
+  h.program(r, b);
+  ttb::RunResult res;
+  TopRun out;
+  out.timeout = !h.start_and_run(impl_->mem, res, max_cycles);
+  out.err = res.err;
+  out.err_code = res.err_code;
+  for (int k = 0; k < ttb::NCOUNTERS; ++k) out.cnt[k] = res.cnt[k];
+  return out;
 }
 
 }  // namespace specvla::cosim

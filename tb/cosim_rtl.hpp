@@ -1,10 +1,13 @@
-// The Verilated hardware units of the co-simulation (docs/cosim.md): the state
-// predictor (rtl/state_predictor.v) and the sVLA layer path, the preprocessing
-// module (rtl/preproc.v, LANES = 2) chained with the PE array
-// (rtl/pe_array.v, 2 lines x 4 PEs) in this harness. Each call is one
-// self-contained hardware transaction (the layer path is reset before each
-// layer), so a failing transaction can be re-simulated on a fresh, traced unit
-// to produce its FST waveform.
+// The Verilated hardware module of the co-simulation (docs/cosim.md): the
+// accelerator top rtl/specvla_top.v (2 lanes x 4 PEs, the quick configuration
+// Vtop_l2p4) with its memory port served by a DRAM model (tb/top_mem.hpp,
+// latency and bandwidth of a perf::dram_preset). The host talks to it as a
+// driver does: register writes and reads, DRAM images at word addresses, and
+// the state predictor's stream ports. Every call is one hardware transaction;
+// the DRAM keeps its contents between calls (weights, Y buffers), so a layer
+// run is described completely by its registers and the images at its bases,
+// and a failing one can be re-simulated on a fresh, traced unit to produce
+// its FST waveform.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -12,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "specvla/pe_array.hpp"
-#include "specvla/preproc.hpp"
 #include "specvla/state_predictor.hpp"
+#include "specvla/top.hpp"
+#include "top_mem.hpp"
 
 namespace specvla::cosim {
 
@@ -29,56 +32,54 @@ struct Fault {
 FaultKind parse_fault(const std::string& s);  // none | sp | pre | pe; throws std::invalid_argument
 std::string to_string(FaultKind k);
 
-// ---- state predictor -----------------------------------------------------------
+// The co-simulated top: the parameters of Vtop_l2p4 (tb/top.cmake).
+top::TopConfig top_config();
+
+// The DRAM model behind the memory port: a perf::dram_preset's latency and
+// bandwidth, the bandwidth clipped to the port's one 64-byte word per cycle
+// (`clipped` says so; the port cannot carry more).
+struct DramModel {
+  std::string preset = "ddr4-3200";
+  top::tb::MemTiming timing;
+  double preset_bytes_per_cycle = 0;
+  bool clipped = false;
+};
+DramModel dram_model(const std::string& preset);  // throws std::invalid_argument on an unknown name
+
+// ---- state predictor (through the top's sp_* ports) ------------------------------
 struct SpResult {
   bool state = false, accept = false, active = false;
   int count = 0;
   uint64_t dist = 0;
-  int terminate_pulses = 0;      // terminate_o pulses seen during the transaction
-  bool terminate_outside = false;  // terminate_o high in a cycle without a valid result
-  int64_t cycles = 0;            // first input beat .. result handshake, inclusive
+  int terminate_pulses = 0;        // sp_terminate_o pulses seen during the transaction
+  bool terminate_outside = false;  // sp_terminate_o high in a cycle without a valid result
+  int64_t cycles = 0;              // first input beat .. result handshake, inclusive
   int beats = 0;
 };
 
-class SpUnit {
+// ---- one layer run (one K pass) ---------------------------------------------------
+struct TopRun {
+  bool timeout = false;
+  bool err = false;            // STATUS.ERR: the top refused the registers
+  uint32_t err_code = 0;       // STATUS.ERR_CODE
+  std::array<uint32_t, 10> cnt{};  // CNT0..CNT9 (top::tb::Counter)
+};
+
+class TopUnit {
  public:
-  SpUnit(const std::string& name, bool trace);
-  ~SpUnit();
-  void set_config(const sp::Config& c);
+  TopUnit(const std::string& name, bool trace, const DramModel& dram);
+  ~TopUnit();
+  // State predictor: registers SP_COEF0..6, SP_TS_LO/HI, SP_TD_LO/HI.
+  void set_sp_config(const sp::Config& c);
   SpResult verify(const sp::ActionRaw& predicted, const sp::ActionRaw& expected);
   SpResult state(bool closed, const sp::CoordRaw& g, const std::vector<sp::CoordRaw>& objs);
+  // The DRAM behind the memory port (the driver writes the images here).
+  top::tb::Memory& dram();
+  // Programs every layer register (docs/arch.md register map), starts the
+  // layer, runs until BUSY falls (or max_cycles: timeout) and reads STATUS
+  // and the counters back.
+  TopRun run_layer(const top::LayerRegs& r, const top::tb::Bases& b, uint64_t max_cycles);
   std::string keep_wave();
-  uint64_t sim_cycles() const;
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-};
-
-// ---- layer path: preprocessing -> PE array -------------------------------------
-inline constexpr int LAYER_LANES = 2;       // Vpreproc_l2
-inline constexpr int LAYER_PE_PER_LINE = 4;  // Vpe_array_l2p4 (2 lines, ResDepth 16)
-pe::ArrayConfig layer_array_config();
-
-struct LayerResult {
-  std::vector<std::vector<Beat>> streams;  // condensed per-lane streams the preproc RTL emitted
-  pe::OutMat out;                          // the PE array's rows x M output
-  int64_t pre_cycles = 0;   // first input cycle .. last active cycle of the preprocessing module
-  int64_t pe_cycles = 0;    // first cycle after reset .. last row result, inclusive
-  int64_t pe_outputs = 0;   // row results the PE array delivered (tiles x rows expected)
-  bool pre_timeout = false, pe_timeout = false;
-  std::vector<std::string> protocol;  // valid/ready violations seen on the preproc outputs
-};
-
-class LayerUnit {
- public:
-  LayerUnit(const std::string& name, bool trace);
-  ~LayerUnit();
-  // One layer: residual of (cur, prev) with the registers cfg, condensed, then
-  // multiplied by w (K x M, K = cur.cols() a multiple of 32) on the PE array.
-  // The PE array is fed the preprocessing RTL's own output streams.
-  LayerResult run(const FeatMat& cur, const FeatMat& prev, const PreprocConfig& cfg, const pe::WeightMat& w);
-  std::string keep_wave();  // keeps both waveforms; returns "<pre.fst> and <pe.fst>"
   uint64_t sim_cycles() const;
 
  private:

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -20,6 +21,7 @@ namespace specvla::cosim {
 namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double cpu_since(std::clock_t c0) { return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC; }
 
 void finite_nonneg(double v, const char* what) {
   if (!std::isfinite(v) || v < 0) throw std::invalid_argument(fmt::format("{} = {} must be finite and >= 0", what, v));
@@ -72,8 +74,9 @@ uint64_t CosimReport::digest() const {
     mix(s.dist_raw);
     mix(static_cast<uint64_t>(s.verify_cycles));
     for (const LayerLog& l : s.layer) {
-      mix(static_cast<uint64_t>(l.pre_cycles));
-      mix(static_cast<uint64_t>(l.pe_cycles));
+      mix(static_cast<uint64_t>(l.cycles));
+      mix(static_cast<uint64_t>(l.pre_cycles) | (static_cast<uint64_t>(l.wload_cycles) << 32));
+      mix(static_cast<uint64_t>(l.comp_cycles) | (static_cast<uint64_t>(l.k_parts) << 48));
       mix(static_cast<uint64_t>(l.zero) | (static_cast<uint64_t>(l.low) << 21) | (static_cast<uint64_t>(l.high) << 42));
     }
   }
@@ -85,6 +88,7 @@ uint64_t CosimReport::digest() const {
 CosimReport run_live(const LiveOptions& o) {
   o.validate();
   const auto t0 = Clock::now();
+  const std::clock_t c0 = std::clock();
   sw::EnvOptions eo;
   eo.noise = sw::parse_noise(o.noise);
   eo.perturb_count = o.perturb;
@@ -179,8 +183,10 @@ CosimReport run_live(const LiveOptions& o) {
   r.wall_episode_s = st.wall_s;
   r.hwm_busy_s = st.busy[sw::HWM];
   r.rtl_cycles_simulated = eng.simulated_cycles();
+  r.dram = eng.dram();
   fill_counts(r);
   r.host_seconds = since(t0);
+  r.cpu_seconds = cpu_since(c0);
   return r;
 }
 
@@ -188,6 +194,7 @@ CosimReport run_live(const LiveOptions& o) {
 
 CosimReport run_replay(const std::string& path, const EngineOptions& eo) {
   const auto t0 = Clock::now();
+  const std::clock_t c0 = std::clock();
   const sw::Trace t = sw::read_trace(path);
   const sw::TraceHeader& h = t.header;
   auto bad = [&](const std::string& what) {
@@ -282,8 +289,10 @@ CosimReport run_replay(const std::string& path, const EngineOptions& eo) {
   r.steps = eng.log();
   r.robot_steps = static_cast<int>(t.steps.size());
   r.rtl_cycles_simulated = eng.simulated_cycles();
+  r.dram = eng.dram();
   fill_counts(r);
   r.host_seconds = since(t0);
+  r.cpu_seconds = cpu_since(c0);
   return r;
 }
 
@@ -291,7 +300,11 @@ CosimReport run_replay(const std::string& path, const EngineOptions& eo) {
 
 void print_report(std::FILE* f, const CosimReport& r, int max_rows) {
   fmt::print(f, "co-simulation: {}\n", r.source);
-  fmt::print(f, "  RTL: rtl/state_predictor.v; rtl/preproc.v (LANES=2) -> rtl/pe_array.v (2 lines x 4 PEs), Verilator\n");
+  fmt::print(f, "  RTL: rtl/specvla_top.v (2 lanes x 4 PEs, Vtop_l2p4), Verilator; programmed through its registers; "
+             "memory port served by the {} DRAM model ({:.1f} B/cycle{}, latency {} cycles)\n",
+             r.dram.preset, r.dram.timing.bytes_per_cycle,
+             r.dram.clipped ? fmt::format(": the preset's {:.1f} clipped to the port's one word per cycle", r.dram.preset_bytes_per_cycle) : "",
+             r.dram.timing.latency);
   if (r.wall_episode_s > 0)
     fmt::print(f, "  episode: {}, {} robot steps\n", r.success ? "success" : "failure", r.robot_steps);
   else
@@ -299,11 +312,11 @@ void print_report(std::FILE* f, const CosimReport& r, int max_rows) {
   fmt::print(f, "  decisions by the RTL: {} states ({} active, {} inactive), {} verifications ({} accepted, {} rejected), "
              "{} sVLA frames (2 layers each)\n",
              r.active + r.inactive, r.active, r.inactive, r.verified, r.accepted, r.rejected, r.svla_frames);
-  fmt::print(f, "  checks: every decision, condensed stream, output tensor and cycle count equal to the golden model "
-             "(0 mismatches)\n");
-  fmt::print(f, "  hardware cycles per step, RTL vs modeled (analytic stand-in at the RTL's configuration):\n");
-  fmt::print(f, "  {:>6} {:>8} {:>11} {:>11} {:>19} {:>19} {:>15}\n", "step", "state", "sp rtl/mod", "vfy rtl/mod",
-             "L1 pre+pe / mod", "L2 pre+pe / mod", "total rtl/mod");
+  fmt::print(f, "  checks: every decision, Y_t, block/beat counter and layer cycle count equal to the golden model "
+             "and the performance model (0 mismatches)\n");
+  fmt::print(f, "  hardware cycles per step, RTL vs modeled (layers: performance model; state predictor: analytic stand-in):\n");
+  fmt::print(f, "  {:>6} {:>8} {:>11} {:>11} {:>23} {:>23} {:>15}\n", "step", "state", "sp rtl/mod", "vfy rtl/mod",
+             "L1 pre+wl+comp / mod", "L2 pre+wl+comp / mod", "total rtl/mod");
   int shown = 0;
   for (const StepLog& s : r.steps) {
     if (shown++ >= max_rows) {
@@ -314,22 +327,25 @@ void print_report(std::FILE* f, const CosimReport& r, int max_rows) {
     const std::string spc = s.has_state ? fmt::format("{}/{:.0f}", s.sp_cycles, s.sp_modeled) : "-";
     const std::string vc = s.verified ? fmt::format("{}/{:.0f} {}", s.verify_cycles, s.verify_modeled, s.accept ? "A" : "R") : "-";
     auto lay = [&](const LayerLog& l) {
-      return l.ran ? fmt::format("{}+{}/{:.0f}", l.pre_cycles, l.pe_cycles, l.modeled_cycles) : std::string("-");
+      return l.ran ? fmt::format("{}+{}+{}/{:.0f}", l.pre_cycles, l.wload_cycles, l.comp_cycles, l.modeled_cycles)
+                   : std::string("-");
     };
-    fmt::print(f, "  {:>6} {:>8} {:>11} {:>11} {:>19} {:>19} {:>15}\n", s.step, state, spc, vc,
+    fmt::print(f, "  {:>6} {:>8} {:>11} {:>11} {:>23} {:>23} {:>15}\n", s.step, state, spc, vc,
                lay(s.layer[0]) + (s.refresh ? "*" : ""), lay(s.layer[1]), fmt::format("{}/{:.0f}", s.rtl_cycles(), s.modeled_cycles()));
   }
-  fmt::print(f, "  (* refresh frame: the RTL computes it with X_t-1 = 0; the host sVLA computes it densely)\n");
+  fmt::print(f, "  (* refresh frame: the RTL computes it with CTRL.REFRESH (X_t-1 = 0, Y_t-1 = 0); the host sVLA "
+             "computes it densely)\n");
   fmt::print(f, "  totals: RTL {} cycles, modeled {:.0f} cycles (RTL / modeled = {:.3f})\n", r.rtl_cycles,
              r.modeled_cycles, r.modeled_cycles > 0 ? r.rtl_cycles / r.modeled_cycles : 0.0);
   if (r.wall_episode_s > 0)
     fmt::print(f, "  dataflow with RTL timing: episode {:.3f} s, hardware module busy {:.3f} ms\n", r.wall_episode_s,
                r.hwm_busy_s * 1e3);
-  const double sps = r.host_seconds > 0 ? r.robot_steps / r.host_seconds : 0;
-  const double cps = r.host_seconds > 0 ? r.rtl_cycles_simulated / r.host_seconds : 0;
-  fmt::print(f, "  speed: {} steps in {:.2f} s host time = {:.1f} episode steps/s; {} RTL clock cycles simulated = "
-             "{:.3g} cycles/s\n",
-             r.robot_steps, r.host_seconds, sps, r.rtl_cycles_simulated, cps);
+  // Process CPU time (the machine may be shared): the rates below; wall time beside it.
+  const double sps = r.cpu_seconds > 0 ? r.robot_steps / r.cpu_seconds : 0;
+  const double cps = r.cpu_seconds > 0 ? r.rtl_cycles_simulated / r.cpu_seconds : 0;
+  fmt::print(f, "  speed: {} steps in {:.2f} CPU-s ({:.2f} s wall) = {:.1f} episode steps per CPU-second; {} RTL clock "
+             "cycles simulated = {:.3g} cycles per CPU-second\n",
+             r.robot_steps, r.cpu_seconds, r.host_seconds, sps, r.rtl_cycles_simulated, cps);
   fmt::print(f, "  digest of decisions and RTL cycles: {:016x}\n", r.digest());
 }
 
@@ -338,15 +354,17 @@ void write_csv(const std::string& path, const CosimReport& r) {
   std::FILE* f = std::fopen(tmp.c_str(), "w");
   if (!f) throw std::runtime_error(fmt::format("cannot write '{}'", path));
   fmt::print(f, "step,has_state,active,objects,sp_rtl_cycles,sp_modeled_cycles,verified,accept,terminate,dist_raw,"
-             "verify_rtl_cycles,verify_modeled_cycles,svla,refresh,l1_pre_cycles,l1_pe_cycles,l1_modeled_cycles,l1_zero,"
-             "l1_low,l1_high,l2_pre_cycles,l2_pe_cycles,l2_modeled_cycles,l2_zero,l2_low,l2_high,rtl_cycles,"
+             "verify_rtl_cycles,verify_modeled_cycles,svla,refresh,l1_cycles,l1_pre_cycles,l1_wload_cycles,l1_comp_cycles,"
+             "l1_modeled_cycles,l1_k_parts,l1_dram_bytes,l1_zero,l1_low,l1_high,l2_cycles,l2_pre_cycles,l2_wload_cycles,"
+             "l2_comp_cycles,l2_modeled_cycles,l2_k_parts,l2_dram_bytes,l2_zero,l2_low,l2_high,rtl_cycles,"
              "modeled_cycles\n");
   for (const StepLog& s : r.steps) {
     fmt::print(f, "{},{},{},{},{},{},{},{},{},{},{},{},{},{}", s.step, int(s.has_state), int(s.active), s.objects,
                s.sp_cycles, s.sp_modeled, int(s.verified), int(s.accept), int(s.terminate), s.dist_raw,
                s.verify_cycles, s.verify_modeled, int(s.svla), int(s.refresh));
     for (const LayerLog& l : s.layer)
-      fmt::print(f, ",{},{},{},{},{},{}", l.pre_cycles, l.pe_cycles, l.modeled_cycles, l.zero, l.low, l.high);
+      fmt::print(f, ",{},{},{},{},{},{},{},{},{},{}", l.cycles, l.pre_cycles, l.wload_cycles, l.comp_cycles,
+                 l.modeled_cycles, l.k_parts, l.dram_bytes, l.zero, l.low, l.high);
     fmt::print(f, ",{},{}\n", s.rtl_cycles(), s.modeled_cycles());
   }
   if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0)

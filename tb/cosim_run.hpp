@@ -38,10 +38,12 @@ struct CosimReport {
   int verified = 0, accepted = 0, rejected = 0, active = 0, inactive = 0, svla_frames = 0;
   double wall_episode_s = 0;  // live: the dataflow's episode time with RTL timing
   double hwm_busy_s = 0;      // live: hardware module busy time in that timeline
-  double host_seconds = 0;    // host time the co-simulation took
+  double host_seconds = 0;    // host (wall) time the co-simulation took
+  double cpu_seconds = 0;     // process CPU time of the same (the speed figures)
   uint64_t rtl_cycles_simulated = 0;  // clock cycles simulated by all RTL units
   int64_t rtl_cycles = 0;     // sum of the per-step RTL cycle counts
-  double modeled_cycles = 0;  // same for the analytic stand-in
+  double modeled_cycles = 0;  // same for the models (layers: performance model; state predictor: analytic stand-in)
+  DramModel dram;             // the memory model behind the top's port
   uint64_t digest() const;    // hash of every decision and RTL cycle count of the log
 };
 

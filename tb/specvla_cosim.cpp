@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
   app.add_option("--rows-shown", rows_shown, "per-step rows printed")->capture_default_str();
   app.add_option("--fault", fault, "inject a fault into the RTL's inputs: none | sp | pre | pe")->capture_default_str();
   app.add_option("--fault-step", fault_step, "first step at which the fault is injected")->capture_default_str();
+  app.add_option("--dram", o.engine.dram, "DRAM model behind the top's memory port: ideal | ddr4-3200 | lpddr4-4266 | "
+                 "lpddr5-6400 | hbm2e (bandwidth clipped to the port's 64 B/cycle)")->capture_default_str();
   app.add_flag("--waves", o.engine.waves, "trace every RTL unit for the whole run (slower; kept only on a mismatch)");
   try {
     app.parse(argc, argv);

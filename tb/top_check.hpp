@@ -20,14 +20,10 @@ namespace specvla::top::tb {
 // Block and beat counters against the golden model's residual and streams.
 inline void check_counters(const RunResult& r, const StepResult& ref, const LayerRegs& regs,
                            const TopConfig& c, uint64_t seed) {
-  const perf::BeatCounts bc = perf::beat_counts(ref.streams, ref.qr, c.lanes);
-  const int64_t groups = static_cast<int64_t>(perf::row_groups(regs, c, bc).size());
-  const int64_t pre_runs = (regs.tile_outer && groups > 1) ? regs.tiles : 1;
-  EXPECT_EQ(r.cnt[BLK_LOW], static_cast<uint32_t>(bc.low * pre_runs)) << "seed " << seed;
-  EXPECT_EQ(r.cnt[BLK_HIGH], static_cast<uint32_t>(bc.high * pre_runs)) << "seed " << seed;
-  int64_t beats = 0;
-  for (int64_t v : bc.beats) beats += v;
-  EXPECT_EQ(r.cnt[PE_BEATS], static_cast<uint32_t>(beats * regs.tiles)) << "seed " << seed;
+  const ExpectedCounters e = expected_counters(ref, regs, c);
+  EXPECT_EQ(r.cnt[BLK_LOW], e.blk_low) << "seed " << seed;
+  EXPECT_EQ(r.cnt[BLK_HIGH], e.blk_high) << "seed " << seed;
+  EXPECT_EQ(r.cnt[PE_BEATS], e.pe_beats) << "seed " << seed;
   EXPECT_EQ(r.cnt[CYCLES], r.cnt[PRE_CYC] + r.cnt[WLOAD_CYC] + r.cnt[COMP_CYC]) << "seed " << seed;
 }
 

@@ -31,6 +31,23 @@ inline std::string describe(const LayerRegs& r) {
                      r.dy_shift, r.refresh, r.tile_outer, r.condensed);
 }
 
+// The block and beat counters (CNT5, CNT6, CNT4) a layer run must end with,
+// from the golden model's residual and streams: blocks are counted once per
+// preprocessing run (tile-outer order with several groups preprocesses every
+// tile again), beats once per tile replay.
+struct ExpectedCounters {
+  uint32_t blk_low = 0, blk_high = 0, pe_beats = 0;
+};
+inline ExpectedCounters expected_counters(const StepResult& ref, const LayerRegs& regs, const TopConfig& c) {
+  const perf::BeatCounts bc = perf::beat_counts(ref.streams, ref.qr, c.lanes);
+  const int64_t groups = static_cast<int64_t>(perf::row_groups(regs, c, bc).size());
+  const int64_t pre_runs = (regs.tile_outer && groups > 1) ? regs.tiles : 1;
+  int64_t beats = 0;
+  for (int64_t v : bc.beats) beats += v;
+  return {static_cast<uint32_t>(bc.low * pre_runs), static_cast<uint32_t>(bc.high * pre_runs),
+          static_cast<uint32_t>(beats * regs.tiles)};
+}
+
 inline perf::HwConfig hw_of(const TopConfig& c, const MemTiming& mt) {
   perf::HwConfig hw;
   hw.top = c;

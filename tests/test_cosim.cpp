@@ -68,8 +68,11 @@ void expect_same_log(const CosimReport& a, const CosimReport& b) {
     EXPECT_EQ(x.svla, y.svla);
     EXPECT_EQ(x.refresh, y.refresh);
     for (int l = 0; l < 2; ++l) {
+      EXPECT_EQ(x.layer[l].cycles, y.layer[l].cycles) << "layer " << l + 1;
       EXPECT_EQ(x.layer[l].pre_cycles, y.layer[l].pre_cycles) << "layer " << l + 1;
-      EXPECT_EQ(x.layer[l].pe_cycles, y.layer[l].pe_cycles) << "layer " << l + 1;
+      EXPECT_EQ(x.layer[l].wload_cycles, y.layer[l].wload_cycles) << "layer " << l + 1;
+      EXPECT_EQ(x.layer[l].comp_cycles, y.layer[l].comp_cycles) << "layer " << l + 1;
+      EXPECT_EQ(x.layer[l].k_parts, y.layer[l].k_parts) << "layer " << l + 1;
       EXPECT_EQ(x.layer[l].zero, y.layer[l].zero);
       EXPECT_EQ(x.layer[l].low, y.layer[l].low);
       EXPECT_EQ(x.layer[l].high, y.layer[l].high);
@@ -132,7 +135,11 @@ TEST(Cosim, LiveEpisodeRunsWithTheRtlInTheLoop) {
     if (s.svla)
       for (int l = 0; l < 2; ++l) {
         EXPECT_TRUE(s.layer[l].ran);
-        EXPECT_GT(s.layer[l].pe_cycles, 0);
+        EXPECT_GT(s.layer[l].comp_cycles, 0);
+        // RTL cycle counter = the sum of its phases = the performance model (checked by the engine too)
+        EXPECT_EQ(s.layer[l].cycles, s.layer[l].pre_cycles + s.layer[l].wload_cycles + s.layer[l].comp_cycles);
+        EXPECT_EQ(static_cast<double>(s.layer[l].cycles), s.layer[l].modeled_cycles);
+        EXPECT_EQ(s.layer[l].k_parts, 1);
         EXPECT_EQ(s.layer[l].zero + s.layer[l].low + s.layer[l].high, 16 * 2);  // 16 rows x 2 blocks
       }
   }
@@ -247,7 +254,9 @@ TEST_P(CosimFault, InjectedRtlFaultIsCaughtWithReportAndWaveform) {
       EXPECT_EQ(m.unit, "state predictor (verification)");
     } else {
       EXPECT_EQ(m.layer > 0, true);
-      EXPECT_NE(m.where.find(GetParam() == FaultKind::PreThreshold ? "condensed stream: row" : "output dY row"),
+      // T_z = T_h = 0 makes every block high: the block counters differ first; a
+      // flipped weight bit changes Y_t.
+      EXPECT_NE(m.where.find(GetParam() == FaultKind::PreThreshold ? "counter BLK_" : "output Y_t row"),
                 std::string::npos)
           << m.where;
     }
@@ -277,8 +286,33 @@ TEST(Cosim, BadOptionsAreRejected) {
   EXPECT_THROW(parse_fault("bogus"), std::invalid_argument);
 }
 
-// Long: the suite's full-length episode (no step cap) at a larger frame, live and replayed.
-TEST(CosimLong, DISABLED_FullEpisodeAndReplay) {
+// A frame wider than one pass of the top (320 inputs = 10 blocks; the 2 x 4
+// top's weight banks hold 8): layer 1 runs as the host's K split, two passes
+// of 5 blocks adding into Y (numerics §10.3), each pass bit-exact and equal
+// to the performance model, the layer's Y_t - Y_{t-1} equal to q * W.
+TEST(Cosim, KSplitLayerRunsAsTwoPasses) {
+  LiveOptions o;
+  o.seed = episode_seed();
+  o.step_cap = 24;
+  o.rows = 4;
+  o.cols = 320;
+  o.hidden = 32;
+  o.engine.wave_prefix = "test_cosim_ksplit";
+  const CosimReport r = run_live(o);
+  print_report(stdout, r, 4);
+  int frames = 0;
+  for (const StepLog& s : r.steps) {
+    if (!s.svla) continue;
+    ++frames;
+    EXPECT_EQ(s.layer[0].k_parts, 2) << "step " << s.step;
+    EXPECT_EQ(s.layer[1].k_parts, 1) << "step " << s.step;
+    EXPECT_EQ(static_cast<double>(s.layer[0].cycles), s.layer[0].modeled_cycles) << "step " << s.step;
+  }
+  EXPECT_GT(frames, 1);
+}
+
+// Long (label long): the suite's full-length episode (no step cap) at a larger frame, live and replayed.
+TEST(CosimLong, FullEpisodeAndReplay) {
   LiveOptions o;
   o.seed = episode_seed();
   o.suite = "libero_goal";

@@ -1,16 +1,17 @@
-# RTL co-simulation (docs/cosim.md): live episode with the RTL in the loop,
-# replay of its trace, corrupted / forged traces, injected faults; the command
-# with defaults and with a fault. The long test runs a full-length episode at a
-# larger frame size (DISABLED_ in the quick list, run with the long label).
+# RTL co-simulation (docs/cosim.md): live episode with the accelerator top in
+# the loop, replay of its trace, a K-split layer, corrupted / forged traces,
+# injected faults; the command with defaults and with a fault. CosimLong runs a
+# full-length episode at a larger frame size under the long label.
 add_executable(test_cosim ${CMAKE_CURRENT_SOURCE_DIR}/test_cosim.cpp)
 target_link_libraries(test_cosim PRIVATE specvla_tb_cosim GTest::gtest_main)
 gtest_add_tests(TARGET test_cosim TEST_LIST _cosim_tests)
 set_tests_properties(${_cosim_tests} PROPERTIES LABELS "quick;rtl;cosim" TIMEOUT 900)
+set_tests_properties(CosimLong.FullEpisodeAndReplay PROPERTIES LABELS "long;rtl;cosim" TIMEOUT 7200)
 
 # Each command test checks the exit status AND the output (tests/expect_run.py):
 # PASS_REGULAR_EXPRESSION alone would ignore the exit status.
 set(_expect /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/expect_run.py)
-add_test(NAME cosim_command_default COMMAND ${_expect} 0 "0 mismatches.*episode steps/s"
+add_test(NAME cosim_command_default COMMAND ${_expect} 0 "0 mismatches.*episode steps per CPU-second"
   $<TARGET_FILE:specvla_cosim> --rows-shown 4)
 set_tests_properties(cosim_command_default PROPERTIES LABELS "quick;rtl;cosim" TIMEOUT 900)
 # An injected fault must end the command with the mismatch report (exit 1).
@@ -22,6 +23,3 @@ add_test(NAME cosim_command_bad_option COMMAND ${_expect} 2 "multiples of 32"
   $<TARGET_FILE:specvla_cosim> --cols 40)
 set_tests_properties(cosim_command_bad_option PROPERTIES LABELS "quick;cosim" TIMEOUT 300)
 
-add_test(NAME cosim_long_episode COMMAND test_cosim --gtest_also_run_disabled_tests
-  --gtest_filter=CosimLong.DISABLED_FullEpisodeAndReplay)
-set_tests_properties(cosim_long_episode PROPERTIES LABELS "long;rtl;cosim" TIMEOUT 7200)
