@@ -232,7 +232,9 @@ TEST(PerfModel, MonotoneInMixAndBandwidth) {
 // Worst-case groups: the same groups on both sides. Condensed groups: the
 // analytic model packs rows of the mean beats, the exact one the real rows,
 // so with this 16-entry buffer (2-4 rows per group) the group counts can
-// differ; only the worst-case case is asserted, the condensed error printed.
+// differ; only the worst-case case is asserted (within 2.5 %: the largest
+// error of these 20 fixed layers is 1.94 %), the condensed error printed
+// (58.72 %: the group counts differ).
 TEST(PerfModel, AnalyticVsExact) {
   for (bool cond : {false, true}) {
     HwConfig hw;
@@ -252,7 +254,7 @@ TEST(PerfModel, AnalyticVsExact) {
       worst = std::max(worst, std::abs(err));
       if (cond) continue;
       EXPECT_EQ(an.dram_read_bytes, ex.dram_read_bytes);
-      EXPECT_LE(std::abs(err), 0.10) << "seed " << seed;
+      EXPECT_LE(std::abs(err), 0.025) << "seed " << seed;
     }
     fmt::print("[perf] analytic vs exact beat counts, 20 random layers, {} groups: max |error| {:.2f}%\n",
                cond ? "condensed" : "worst-case", 100 * worst);
@@ -261,7 +263,8 @@ TEST(PerfModel, AnalyticVsExact) {
 
 // Condensed groups with many rows per group (a 512-entry block buffer, 48-66
 // rows of K 256): the packing of real rows and of mean rows agree to within
-// a group, and the cycles to within 2 % (observed: 1.15 %).
+// a group, and the cycles to within 1.5 % (observed: 1.15 % at most over these
+// 20 fixed layers).
 TEST(PerfModel, AnalyticVsExactCondensed) {
   HwConfig hw;
   hw.top = small();
@@ -280,7 +283,7 @@ TEST(PerfModel, AnalyticVsExactCondensed) {
     const double err = (static_cast<double>(an.cycles) - ex.cycles) / ex.cycles;
     worst = std::max(worst, std::abs(err));
     EXPECT_LE(std::abs(an.groups - ex.groups), 1) << "seed " << seed;
-    EXPECT_LE(std::abs(err), 0.02) << "seed " << seed << ": groups analytic " << an.groups << " exact " << ex.groups;
+    EXPECT_LE(std::abs(err), 0.015) << "seed " << seed << ": groups analytic " << an.groups << " exact " << ex.groups;
   }
   fmt::print("[perf] analytic vs exact, condensed groups in a 512-entry buffer, 20 random layers: max |error| {:.2f}%\n",
              100 * worst);
