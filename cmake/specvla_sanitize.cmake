@@ -85,8 +85,10 @@ endfunction()
 
 # Called at the end of tests/CMakeLists.txt: the add_test() script tests of the
 # model and host software (labels model or sw, neither rtl nor long) also run
-# under the sanitizers. GoogleTest cases registered one by one (names with a
-# '.') are already covered by their executable's sanitize_ test.
+# under the sanitizers, except those that run an executable linking an RTL
+# model (test property SPECVLA_RUNS: the targets a script test runs; such a
+# target is not built in this tree). GoogleTest cases registered one by one
+# (names with a '.') are already covered by their executable's sanitize_ test.
 function(specvla_sanitize_script_tests)
   if(NOT SPECVLA_SANITIZE)
     return()
@@ -100,7 +102,21 @@ function(specvla_sanitize_script_tests)
     if(NOT _l)
       continue()
     endif()
-    if(("model" IN_LIST _l OR "sw" IN_LIST _l) AND NOT "rtl" IN_LIST _l AND NOT "long" IN_LIST _l)
+    get_test_property(${_t} SPECVLA_RUNS _runs)
+    if(NOT _runs)
+      set(_runs "")
+    endif()
+    set(_rtl OFF)
+    foreach(_r IN LISTS _runs)
+      if(NOT TARGET "${_r}")
+        message(FATAL_ERROR "test ${_t}: SPECVLA_RUNS names ${_r}, which is not a target")
+      endif()
+      _specvla_needs_rtl(${_r} _r_rtl)
+      if(_r_rtl)
+        set(_rtl ON)
+      endif()
+    endforeach()
+    if(("model" IN_LIST _l OR "sw" IN_LIST _l) AND NOT "rtl" IN_LIST _l AND NOT "long" IN_LIST _l AND NOT _rtl)
       list(APPEND _l sanitize)
       set_tests_properties(${_t} PROPERTIES LABELS "${_l}" ENVIRONMENT "${SPECVLA_SANITIZE_ENV}")
     endif()
