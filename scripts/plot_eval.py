@@ -216,11 +216,21 @@ def plot_sweeps(res, out):
     for p, pts in res.get("sweeps", {}).items():
         fig, a1 = plt.subplots(figsize=(6, 4))
         a2 = a1.twinx()
+        # One entry per value and hardware scenario: success once (v5's decisions do not
+        # depend on the scenario), the speedup per scenario.
+        scen = []
+        for x in pts:
+            if x.get("hw_scenario", "") not in scen:
+                scen.append(x.get("hw_scenario", ""))
         for s in sorted({x["suite"] for x in pts}):
-            q = sorted((x for x in pts if x["suite"] == s), key=lambda x: x["value"])
-            v = [x["value"] for x in q]
-            a1.plot(v, [x["success_rate_pct"] for x in q], "o-", label=s + " success")
-            a2.plot(v, [x["speedup_vs_v1"] for x in q], "s--", label=s + " speedup")
+            for k in scen:
+                q = sorted((x for x in pts if x["suite"] == s and x.get("hw_scenario", "") == k),
+                           key=lambda x: x["value"])
+                v = [x["value"] for x in q]
+                tag = s + (" " + k if len(scen) > 1 and k else "")
+                if k == scen[0]:
+                    a1.plot(v, [x["success_rate_pct"] for x in q], "o-", label=s + " success")
+                a2.plot(v, [x["speedup_vs_v1"] for x in q], "s--", label=tag + " speedup")
         if p in chosen:
             a1.axvline(chosen[p], color="grey", ls=":", lw=1)
             a1.set_xlabel(p + " (dotted: paper's choice %s)" % chosen[p])

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "specvla/sw/env.hpp"
+#include "specvla/sw/hw_timing.hpp"
+#include "specvla/sw/metrics.hpp"
 #include "specvla/sw/policy_net.hpp"
 #include "tb_seeds.hpp"
 
@@ -183,4 +185,89 @@ TEST(PolicyNet, TinyModelLearnsRoundTripsAndQuantizes) {
   check_learns();
   check_file();
   check_quantized();
+}
+
+namespace {
+// Records what the dataflow asks the hardware to time.
+struct RecordingHw final : HwTiming {
+  mutable std::vector<std::pair<std::vector<LinearShape>, std::vector<BlockStats>>> calls;
+  std::string name() const override { return "recording"; }
+  double svla_seconds(const std::vector<LinearShape>& l, const BlockStats& s) const override {
+    return svla_seconds(l, std::vector<BlockStats>(l.size(), s));
+  }
+  double svla_seconds(const std::vector<LinearShape>& l, const std::vector<BlockStats>& p) const override {
+    calls.emplace_back(l, p);
+    return 1e-4;
+  }
+  double state_predict_seconds(int) const override { return 1e-6; }
+  double verify_seconds() const override { return 1e-6; }
+  double busy_power_w() const override { return 1; }
+  double idle_power_w() const override { return 0; }
+};
+bool same(const BlockStats& a, const BlockStats& b) { return a.zero == b.zero && a.low == b.low && a.high == b.high; }
+}  // namespace
+
+// --svla-timing policy with the learned policy times the learned network's five
+// layers (t1, t2 on the frame's tokens, h1, h2, the first action's outputs) with
+// the mix each layer reported for that frame, every layer dense on a dense frame;
+// not the expert_noise sVLA's svla_layers shapes (a bug until issue 13's fix).
+TEST(PolicyNet, PolicyTimingUsesTheNetworksOwnLayers) {
+  TrainConfig c = tiny_config(1);
+  c.epochs = 1, c.demo_episodes = 1, c.dagger_rounds = 0, c.eval_episodes = 0, c.max_samples = 64, c.batch = 64;
+  const std::shared_ptr<const PolicyWeights> w = train_policy("maniskill_pickcube", c);
+  const std::vector<LinearShape> want = svla_policy_layers(w->shape);
+  ASSERT_EQ(want.size(), size_t(POLICY_LAYERS));
+  EXPECT_EQ(want[0].n, w->shape.rows);
+  EXPECT_EQ(want[0].k, w->shape.cols);
+  EXPECT_EQ(want[2].k, w->shape.head_in());
+  EXPECT_EQ(want[4].m, ACTION_DIMS);
+
+  const GpuModel gpu(device_profile("a100_pcie_80gb"));
+  RecordingHw hw;
+  EvalSettings es;
+  es.modes = {Mode::V5};
+  es.episodes = 2;
+  es.seed = specvla::tb::seeds(41, 1).front();
+  es.gpu = &gpu;
+  es.hw = &hw;
+  es.svla_openvla = false;  // --svla-timing policy
+  es.sigma_episodes = 1;
+  std::vector<std::vector<BlockStats>> reported;  // what the sVLA reported before each timed call
+  const EnvFactory envs = [](const std::string& s) {
+    EnvOptions o;
+    o.perturb_count = 2;
+    o.step_cap = 60;
+    return make_env(s, o);
+  };
+  const PolicyFactory pols = [&](TaskEnv&, const PolicyParams& p) {
+    PolicySet ps = learned_policy_set(w, p);
+    auto inner = ps.svla_stats;
+    ps.svla_stats = [inner, &reported](std::vector<BlockStats>& out) {
+      const bool ok = inner(out);
+      reported.push_back(ok ? out : std::vector<BlockStats>{});
+      return ok;
+    };
+    return ps;
+  };
+  evaluate_suite("maniskill_pickcube", es, envs, pols);
+  ASSERT_FALSE(hw.calls.empty());
+  ASSERT_EQ(hw.calls.size(), reported.size());
+  int differential = 0;
+  for (size_t i = 0; i < hw.calls.size(); ++i) {
+    const auto& [layers, mix] = hw.calls[i];
+    ASSERT_EQ(layers.size(), want.size()) << "call " << i;
+    for (size_t l = 0; l < want.size(); ++l) {
+      EXPECT_EQ(layers[l].n, want[l].n) << "call " << i << " layer " << l;
+      EXPECT_EQ(layers[l].k, want[l].k) << "call " << i << " layer " << l;
+      EXPECT_EQ(layers[l].m, want[l].m) << "call " << i << " layer " << l;
+    }
+    ASSERT_EQ(mix.size(), want.size()) << "call " << i;
+    for (size_t l = 0; l < want.size(); ++l)
+      EXPECT_TRUE(same(mix[l], reported[i].empty() ? BlockStats{0, 0, 1} : reported[i][l]))
+          << "call " << i << " layer " << l;
+    differential += !reported[i].empty();
+  }
+  EXPECT_GT(differential, 0) << "no differential frame was timed";
+  std::printf("%zu sVLA calls timed, %d differential; layer 1 %dx%d->%d\n", hw.calls.size(), differential, want[0].n,
+              want[0].k, want[0].m);
 }

@@ -86,51 +86,11 @@ class Policies {
     ps.svla = std::move(q);
     return ps;
   }
-  PolicySet make_learned(TaskEnv& env, const PolicyParams& p) {
-    const auto w = learned(env.suite());
-    PolicySet ps;
-    auto vla = std::make_unique<LearnedVla>(w);
-    const LearnedVla* vp = vla.get();
-    ps.fresh_action = [vp](const TaskEnv& e) { return vp->fresh_action(e); };
-    ps.vla = std::move(vla);
-    auto sv = std::make_unique<LearnedSVla>(w, DiffConfig{p.t_z, p.t_h, 1.0 / 32});
-    const LearnedSVla* sp = sv.get();
-    // Per-layer block statistics of the frame the sVLA just ran on (t1, t2, h1, h2, out).
-    ps.svla_stats = [sp](std::vector<BlockStats>& out) {
-      const DiffFrameStats& s = sp->last_stats();
-      if (s.dense) return false;
-      out.clear();
-      for (int l = 0; l < POLICY_LAYERS; ++l) {
-        const double n = double(s.zero[l] + s.low[l] + s.high[l]);
-        if (!(n > 0)) return false;
-        out.push_back({s.zero[l] / n, s.low[l] / n, s.high[l] / n});
-      }
-      return true;
-    };
-    ps.svla = std::move(sv);
-    return ps;
-  }
-  // sigma of the verification weights from the learned policy's own actions: every
-  // action of the chunks it predicts (L per call, executed open loop) over
-  // sigma_episodes closed-loop episodes on seeds disjoint from the evaluation's;
-  // no floor (only the raise that fits the UQ12.12 coefficient register).
+  PolicySet make_learned(TaskEnv& env, const PolicyParams& p) { return learned_policy_set(learned(env.suite()), p); }
+  // sigma of the verification weights from the learned policy's own actions
+  // (learned_policy_sigma, seeds disjoint from the evaluation's).
   std::array<double, ACTION_DIMS> policy_sigma(TaskEnv& env) {
-    const auto w = learned(env.suite());
-    std::vector<Action> acts;
-    for (int e = 0; e < cfg_.sigma_episodes; ++e) {
-      env.reset(cfg_.seed + 1000003ULL * (e + 1));
-      std::vector<Action> chunk;
-      size_t idx = 0;
-      while (!env.done()) {
-        if (idx >= chunk.size()) {
-          chunk = policy_chunk(*w, env.features(), env.policy_state(env.observe()), std::min(cfg_.L, w->shape.L));
-          acts.insert(acts.end(), chunk.begin(), chunk.end());
-          idx = 0;
-        }
-        env.step(chunk[idx++]);
-      }
-    }
-    return action_sigma(acts, env.bounds(), 0.0);
+    return learned_policy_sigma(env, *learned(env.suite()), cfg_.L, cfg_.sigma_episodes, cfg_.seed);
   }
   // The suite's step cap: --step-cap, else derived from the paper's path length
   // (expert_noise keeps the environment's own caps, as before issue 13).
@@ -272,6 +232,7 @@ void write_trace(const EvalConfig& cfg, const std::string& suite, const GpuModel
   PolicySet ps = pol.make(*env, pp);
   pf.svla_stats = ps.svla_stats;
   pf.fresh_action = ps.fresh_action;
+  pf.svla_shapes = ps.svla_shapes;
   SvlaConfig sc = pol.svla_config(pp);
   if (learned) sc.hidden = pol.learned(suite)->shape.tok;  // layer 1's outputs, as svla_hidden means
   TraceHeader h = trace_header_for(*env, sc, cfg.seed);
@@ -311,6 +272,15 @@ void write_trace(const EvalConfig& cfg, const std::string& suite, const GpuModel
     std::remove(tmp.c_str());
     throw;
   }
+}
+
+// The weights an evaluation ran with (results.json "policy"): file, payload hash, the
+// command that made it and each suite's training record (scripts/eval_tables.py's
+// training table).
+nlohmann::json policy_json(const PolicyFile& f, const std::string& path) {
+  nlohmann::json suites = nlohmann::json::object();
+  for (const auto& [name, w] : f.suites) suites[name] = w->info;
+  return {{"file", path}, {"payload_fnv1a64", f.hash}, {"command", f.command}, {"suites", suites}};
 }
 
 void check_out_dir(const std::string& dir) {
@@ -456,7 +426,9 @@ int main(int argc, char** argv) {
       const fs::path dir(cfg.out_dir);
       std::vector<SweepPoint> all_pts;
       for (const auto& [p, v] : sweep_pts) all_pts.insert(all_pts.end(), v.begin(), v.end());
-      write_file_atomic((dir / "results.json").string(), results_json(cfg, cal, results, all_pts).dump(2) + "\n");
+      nlohmann::json rj = results_json(cfg, cal, results, all_pts);
+      if (pol.file()) rj["policy"] = policy_json(*pol.file(), pol.policy_path());
+      write_file_atomic((dir / "results.json").string(), rj.dump(2) + "\n");
       write_file_atomic((dir / "calibration.csv").string(), calibration_csv(cal));
       if (!results.empty()) {
         write_file_atomic((dir / "summaries.csv").string(), summaries_csv(results));

@@ -136,6 +136,11 @@ struct Sim {
     if (pf.svla_openvla) {
       layers = openvla_svla_layers();
       per_layer.assign(layers.size(), bs);
+    } else if (!pf.svla_shapes.empty()) {
+      // The sVLA's own layers (the learned network): its per-layer mix, or every
+      // layer dense on a frame it computed densely (no statistics).
+      layers = pf.svla_shapes;
+      if (per_layer.size() != layers.size()) per_layer.assign(layers.size(), BlockStats{0, 0, 1});
     } else {
       layers = svla_layers(f.rows, f.cols, pf.hidden);
       if (per_layer.size() == 1) per_layer.assign(2, bs);  // the readout (layer 3) is dense

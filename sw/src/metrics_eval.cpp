@@ -1,9 +1,11 @@
 // Runs a suite's seeded episodes under each configuration (metrics.hpp).
+#include <algorithm>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "specvla/sw/metrics.hpp"
+#include "specvla/sw/policy_net.hpp"
 
 namespace specvla::sw {
 
@@ -14,6 +16,32 @@ GpuWorkload vla_workload(const EvalSettings& s, int actions) {
     return rdt_1b(s.rdt_steps);
   }
   throw std::invalid_argument("unknown workload '" + s.workload + "'");
+}
+
+PolicySet learned_policy_set(const std::shared_ptr<const PolicyWeights>& w, const PolicyParams& p) {
+  if (!w) throw std::invalid_argument("learned_policy_set: no weights");
+  PolicySet ps;
+  auto vla = std::make_unique<LearnedVla>(w);
+  const LearnedVla* vp = vla.get();
+  ps.fresh_action = [vp](const TaskEnv& e) { return vp->fresh_action(e); };
+  ps.vla = std::move(vla);
+  auto sv = std::make_unique<LearnedSVla>(w, DiffConfig{p.t_z, p.t_h, 1.0 / 32});
+  const LearnedSVla* sp = sv.get();
+  // Per-layer block statistics of the frame the sVLA just ran on (t1, t2, h1, h2, out).
+  ps.svla_stats = [sp](std::vector<BlockStats>& out) {
+    const DiffFrameStats& s = sp->last_stats();
+    if (s.dense) return false;
+    out.clear();
+    for (int l = 0; l < POLICY_LAYERS; ++l) {
+      const double n = double(s.zero[l] + s.low[l] + s.high[l]);
+      if (!(n > 0)) return false;
+      out.push_back({s.zero[l] / n, s.low[l] / n, s.high[l] / n});
+    }
+    return true;
+  };
+  ps.svla = std::move(sv);
+  ps.svla_shapes = svla_policy_layers(w->shape);  // what --svla-timing policy times
+  return ps;
 }
 
 Platform platform_for(const EvalSettings& s) {
@@ -40,6 +68,25 @@ std::array<double, ACTION_DIMS> expert_sigma(TaskEnv& env, const EvalSettings& s
     }
   }
   return action_sigma(acts, env.bounds(), s.sigma_floor);
+}
+
+std::array<double, ACTION_DIMS> learned_policy_sigma(TaskEnv& env, const PolicyWeights& w, int L, int episodes,
+                                                     uint64_t seed) {
+  std::vector<Action> acts;
+  for (int e = 0; e < episodes; ++e) {
+    env.reset(seed + 1000003ULL * (e + 1));
+    std::vector<Action> chunk;
+    size_t idx = 0;
+    while (!env.done()) {
+      if (idx >= chunk.size()) {
+        chunk = policy_chunk(w, env.features(), env.policy_state(env.observe()), std::min(L, w.shape.L));
+        acts.insert(acts.end(), chunk.begin(), chunk.end());
+        idx = 0;
+      }
+      env.step(chunk[idx++]);
+    }
+  }
+  return action_sigma(acts, env.bounds(), 0.0);
 }
 
 SuiteResult evaluate_suite(const std::string& suite, const EvalSettings& s, const EnvFactory& envs,
@@ -88,6 +135,7 @@ SuiteResult evaluate_suite(const std::string& suite, const EvalSettings& s, cons
       pe.hw = run.hw;
       pe.svla_stats = ps.svla_stats;
       pe.fresh_action = ps.fresh_action;
+      pe.svla_shapes = ps.svla_shapes;
       eps.push_back(run_episode(m, *env, *ps.vla, *ps.svla, sp, pe, s.dp, &tl));
       if (first_variant)
         for (const auto& v : eps.back().verifications) res.verifications.push_back({mode_name(m), e, v});

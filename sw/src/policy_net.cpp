@@ -55,6 +55,14 @@ std::array<std::pair<int, int>, POLICY_LAYERS> layer_dims(const PolicyShape& s) 
 }
 }  // namespace
 
+std::vector<LinearShape> svla_policy_layers(const PolicyShape& s) {
+  return {{s.rows, s.cols, s.tok},
+          {s.rows, s.tok, s.tok},
+          {1, s.head_in(), s.hidden},
+          {1, s.hidden, s.hidden},
+          {1, s.hidden, ACTION_DIMS}};
+}
+
 const std::array<const char*, POLICY_LAYERS>& policy_layer_names() {
   static const std::array<const char*, POLICY_LAYERS> n{"t1", "t2", "h1", "h2", "out"};
   return n;
@@ -182,6 +190,7 @@ PolicyFile load_policy_file(const std::string& path) {
     const std::string want = h.at("payload_fnv1a64").get<std::string>();
     const std::string got = fmt::format("{:016x}", fnv1a64(payload.data(), payload.size()));
     if (want != got) throw fail(fmt::format("hash mismatch (FNV-1a 64 {} , header {}): the file is corrupted", got, want));
+    f.hash = got;
     for (const auto& s : h.at("suites")) {
       auto w = std::make_shared<PolicyWeights>();
       w->suite = s.at("suite").get<std::string>();

@@ -269,14 +269,17 @@ json results_json(const EvalConfig& cfg, const std::vector<CalibrationPoint>& ca
     suites.push_back(s);
   }
   j["suites"] = suites;
+  // One entry per (sweep value, suite, hardware scenario): v5's decisions are the same
+  // under every scenario, its timing is not.
   json sw = json::object();
-  for (const auto& p : sweeps) {
-    json e = to_json(p.v5);
-    e["value"] = p.value;
-    e["v1_per_action_ms"] = p.v1_ms;
-    e["speedup_vs_v1"] = p.v5.per_action_ms > 0 ? p.v1_ms / p.v5.per_action_ms : 0.0;
-    sw[p.param].push_back(e);
-  }
+  for (const auto& p : sweeps)
+    for (const Summary* x : sweep_summaries(p)) {
+      json e = to_json(*x);
+      e["value"] = p.value;
+      e["v1_per_action_ms"] = p.v1_ms;
+      e["speedup_vs_v1"] = x->per_action_ms > 0 ? p.v1_ms / x->per_action_ms : 0.0;
+      sw[p.param].push_back(e);
+    }
   j["sweeps"] = sw;
   j["paper"] = paper_reference();
   return j;
@@ -297,13 +300,22 @@ std::string summaries_csv(const std::vector<SuiteResult>& r) {
   return s;
 }
 
+std::vector<const Summary*> sweep_summaries(const SweepPoint& p) {
+  std::vector<const Summary*> v{&p.v5};
+  for (const auto& o : p.v5_other) v.push_back(&o);
+  return v;
+}
+
 std::string sweep_csv(const std::vector<SweepPoint>& pts) {
-  std::string s = "param,value,suite,success_pct,per_action_ms,v1_per_action_ms,speedup_vs_v1,eff_action_len,rollback_pct,active_pct,block_zero\n";
+  std::string s =
+      "param,value,suite,hw_scenario,success_pct,per_action_ms,v1_per_action_ms,speedup_vs_v1,eff_action_len,"
+      "rollback_pct,active_pct,block_zero\n";
   for (const auto& p : pts)
-    s += fmt::format("{},{},{},{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", p.param, p.value, p.suite,
-                     p.v5.success_rate, p.v5.per_action_ms, p.v1_ms,
-                     p.v5.per_action_ms > 0 ? p.v1_ms / p.v5.per_action_ms : 0.0, p.v5.eff_action_len,
-                     p.v5.rollback_pct, p.v5.active_pct, p.v5.block_zero);
+    for (const Summary* x : sweep_summaries(p))
+      s += fmt::format("{},{},{},{},{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", p.param, p.value,
+                       p.suite, x->hw_scenario, x->success_rate, x->per_action_ms, p.v1_ms,
+                       x->per_action_ms > 0 ? p.v1_ms / x->per_action_ms : 0.0, x->eff_action_len, x->rollback_pct,
+                       x->active_pct, x->block_zero);
   return s;
 }
 

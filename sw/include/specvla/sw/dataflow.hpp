@@ -54,6 +54,9 @@ struct Platform {
   GpuWorkload vla_single;            // one VLA inference predicting 1 action (v1)
   int hidden = 256;                  // sVLA hidden width (see svla_layers)
   bool svla_openvla = false;         // time the sVLA as OpenVLA-7B's decoder (openvla_svla_layers)
+  // Otherwise the layers the sVLA itself computes (svla_stats reports one mix per
+  // entry); empty: svla_layers(rows, cols, hidden), the expert_noise sVLA's shapes.
+  std::vector<LinearShape> svla_shapes;
   // Per-layer block statistics of the sVLA's last frame, from the sVLA itself
   // (called right after expected_action); false = not available (e.g. a dense
   // refresh frame), then the frame's own statistics are used for every layer.

@@ -66,7 +66,13 @@ struct PolicySet {
   std::unique_ptr<SVla> svla;
   std::function<bool(std::vector<BlockStats>&)> svla_stats;  // optional, see Platform::svla_stats
   std::function<Action(const TaskEnv&)> fresh_action;        // optional, see Platform::fresh_action
+  std::vector<LinearShape> svla_shapes;                      // optional, see Platform::svla_shapes
 };
+struct PolicyWeights;
+// The learned network of one suite as VLA (float pass) and sVLA (differential
+// quantized path, per-layer block statistics, its own layer shapes for
+// --svla-timing policy) for one episode (docs/sw.md "Learned policy").
+PolicySet learned_policy_set(const std::shared_ptr<const PolicyWeights>& w, const PolicyParams& p);
 using EnvFactory = std::function<std::unique_ptr<TaskEnv>(const std::string& suite)>;
 using PolicyFactory = std::function<PolicySet(TaskEnv& env, const PolicyParams& p)>;
 
@@ -118,6 +124,12 @@ GpuWorkload vla_workload(const EvalSettings& s, int actions);
 Platform platform_for(const EvalSettings& s);
 // sigma of the suite's expert actions over sigma_episodes seeded expert episodes.
 std::array<double, ACTION_DIMS> expert_sigma(TaskEnv& env, const EvalSettings& s);
+// sigma of the learned policy's own actions (docs/sw.md "sigma"): every action of the
+// chunks it predicts (L per call, executed open loop) over `episodes` closed-loop
+// episodes with seeds seed + 1000003 (e + 1), disjoint from the evaluation's; no floor
+// (only the raise that fits the UQ12.12 coefficient register).
+std::array<double, ACTION_DIMS> learned_policy_sigma(TaskEnv& env, const PolicyWeights& w, int L, int episodes,
+                                                     uint64_t seed);
 SuiteResult evaluate_suite(const std::string& suite, const EvalSettings& s, const EnvFactory& envs,
                            const PolicyFactory& policies);
 

@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "specvla/preproc.hpp"
+#include "specvla/sw/gpu_model.hpp"
 #include "specvla/sw/interfaces.hpp"
 
 namespace specvla::sw {
@@ -51,6 +52,10 @@ struct PolicyLayer {
 
 inline constexpr int POLICY_LAYERS = 5;  // t1, t2, h1, h2, out
 const std::array<const char*, POLICY_LAYERS>& policy_layer_names();
+// The layers the sVLA (DiffPolicy) computes per frame, as the accelerator runs them
+// (rows x K inputs -> M outputs): t1, t2 over the frame's tokens, then h1, h2 and
+// the head's first action only (7 of out's 7 L outputs) on the pooled row.
+std::vector<LinearShape> svla_policy_layers(const PolicyShape& s);
 
 struct PolicyWeights {
   std::string suite;
@@ -73,6 +78,7 @@ std::vector<Action> policy_chunk(const PolicyWeights& w, const FeatureFrame& f, 
 // payload (little-endian s16 weights, then float64 biases, per suite and layer).
 struct PolicyFile {
   std::string command;  // how it was made (printed in every error about the file)
+  std::string hash;     // FNV-1a 64 of the payload, 16 hex digits (checked on load)
   std::map<std::string, std::shared_ptr<const PolicyWeights>> suites;
 };
 // The command that regenerates the shipped file (docs/sw.md).

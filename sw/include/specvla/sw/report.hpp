@@ -23,6 +23,10 @@ struct SweepPoint {
   std::vector<Summary> v5_other;  // the same episodes under the other HW scenarios
 };
 
+// The summaries of a sweep point, first hardware scenario first (results.json and
+// sweep_<p>.csv have one entry per scenario).
+std::vector<const Summary*> sweep_summaries(const SweepPoint& p);
+
 // Values of a sweep: the paper's ranges (Design Exploration); T_h has no stated
 // range, ours brackets its choice of 2.
 std::vector<double> sweep_values(const std::string& param);
