@@ -59,7 +59,7 @@ double row(const std::string& name, const Streams& st, const LayerShape& s, cons
   const CycleReport r = cycles(st, s, c);
   const int act = active_lines(s, c);
   const double mean = static_cast<double>(r.beats_total) / act;
-  fmt::print("{:<30} {:>6.2f} {:>10} {:>10} {:>6.4f} {:>7.2f}% | {:>7.2f}% {:>7.2f}% {:>7.2f}% {:>7.2f}% | {:>5.0f}\n",
+  fmt::print("{:<34} {:>6.2f} {:>10} {:>10} {:>6.4f} {:>7.2f}% | {:>7.2f}% {:>7.2f}% {:>7.2f}% {:>7.2f}% | {:>5.0f}\n",
              name, mean / r.rows_out, r.cycles, r.lower_bound(), static_cast<double>(r.cycles) / r.lower_bound(),
              100 * r.utilization(c), 100.0 * r.payload_beats / r.beats_total, 100 * mean / r.beats_max,
              100.0 * r.beats_max / r.lower_bound(), 100.0 * r.lower_bound() / r.cycles,
@@ -68,8 +68,84 @@ double row(const std::string& name, const Streams& st, const LayerShape& s, cons
 }
 
 void header() {
-  fmt::print("{:<30} {:>6} {:>10} {:>10} {:>6} {:>8} | {:>8} {:>8} {:>8} {:>8} | {:>5}\n", "stream / feed", "b/l/r",
+  fmt::print("{:<34} {:>6} {:>10} {:>10} {:>6} {:>8} | {:>8} {:>8} {:>8} {:>8} | {:>5}\n", "stream / feed", "b/l/r",
              "cycles", "lower bnd", "cyc/LB", "util", "payload", "balance", "fill", "coupling", "wbits");
+}
+
+// One issue-12 line: utilization beside its bound and the target, the weight
+// bits read per PE per cycle beside the <= 128 target (ride + rotate feed);
+// for a mix that misses its target at this depth, the depth that meets it.
+std::string verdict(const Mix& m, int rows, int nb, const LayerShape& shape, const ArrayConfig& base) {
+  ArrayConfig c = base;
+  c.rotate = true;
+  const Streams st = mix_streams(m, rows, nb, c.lines, 1, RowEnd::Ride);
+  const CycleReport r = cycles(st, shape, c);
+  const double u = r.utilization(c);
+  const double bound = u * static_cast<double>(r.cycles) / static_cast<double>(r.lower_bound());
+  const double wb = r.weight_bits_per_pe_cycle(c);
+  constexpr double kWbitsTarget = 128;
+  std::string s = fmt::format("{:<20} utilization {:6.2f} % (bound {:6.2f} %; target >= {:.0f} %: {:.3f}x, {}); "
+                              "weight bits per PE per cycle {:.0f} (target <= {:.0f}: {:.2f}x, {})",
+                              m.name, 100 * u, 100 * bound, 100 * m.target, u / m.target,
+                              u >= m.target ? "met" : "NOT met", wb, kWbitsTarget, wb / kWbitsTarget,
+                              wb <= kWbitsTarget ? "met" : "NOT met");
+  if (u < m.target)
+    for (int d = 2 * c.res_depth; d <= 256; d *= 2) {
+      c.res_depth = d;
+      const double ud = cycles(st, shape, c).utilization(c);
+      if (ud >= m.target) {
+        s += fmt::format("; ResDepth {} would give {:.2f} %", d, 100 * ud);
+        break;
+      }
+    }
+  return s;
+}
+
+// Weight words a line would read per tile replay if each PE kept R row
+// accumulators and the feeder presented R rows block-major (the beats of one
+// block index of the R rows back to back, one read for all of them; also the
+// two beats of a high block): per lane and group of R rows, the distinct
+// block indices with payload. A design estimate (docs/arch.md "Weight
+// reads"): the stream order, cycles and utilization are taken as unchanged.
+int64_t grouped_reads(const Streams& st, int r_rows) {
+  int64_t reads = 0;
+  for (const auto& lane : st) {
+    std::vector<uint32_t> seen;
+    int row = 0;
+    for (const Beat& b : lane) {
+      if (b.label != 3) seen.push_back(b.bidx);
+      if (b.row_last && ++row % r_rows == 0) {
+        std::sort(seen.begin(), seen.end());
+        reads += std::unique(seen.begin(), seen.end()) - seen.begin();
+        seen.clear();
+      }
+    }
+    std::sort(seen.begin(), seen.end());
+    reads += std::unique(seen.begin(), seen.end()) - seen.begin();
+  }
+  return reads;
+}
+
+void weight_read_table(const Mix* mixes, int n_mixes, int rows, int nb, const LayerShape& shape, const ArrayConfig& base) {
+  ArrayConfig c = base;
+  c.rotate = true;
+  fmt::print("\nWeight bits read per PE per cycle with R row accumulators per PE and block-major row groups (design "
+             "estimate, cycles as today; target <= 128):\n");
+  fmt::print("{:<20} {:>8}", "stream", "today");
+  const int rs[] = {1, 2, 4, 6, 8, 16, 32};
+  for (int r : rs) fmt::print(" {:>7}", fmt::format("R={}", r));
+  fmt::print("\n");
+  for (int i = 0; i < n_mixes; ++i) {
+    const Streams st = mix_streams(mixes[i], rows, nb, c.lines, 1, RowEnd::Ride);
+    const CycleReport cr = cycles(st, shape, c);
+    int64_t payload = 0;
+    for (const auto& lane : st)
+      for (const Beat& b : lane) payload += b.label != 3;
+    const double now = cr.weight_bits_per_pe_cycle(c);
+    fmt::print("{:<20} {:>8.0f}", mixes[i].name, now);
+    for (int r : rs) fmt::print(" {:>7.0f}", now * static_cast<double>(grouped_reads(st, r)) / static_cast<double>(payload));
+    fmt::print("\n");
+  }
 }
 
 template <class V>
@@ -129,24 +205,24 @@ int main(int argc, char** argv) {
              full.lines, full.pe_per_line, full.g, full.res_depth, rows, k, cols, tiles(shape, full));
   fmt::print("cycles: exact RTL cycle model; lower bnd = busiest line's beats + fill/drain (P + 3)\n");
   fmt::print("util = useful MACs / (multipliers x cycles) = payload x balance x fill x coupling x column use\n");
-  fmt::print("wbits = weight bank bits read per PE per cycle (bound 128: {} = {:.2f}x the bound at 1 beat/cycle)\n",
+  fmt::print("wbits = weight bank bits read per PE per cycle (issue-12 target <= 128; one {}-bit word per payload beat "
+             "= {:.2f}x the target at one beat per cycle)\n",
              full.g * param::W_W, full.g * param::W_W / 128.0);
   fmt::print("feeds: markers = numerics §6 row markers; ride = row_last on the last payload beat;\n"
              "       fixed = line l gets lane l; rotate = line l gets lane (l + tile) mod lines\n");
   header();
   std::vector<std::string> verdicts;
   for (const Mix& m : mixes) {
-    double u = 0;
     for (const Feed& f : kFeeds) {
       ArrayConfig c = full;
       c.rotate = f.rotate;
-      u = row(fmt::format("{} | {}", m.name, f.name), mix_streams(m, rows, nb, full.lines, 1, f.re), shape, c);
+      row(fmt::format("{} | {}", m.name, f.name), mix_streams(m, rows, nb, full.lines, 1, f.re), shape, c);
     }
-    if (m.target > 0)
-      verdicts.push_back(fmt::format("{}: {:.2f} % (target >= {:.0f} %: {:.3f}x)", m.name, 100 * u, 100 * m.target,
-                                     u / m.target));
+    if (m.target > 0) verdicts.push_back(verdict(m, rows, nb, shape, full));
   }
-  fmt::print("utilization with ride + rotate vs the issue-12 targets:\n");
+  fmt::print("\nissue-12 figures at the default ResDepth {} (ride + rotate, the feed the array reaches its bound with):\n"
+             "  bound = utilization if the cycles were the lower bound (busiest line's beats + P + 3)\n",
+             full.res_depth);
   for (const auto& v : verdicts) fmt::print("  {}\n", v);
 
   for (int mi : {0, 1, 2}) {
@@ -174,6 +250,8 @@ int main(int argc, char** argv) {
     row(fmt::format("K{} M{} N{}", kk, mm, nn), mix_streams(mixes[0], nn, s.k_blocks, full.lines, 2, RowEnd::Ride),
         s, rot);
   }
+
+  weight_read_table(mixes, 3, rows, nb, shape, full);
 
   fmt::print("\n");
   ArrayConfig small;

@@ -12,8 +12,11 @@
 //                      where each process writes its merged coverage counts
 //                      (default: <build>/coverage)
 #pragma once
+#include <algorithm>
+#include <climits>
 #include <cstdint>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -145,7 +148,7 @@ class Dut {
   uint64_t cycle() const { return cycle_; }
 
   // Settle combinational logic with the current inputs (clock low).
-  void eval() { m_->eval(); }
+  void eval() { model_eval(); }
   // One full clock cycle: rising edge, then falling edge. Inputs must be set
   // before calling; outputs sampled after it reflect the new state.
   // Without a waveform the falling edge is not evaluated: the RTL has no
@@ -155,15 +158,31 @@ class Dut {
   // depends on inputs at every eval() call).
   void tick() {
     m_->clk_i = 1;
-    m_->eval();
+    model_eval();
     dump(2 * cycle_ + 1);
     m_->clk_i = 0;
     if (fst_) {
-      m_->eval();
+      model_eval();
       dump(2 * cycle_ + 2);
     }
     ++cycle_;
   }
+  // Benchmarks: estimate the thread CPU time spent inside the model's eval()
+  // (the Verilated code alone, apart from the harness around it). Off by
+  // default. A CPU clock read costs about as much as a quick configuration's
+  // eval, so one eval call in kSample is timed and the sum scaled (kSample is
+  // odd: the calls alternate between the input eval and the clock edge).
+  // The cost of the clock reads themselves (an empty interval, the minimum of
+  // 64) is subtracted from every timed eval.
+  void measure_eval(bool on) {
+    measure_ = on;
+    clock_ns_ = INT64_MAX;
+    for (int i = 0; on && i < 64; ++i) {
+      const int64_t t0 = thread_cpu_ns();
+      clock_ns_ = std::min(clock_ns_, thread_cpu_ns() - t0);
+    }
+  }
+  double eval_cpu_seconds() const { return static_cast<double>(eval_ns_) * kSample * 1e-9; }
   // Asynchronous active-low reset held for `cycles` clock cycles.
   void reset(int cycles = 2) {
     m_->rst_ni = 0;
@@ -190,12 +209,29 @@ class Dut {
   void dump(uint64_t t) {
     if (fst_) fst_->dump(t);
   }
+  static int64_t thread_cpu_ns() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return int64_t{ts.tv_sec} * 1000000000 + ts.tv_nsec;
+  }
+  void model_eval() {
+    if (!measure_ || ++eval_calls_ % kSample != 0) {
+      m_->eval();
+      return;
+    }
+    const int64_t t0 = thread_cpu_ns();
+    m_->eval();
+    eval_ns_ += std::max<int64_t>(0, thread_cpu_ns() - t0 - clock_ns_);
+  }
   std::string name_;
   std::unique_ptr<VerilatedContext> ctx_;
   std::unique_ptr<Model> m_;
   std::unique_ptr<VerilatedFstC> fst_;
   std::filesystem::path path_;
   bool keep_ = false;
+  static constexpr int64_t kSample = 31;
+  bool measure_ = false;
+  int64_t eval_ns_ = 0, eval_calls_ = 0, clock_ns_ = 0;
   uint64_t cycle_ = 0;
 };
 
