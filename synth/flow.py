@@ -31,6 +31,7 @@ sys.dont_write_bytecode = True  # keep synth/ free of __pycache__
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import liberty  # noqa: E402
 import models  # noqa: E402
+import gls  # noqa: E402
 import power_sim  # noqa: E402
 
 SYNTH_DIR = os.path.dirname(os.path.abspath(__file__))
@@ -487,6 +488,12 @@ def main(argv=None):
               f"tie {picks.get('tie_high', 'none')} / {picks.get('tie_low', 'none')}, "
               f"wire load {wl or 'none'}, {len(summary['excluded_cells'])} cells excluded; "
               f"SRAM access time {libinfo['sram_access_ns']} ns", flush=True)
+        if not args.no_power_sim:
+            own = args.cell_models or (None if libinfo["data"]["liberty_is_default"] else gls.shipped_models(lib))
+            print("synth: power simulation over cell models "
+                  + (own or ("synth/cells.v" if libinfo["data"]["liberty_is_default"] else
+                             "generated from the liberty's functions (synth/lib_models.py; "
+                             "the library ships no <liberty stem>.v)")), flush=True)
         known = {u["name"] for u in cfg["units"]}
         if args.only or args.skip:
             unknown = [n for n in (args.only or []) + args.skip if n not in known]

@@ -134,14 +134,28 @@ def testbench(top, params, ports, clk, rst, cycles, warmup):
     return "\n".join(L) + "\n"
 
 
+def shipped_models(liberty):
+    """The library's own Verilog cell models, if it ships them beside the liberty under the same
+    stem (osu018: osu018_stdcells.lib + osu018_stdcells.v); else None."""
+    stem = liberty[:-3] if liberty.endswith(".gz") else liberty
+    stem = stem[:-4] if stem.endswith(".lib") else stem
+    cand = stem + ".v"
+    return cand if os.path.isfile(cand) else None
+
+
 def cell_models(given, data, netlist, work):
-    """The Verilog cell models to simulate the netlist with (see --cell-models)."""
+    """The Verilog cell models to simulate the netlist with (see --cell-models): the given file, the
+    shipped library's synth/cells.v, the library's own models beside its liberty, or models generated
+    from the liberty's functions (the documented mapping of synth/lib_models.py)."""
     if given:
         if not os.path.isfile(given):
             raise GlsError(f"cell models not found: {given}")
         return given
     if data.get("liberty_is_default", True):
         return os.path.join(SYNTH_DIR, "cells.v")
+    own = shipped_models(data["liberty"])
+    if own:
+        return own
     out = os.path.join(work, "lib_models.v")
     p = subprocess.run([sys.executable, os.path.join(SYNTH_DIR, "lib_models.py"), data["liberty"], out,
                         "--netlists", netlist], capture_output=True, text=True)
@@ -179,7 +193,8 @@ def main(argv=None):
     ap.add_argument("--netlist", default=None, help="override the netlist (for the self-test of this check)")
     ap.add_argument("--cell-models", default=os.environ.get("SYNTH_CELL_MODELS"),
                     help="Verilog models of the library's cells (env SYNTH_CELL_MODELS; default: synth/cells.v "
-                         "for the shipped library, else generated from the liberty by synth/lib_models.py)")
+                         "for the shipped library, else <liberty stem>.v beside the liberty if the library "
+                         "ships one, else generated from the liberty by synth/lib_models.py)")
     args = ap.parse_args(argv)
     try:
         with open(args.units) as f:

@@ -407,7 +407,7 @@ def simulate(unit_res, unit_cfg, data, summary, prefix, tool, seed, params, cell
         for n in sorted(toggles):
             f.write(f"{n} {toggles[n]}\n")
     return {"stream": kind, "stream_desc": f"{desc}; {cycles} cycles simulated after {warm} warm-up cycles",
-            "seed": seed, "cycles": cycles, "warmup_cycles": warm, **tot,
+            "seed": seed, "cell_models": models, "cycles": cycles, "warmup_cycles": warm, **tot,
             "mean_output_activity": round(mean_act, 5), "instances": len(pa),
             "instances_without_activity": unknown,
             "sram_request_port": count_port, "sram_reads": reads if count_port else None,

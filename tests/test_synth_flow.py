@@ -27,10 +27,11 @@ checks (tests/cmake/synth.cmake registers each as a ctest):
   sky130        the per-module flow (synth/config/reallib_quick.json) on the real
                 SkyWater sky130 hd liberty found in ../shared beside the source
                 tree (skipped, exit 77, if absent), gate-level equivalence of its
-                netlists over cell models generated from the liberty
+                netlists over cell models generated from the liberty (sky130 ships
+                no Verilog models beside it)
   osu018        the same on the OSU 0.18 um cells of `scripts/setup.sh osu018`
                 (skipped if they were not fetched), simulated with the library's
-                own Verilog models
+                own Verilog models, which the flow finds beside the liberty
   full          synth/run_synth.sh, the whole paper-size table (label long)
 """
 import json
@@ -435,10 +436,12 @@ def shared_liberty(name):
     return None
 
 
-def real_library_flow(work, lib, name_prefix, cell_models=None):
+def real_library_flow(work, lib, name_prefix, own_models=None):
+    """own_models: the library's own Verilog cell models beside its liberty, which the flow and
+    synth/gls.py must find by themselves (no --cell-models); None: models generated from the liberty."""
     out = os.path.join(work, "out")
     p = run([PY, os.path.join(SYNTH, "flow.py"), "--config", os.path.join(SYNTH, "config", "reallib_quick.json"),
-             "--out", out, "--liberty", lib] + (["--cell-models", cell_models] if cell_models else []))
+             "--out", out, "--liberty", lib])
     print(p.stdout + p.stderr)
     check(p.returncode == 0, "flow on the real library exits 0")
     if p.returncode != 0:
@@ -461,6 +464,10 @@ def real_library_flow(work, lib, name_prefix, cell_models=None):
         sim = u[name].get("power_sim")
         check(sim is not None and sim["instances_without_activity"] == 0 and sim["sram_reads"] > 0,
               f"{name}: power from a simulated stream, every instance annotated, weight reads counted")
+        if sim is not None:
+            used = sim.get("cell_models", "")
+            check(used == own_models if own_models else used.endswith("lib_models.v"),
+                  f"{name}: simulated over {'the library own' if own_models else 'generated'} cell models ({used})")
     rep = run([PY, os.path.join(SYNTH, "report.py"), "--units", os.path.join(out, "units.json")])
     print(rep.stdout + rep.stderr)
     check(rep.returncode == 0 and f"Library: {data['library']['name']}" in rep.stdout
@@ -468,10 +475,11 @@ def real_library_flow(work, lib, name_prefix, cell_models=None):
     check("logic power simulated on pe_unit_g2: paper mix 35.8/59.3/4.9" in rep.stdout
           and "sensitivity, propagated" in rep.stdout and "reads per bank per cycle" in rep.stdout,
           "the power lines name their stream, the propagated figure is a sensitivity line, SRAM reads simulated")
-    extra = ["--cell-models", cell_models] if cell_models else []
     for unit in ("synth_tiny_counter", "pe_unit_g2", "pe_unit_g2_acc"):
-        g = gls(work, "out", unit, ["--cycles", "400"] + extra, {"SPECVLA_SEEDS": "2"})
+        g = gls(work, "out", unit, ["--cycles", "400"], {"SPECVLA_SEEDS": "2"})
         check(g.returncode == 0 and "GLS PASS" in g.stdout, f"{unit}: {name_prefix} netlist equals RTL")
+        if own_models:
+            check(f"cell models {own_models}" in g.stdout, f"{unit}: simulated over the library's own models")
 
 
 def t_sky130(work):
