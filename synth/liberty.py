@@ -12,7 +12,7 @@ LibertyError with the file and line; Yosys 0.23 hangs on a truncated liberty
 instead of reporting it, so the flow reads the library here first.
 
 summarize() keeps what the flow needs: library units, supply, wire-load models,
-and per cell its area, pins (direction, function, capacitance) and flip-flop
+and per cell its area, cell_leakage_power, pins (direction, function, capacitance) and flip-flop
 or latch group. find_cells() picks the cells the flow relies on by function
 (buffer, inverter, tie-high/low, D flip-flop with/without asynchronous
 active-low reset) and names any missing function.
@@ -219,7 +219,9 @@ def _cell(g, path):
             seq = {"kind": kind, "vars": s[0].args, **{k: v for k, v in s[0].attrs.items()}}
             break
     area = g.attrs.get("area")
+    leak = g.attrs.get("cell_leakage_power")
     return {"area": _num(area, f"area of cell {g.name}", path) if area is not None else None,
+            "leakage": _num(leak, f"cell_leakage_power of cell {g.name}", path) if leak is not None else None,
             "dont_use": g.attrs.get("dont_use", "false").lower() == "true",
             "pins": pins, "seq": seq, "span": list(g.span), "line": g.line}
 
@@ -244,6 +246,20 @@ def summarize(path, text=None):
             "wire_loads": [w.name for w in lib.sub("wire_load")],
             "default_wire_load": lib.attrs.get("default_wire_load"),
             "cells": cells}
+
+
+_POWER_PREFIX = {"W": 1.0, "mW": 1e-3, "uW": 1e-6, "nW": 1e-9, "pW": 1e-12, "fW": 1e-15}
+
+
+def leakage_unit_w(summary):
+    """The library's leakage_power_unit in watts ("1nW" -> 1e-9); None if it states none."""
+    u = (summary.get("leakage_power_unit") or "").strip().strip('"')
+    m = re.fullmatch(r"(1|10|100)\s*([munpf]?W)", u)
+    if not u:
+        return None
+    if not m:
+        raise LibertyError(f"liberty {summary['path']}: unknown leakage_power_unit {u!r}")
+    return float(m.group(1)) * _POWER_PREFIX[m.group(2)]
 
 
 # ---- picking cells by function -------------------------------------------

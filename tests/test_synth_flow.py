@@ -10,6 +10,7 @@ checks (tests/cmake/synth.cmake registers each as a ctest):
   gls_tiny      gate-level netlist == RTL for the self-test blocks, and a
                 mutated netlist is caught (the check can fail)
   gls_real      gate-level netlist == RTL for real modules in small configurations
+                (2 seeds x 300 cycles; gls_real_long: 5 seeds x 2000 cycles, label long)
   liberty_sync  the shipped liberty equals its generator's output and parses in
                 Yosys and OpenSTA; a broken liberty is rejected by the flow
   models        scaling and SRAM models reproduce their published anchor points
@@ -124,14 +125,25 @@ def t_gls_tiny(work):
           "the mismatch leaves an FST waveform")
 
 
-def t_gls_real(work):
+def gls_real(work, seeds, cycles):
     u = units(work, "small")
     for unit in ("preproc_lane_b8", "state_predictor", "pe_unit_g4"):
         if u.get(unit, {}).get("status") != "ok":
             check(False, f"{unit} was synthesized")
             continue
-        p = gls(work, "small", unit, ["--cycles", "600"])
+        p = gls(work, "small", unit, ["--cycles", str(cycles)],
+                {"SPECVLA_SEEDS": os.environ.get("SPECVLA_SEEDS", str(seeds))})
         check(p.returncode == 0 and "GLS PASS" in p.stdout, f"{unit}: netlist equals RTL on random vectors")
+
+
+def t_gls_real(work):
+    # quick: 2 seeds x 300 cycles (reset at the start and at cycle 150). The former 3 x 600
+    # took 53 s of CPU on state_predictor alone (22k cells in Icarus, 2026-12-15)
+    gls_real(work, 2, 300)
+
+
+def t_gls_real_long(work):
+    gls_real(work, 5, 2000)
 
 
 VCD_TINY = """$timescale 1ps $end
@@ -436,6 +448,23 @@ def shared_liberty(name):
     return None
 
 
+def leakage_in_library_units(lib, prefix):
+    """OpenSTA's leakage per instance == the liberty's cell_leakage_power in its leakage_power_unit
+    (the flow reads no leakage itself; this shows the small sky130 figure is the library's own)."""
+    import liberty
+    import power_sim
+    summ = liberty.summarize(lib, liberty.read_text(lib))
+    unit = liberty.leakage_unit_w(summ)
+    inst = power_sim.instance_outputs(prefix + ".v", summ)
+    sta = power_sim.parse_instance_power(prefix + ".power_a.txt")
+    want = sum(summ["cells"][c]["leakage"] or 0.0 for c, _ in inst.values()) * unit
+    got = sum(v[2] for v in sta.values())
+    print(f"  leakage of {len(inst)} instances: liberty cell_leakage_power {want * 1e9:.4f} nW "
+          f"({want / len(inst) * 1e12:.2f} pW per cell), OpenSTA {got * 1e9:.4f} nW")
+    check(want > 0 and abs(got - want) <= 1e-6 * want,
+          "OpenSTA's leakage is the liberty's cell_leakage_power (no unit error in the flow)")
+
+
 def real_library_flow(work, lib, name_prefix, own_models=None):
     """own_models: the library's own Verilog cell models beside its liberty, which the flow and
     synth/gls.py must find by themselves (no --cell-models); None: models generated from the liberty."""
@@ -466,8 +495,10 @@ def real_library_flow(work, lib, name_prefix, own_models=None):
               f"{name}: power from a simulated stream, every instance annotated, weight reads counted")
         if sim is not None:
             used = sim.get("cell_models", "")
+            kind = "the library's own" if own_models else "generated"
             check(used == own_models if own_models else used.endswith("lib_models.v"),
-                  f"{name}: simulated over {'the library own' if own_models else 'generated'} cell models ({used})")
+                  f"{name}: simulated over {kind} cell models ({used})")
+    leakage_in_library_units(lib, os.path.join(out, "pe_unit_g2"))
     rep = run([PY, os.path.join(SYNTH, "report.py"), "--units", os.path.join(out, "units.json")])
     print(rep.stdout + rep.stderr)
     check(rep.returncode == 0 and f"Library: {data['library']['name']}" in rep.stdout
@@ -508,6 +539,7 @@ def t_osu018(work):
 
 
 CHECKS = {"run_flow": t_run_flow, "hand_count": t_hand_count, "gls_tiny": t_gls_tiny, "gls_real": t_gls_real,
+          "gls_real_long": t_gls_real_long,
           "liberty_sync": t_liberty_sync, "models": t_models, "report": t_report, "scaling": t_scaling,
           "full": t_full, "liberty_reader": t_liberty_reader, "sky130": t_sky130, "osu018": t_osu018,
           "power_sim": t_power_sim, "reuse": t_reuse}

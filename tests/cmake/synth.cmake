@@ -6,12 +6,19 @@ set(_synth_py /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/test_synth_flow.py)
 # The simulated-activity power (synth/power_sim.py) takes its streams from this tool.
 set(_synth_env "SPECVLA_STREAM_TOOL=$<TARGET_FILE:specvla_icarus_vectors>")
 add_test(NAME synth_run_flow COMMAND ${_synth_py} run_flow ${_synth_work})
-set_tests_properties(synth_run_flow PROPERTIES LABELS "quick;synth" FIXTURES_SETUP synth_results TIMEOUT 1800
+# Timeouts: about 1.5x the wall times measured fresh on the shared 2-core machine at load
+# average 14 (2026-12-15: synth_run_flow 958 s, synth_gls_real 439 s, synth_sky130 474 s,
+# the other fixture checks <= 11 s), i.e. about 10x an unloaded CI run; they catch a hang.
+set_tests_properties(synth_run_flow PROPERTIES LABELS "quick;synth" FIXTURES_SETUP synth_results TIMEOUT 1500
                      ENVIRONMENT "${_synth_env}")
 foreach(_c hand_count gls_tiny gls_real liberty_sync report scaling power_sim)
   add_test(NAME synth_${_c} COMMAND ${_synth_py} ${_c} ${_synth_work})
-  set_tests_properties(synth_${_c} PROPERTIES LABELS "quick;synth" FIXTURES_REQUIRED synth_results TIMEOUT 1200)
+  set_tests_properties(synth_${_c} PROPERTIES LABELS "quick;synth" FIXTURES_REQUIRED synth_results TIMEOUT 120)
 endforeach()
+set_tests_properties(synth_gls_real PROPERTIES TIMEOUT 700)
+# The same equivalence with more seeds and cycles (5 x 2000; quick: 2 x 300).
+add_test(NAME synth_gls_real_long COMMAND ${_synth_py} gls_real_long ${_synth_work})
+set_tests_properties(synth_gls_real_long PROPERTIES LABELS "long;synth" FIXTURES_REQUIRED synth_results TIMEOUT 3600)
 add_test(NAME synth_reuse COMMAND ${_synth_py} reuse ${PROJECT_BINARY_DIR}/synth-test-reuse)
 set_tests_properties(synth_reuse PROPERTIES LABELS "quick;synth" TIMEOUT 120)
 add_test(NAME synth_models COMMAND ${_synth_py} models ${_synth_work})
