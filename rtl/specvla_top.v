@@ -12,14 +12,17 @@
 //   state_predictor: beside the datapath, own stream ports, configured from the register file
 //
 // A layer (ROWS x KBLK blocks -> TILES x PePerLine columns) runs as a sequence
-// of row groups of GRP_ROWS rows: PRE (fetch the group's features, preprocess
-// into the block buffer), then per tile WLOAD (fetch the tile's weights into
-// the weight buffer; skipped when TILES = 1 and the tile is already loaded)
-// and COMP (replay the group's beats with the tile index, accumulate, write Y_t).
-// Phases do not overlap (no double buffering); see docs/arch.md for the cycle
-// diagram and docs/perf_model.md for the cycle formulas. With CTRL.CONDENSED
-// a group holds as many rows as their condensed beats fit in the block buffer
-// (top_row_admit; GRP_ROWS is then only a cap), not the all-high worst case.
+// of phases on row groups of GRP_ROWS rows (rtl/top_phase_ctrl.v): PRE (fetch
+// the group's features, preprocess into the block buffer), WLOAD (fetch a
+// tile's weights into the weight buffer) and COMP (replay the group's beats
+// with the tile index, accumulate, write Y_t), in the loop order CTRL.TILE_OUTER
+// selects. With CTRL.OVERLAP the weight buffer holds two tiles and each COMP
+// fetches the next tile's weights on the same read port while it computes
+// (Y_{t-1} requests first); otherwise phases do not overlap. See docs/arch.md
+// for the cycle diagram and docs/perf_model.md for the cycle formulas. With
+// CTRL.CONDENSED a group holds as many rows as their condensed beats fit in the
+// block buffer (top_row_admit; GRP_ROWS is then only a cap), not the all-high
+// worst case.
 //
 // Memory port (one MemW = 512-bit word per handshake, word addresses):
 //   read request  rd_req_valid_o / rd_req_ready_i / rd_req_addr_o
@@ -102,10 +105,8 @@ module specvla_top #(
   localparam integer DataW  = Block * LpW;
   localparam integer AddrPe = TileW + BidxW;
 
-  localparam [1:0] SIdle = 2'd0, SPre = 2'd1, SWload = 2'd2, SComp = 2'd3;
-
   // ---- Register file ------------------------------------------------------------
-  wire             start, refresh, tile_outer, condensed;
+  wire             start, refresh, tile_outer, condensed, overlap;
   wire [ThrW-1:0]  tz, th;
   wire [QmW-1:0]   qm;
   wire [QshW-1:0]  qsh;
@@ -115,78 +116,81 @@ module specvla_top #(
   wire [31:0]      xcur_base, xprev_base, w_base, yprev_base, y_base;
   wire [`SPECVLA_SP_DIMS*`SPECVLA_SP_COEF_W-1:0] sp_coef;
   wire [`SPECVLA_SP_THR_W-1:0] sp_ts, sp_td;
-  reg  [1:0]       state_q;
-  reg              done_q;
-  reg  [3:0]       err_q;
+  wire             busy, done, in_pre, in_wl, in_comp, enter_q, pf, bank, comp_fin;
+  wire [3:0]       err;
+  wire [BidxW-1:0] g0_q, gn_q;
+  wire [TileW-1:0] tile_q, pf_tile;
   reg  [NCnt*32-1:0] cnt_q;         // counter k at [32k +: 32]
   wire [NCnt*32-1:0] cnt_flat = cnt_q;
 
   top_regfile #(.TileW(TileW), .NCnt(NCnt)) u_regs (
     .clk_i(clk_i), .rst_ni(rst_ni), .reg_we_i(reg_we_i), .reg_addr_i(reg_addr_i),
     .reg_wdata_i(reg_wdata_i), .reg_rdata_o(reg_rdata_o),
-    .busy_i(state_q != SIdle), .done_i(done_q), .err_code_i(err_q), .cnt_i(cnt_flat),
-    .start_o(start), .refresh_o(refresh), .tile_outer_o(tile_outer), .condensed_o(condensed), .tz_o(tz), .th_o(th), .qm_o(qm), .qsh_o(qsh),
+    .busy_i(busy), .done_i(done), .err_code_i(err), .cnt_i(cnt_flat),
+    .start_o(start), .refresh_o(refresh), .tile_outer_o(tile_outer), .condensed_o(condensed), .overlap_o(overlap), .tz_o(tz), .th_o(th), .qm_o(qm), .qsh_o(qsh),
     .dy_shift_o(dy_shift), .rows_o(rows), .kblk_o(kblk), .tiles_o(tiles), .grp_rows_o(grp_rows),
     .xcur_base_o(xcur_base), .xprev_base_o(xprev_base), .w_base_o(w_base),
     .yprev_base_o(yprev_base), .y_base_o(y_base),
     .sp_coef_o(sp_coef), .sp_ts_o(sp_ts), .sp_td_o(sp_td));
 
-  assign busy_o = (state_q != SIdle);
-  assign done_o = done_q;
+  assign busy_o = busy;
+  assign done_o = done;
 
   // ---- Shape arithmetic (32-bit) ------------------------------------------------------
   wire [31:0] kb32    = {{(32-BidxW){1'b0}}, kblk};
-  wire [31:0] tiles32 = {{(32-TileW){1'b0}}, tiles};
   wire [31:0] kb_lane = (kb32 + Lanes - 1) >> LogL;            // blocks per lane, rounded up
   wire [31:0] pk      = kb32 * PePerLine;                       // words of one weight tile
   wire [31:0] row_beats = kb_lane << 1;                       // worst-case beats of a row per lane
   // STATUS.ERR_CODE of a refused START (docs/arch.md register map): the
   // first limit the registers violate. With CTRL.CONDENSED GRP_ROWS is a cap
   // and only one row must fit the block buffer in the worst case.
-  localparam [3:0] ErrNone = 4'd0, ErrShape = 4'd1, ErrWbuf = 4'd2, ErrBbuf = 4'd3;
+  // With CTRL.OVERLAP both tiles of the double buffer must fit a PE's bank.
+  localparam [3:0] ErrNone = 4'd0, ErrShape = 4'd1, ErrWbuf = 4'd2, ErrBbuf = 4'd3, ErrDbuf = 4'd4;
   wire [31:0] grp_need = (condensed ? 32'd1 : {{(32-BidxW){1'b0}}, grp_rows}) * row_beats;
   wire [3:0]  cfg_err = ((kblk == 0) || (rows == 0) || (tiles == 0) || (grp_rows == 0)) ? ErrShape :
                         (kb_lane > WbDepth) ? ErrWbuf :
-                        (grp_need > BbDepth) ? ErrBbuf : ErrNone;
-  wire        cfg_bad = (cfg_err != ErrNone);
+                        (grp_need > BbDepth) ? ErrBbuf :
+                        (overlap && (kb_lane << 1) > WbDepth) ? ErrDbuf : ErrNone;
 
   // ---- Control state ----------------------------------------------------------------
-  reg  [BidxW-1:0] g0_q, gn_q;        // first row and rows of the current group
-  reg  [TileW-1:0] tile_q;
-  reg              wloaded_q;         // weights of tile 0 are in the buffer (TILES = 1)
-  reg              single_q;          // the layer is one group and it is in the block buffer
   reg  [OsW-1:0]   os_q;              // outstanding read requests
-  reg              enter_q;           // first cycle of a phase (clear / rewind pulse)
-  reg              idone_q;           // every request of the phase issued
+  reg  [OsW-1:0]   yos_q;             // of them Y_{t-1} requests (COMP)
+  reg              idone_q;           // every request of the phase's own stream issued
+  reg              whold_q;           // a weight request is presented and not yet taken
   // pair register (PRE): X_t word waiting for its X_{t-1} partner, then the pair
   reg  [MemW-1:0]  cur_q;
   reg              pair_v_q, pair_last_q;
   reg  [MemW-1:0]  pair_cur_q, pair_prev_q;
   reg  [BidxW-1:0] pair_b_q;
 
-  wire in_pre  = (state_q == SPre);
-  wire in_wl   = (state_q == SWload);
-  wire in_comp = (state_q == SComp);
-
   // ---- Read requests ------------------------------------------------------------------
   wire [YcW-1:0] yf_cnt;
   // one address generator per stream (rtl/top_feat_agen.v, top_w_agen.v,
   // top_y_agen.v), each rewound in the first cycle of its phase
   wire [31:0]      pre_adr, wl_adr, yp_adr, o_adr;
-  wire             feat_last, w_last, y_rd_last, y_wr_row_last, rsp_is_cur, feat_rsp_last, wl_loaded;
+  wire             feat_last, w_last, w_issued, y_rd_last, y_wr_row_last, rsp_is_cur, feat_rsp_last, wl_loaded;
   wire [BidxW-1:0] feat_row, rsp_b, w_bidx;
   wire [7:0]       w_pe;
   wire             row_start;
   wire os_room = (os_q < MaxOut[OsW-1:0]);
-  wire yf_room = ({{(32-OsW){1'b0}}, os_q} + {{(32-YcW){1'b0}}, yf_cnt}) < YfDepth;
+  wire yf_room = ({{(32-OsW){1'b0}}, yos_q} + {{(32-YcW){1'b0}}, yf_cnt}) < YfDepth;
   // CTRL.CONDENSED: a row's first request waits until the row fits the block
   // buffer (top_row_admit); a row that cannot fit ends the group.
   wire adm_fit, adm_closed, lanes_closed;
   wire pre_ok  = !condensed || !row_start || adm_fit;
-  assign rd_req_valid_o = !enter_q && !idone_q && os_room &&
-                          ((in_pre && pre_ok) || in_wl || (in_comp && !refresh && yf_room));
-  assign rd_req_addr_o  = in_pre ? pre_adr[AddrW-1:0] : in_wl ? wl_adr[AddrW-1:0] : yp_adr[AddrW-1:0];
+  // The phase's own stream (features, weights, Y_{t-1}) ...
+  wire own_v  = !enter_q && !idone_q && os_room && !whold_q &&
+                ((in_pre && pre_ok) || in_wl || (in_comp && !refresh && yf_room));
+  // ... and, in a COMP that prefetches (pf), the next tile's weights when the
+  // Y_{t-1} stream does not request; a presented weight request is held
+  // until taken (the request channel's data stay stable while valid).
+  wire pf_v   = in_comp && pf && !enter_q && !w_issued && os_room && !own_v;
+  wire sel_w  = in_wl || pf_v;
+  assign rd_req_valid_o = own_v || pf_v;
+  assign rd_req_addr_o  = in_pre ? pre_adr[AddrW-1:0] : sel_w ? wl_adr[AddrW-1:0] : yp_adr[AddrW-1:0];
   wire req_fire = rd_req_valid_o & rd_req_ready_i;
+  wire wreq_fire = req_fire & sel_w;
+  wire yreq_fire = req_fire & in_comp & !sel_w;
   wire rsp_fire;
   wire wr_fire = wr_valid_o & wr_ready_i;
   wire wr_last;
@@ -196,13 +200,15 @@ module specvla_top #(
     .req_fire_i(req_fire & in_pre), .rsp_fire_i(rsp_fire & in_pre), .addr_o(pre_adr), .last_o(feat_last),
     .row_o(feat_row), .row_start_o(row_start), .rsp_cur_o(rsp_is_cur), .rsp_b_o(rsp_b),
     .rsp_row_last_o(feat_rsp_last));
+  wire rsp_w;   // the response is a weight word (WLOAD, or a prefetch in COMP)
   top_w_agen #(.BidxW(BidxW), .TileW(TileW)) u_wgen (
-    .clk_i(clk_i), .rst_ni(rst_ni), .restart_i(in_wl & enter_q), .kblk_i(kblk), .tile_i(tile_q),
-    .words_i(pk), .w_base_i(w_base), .req_fire_i(req_fire & in_wl), .rsp_fire_i(rsp_fire & in_wl),
-    .addr_o(wl_adr), .last_o(w_last), .wr_bidx_o(w_bidx), .wr_pe_o(w_pe), .done_o(wl_loaded));
+    .clk_i(clk_i), .rst_ni(rst_ni), .restart_i((in_wl | (in_comp & pf)) & enter_q), .kblk_i(kblk),
+    .tile_i(in_comp ? pf_tile : tile_q), .words_i(pk), .w_base_i(w_base), .req_fire_i(wreq_fire),
+    .rsp_fire_i(rsp_fire & rsp_w), .addr_o(wl_adr), .last_o(w_last), .issued_o(w_issued),
+    .wr_bidx_o(w_bidx), .wr_pe_o(w_pe), .done_o(wl_loaded));
   top_y_agen #(.BidxW(BidxW), .TileW(TileW), .Wpt(Wpt)) u_ygen (
     .clk_i(clk_i), .rst_ni(rst_ni), .restart_i(in_comp & enter_q), .g0_i(g0_q), .gn_i(gn_q), .tile_i(tile_q),
-    .tiles_i(tiles), .yprev_base_i(yprev_base), .y_base_i(y_base), .rd_fire_i(req_fire & in_comp),
+    .tiles_i(tiles), .yprev_base_i(yprev_base), .y_base_i(y_base), .rd_fire_i(yreq_fire),
     .wr_fire_i(wr_fire), .wr_last_i(wr_last), .rd_addr_o(yp_adr), .rd_last_o(y_rd_last), .wr_addr_o(o_adr),
     .wr_row_last_o(y_wr_row_last));
 
@@ -212,6 +218,15 @@ module specvla_top #(
   wire pair_fire  = pair_v_q & pp_in_ready[pair_lane[LogL > 0 ? LogL-1 : 0 : 0]];
   assign rd_rsp_ready_o = in_pre ? (rsp_is_cur | !pair_v_q | pair_fire) : (in_wl | in_comp);
   assign rsp_fire = rd_rsp_valid_i & rd_rsp_ready_o;
+  // COMP: which stream each outstanding request belongs to (responses come
+  // in request order), 1 = weights
+  wire tag_head;
+  /* verilator lint_off PINCONNECTEMPTY */
+  prim_fifo_sync #(.Width(1), .Depth(MaxOut)) u_tag (
+    .clk_i(clk_i), .rst_ni(rst_ni), .wvalid_i(req_fire & in_comp), .wready_o(), .wdata_i(sel_w),
+    .rvalid_o(), .rready_i(rsp_fire & in_comp), .rdata_o(tag_head), .depth_o());
+  /* verilator lint_on PINCONNECTEMPTY */
+  assign rsp_w = in_wl | (in_comp & tag_head);
 
   // ---- Preprocessing ----------------------------------------------------------------
   wire [Lanes-1:0]           pp_out_valid, pp_out_row_last;
@@ -251,8 +266,15 @@ module specvla_top #(
   wire [Lanes*PePerLine-1:0]        w_req;
   wire [Lanes*PePerLine*AddrPe-1:0] w_addr;
   wire [Lanes*PePerLine*MemW-1:0]   w_data;
+  // Double buffer (CTRL.OVERLAP): bank 1 is entries KB_LANE .. 2 KB_LANE - 1 of
+  // every PE, addressed as blocks KB_LANE x Lanes higher. WLOAD writes the bank
+  // being computed, a prefetch the other one.
+  wire [BidxW-1:0] bank_off = kb_lane[BidxW-1:0] << LogL;
+  wire             wr_bank  = in_comp ? ~bank : bank;
+  wire [BidxW-1:0] w_bidx_b = w_bidx + (wr_bank ? bank_off : {BidxW{1'b0}});
+  wire [BidxW-1:0] rd_off   = bank ? bank_off : {BidxW{1'b0}};
   top_weight_buffer #(.Lanes(Lanes), .PePerLine(PePerLine), .Depth(WbDepth), .TileW(TileW)) u_wb (
-    .clk_i(clk_i), .rst_ni(rst_ni), .wr_en_i(in_wl & rsp_fire), .wr_bidx_i(w_bidx), .wr_pe_i(w_pe),
+    .clk_i(clk_i), .rst_ni(rst_ni), .wr_en_i(rsp_w & rsp_fire), .wr_bidx_i(w_bidx_b), .wr_pe_i(w_pe),
     .wr_data_i(rd_rsp_data_i), .rd_req_i(w_req), .rd_addr_i(w_addr), .rd_data_o(w_data));
 
   wire [Lanes-1:0] line_en;
@@ -262,13 +284,19 @@ module specvla_top #(
     end
   endgenerate
   wire [Lanes-1:0] pe_in_valid = bb_valid & {Lanes{in_comp}};
+  wire [Lanes*BidxW-1:0] pe_bidx;
+  generate
+    for (gl = 0; gl < Lanes; gl = gl + 1) begin : g_bank
+      assign pe_bidx[gl*BidxW +: BidxW] = bb_bidx[gl*BidxW +: BidxW] + rd_off;
+    end
+  endgenerate
   wire [Lanes-1:0] pe_in_ready;
   assign bb_ready = pe_in_ready & {Lanes{in_comp}};
   wire                      pe_out_valid, pe_out_ready;
   wire [PePerLine*AccW-1:0] pe_out_data;
   pe_array #(.PePerLine(PePerLine), .Lines(Lanes), .TileW(TileW), .ResDepth(ResDepth)) u_pe (
     .clk_i(clk_i), .rst_ni(rst_ni), .line_en_i(line_en), .in_valid_i(pe_in_valid),
-    .in_ready_o(pe_in_ready), .in_label_i(bb_label), .in_code_i(bb_data), .in_bidx_i(bb_bidx),
+    .in_ready_o(pe_in_ready), .in_label_i(bb_label), .in_code_i(bb_data), .in_bidx_i(pe_bidx),
     .in_tile_i({Lanes{tile_q}}), .in_last_i(bb_row_last), .w_req_o(w_req), .w_addr_o(w_addr),
     .w_data_i(w_data), .out_valid_o(pe_out_valid), .out_ready_i(pe_out_ready),
     .out_data_o(pe_out_data));
@@ -276,7 +304,7 @@ module specvla_top #(
   // ---- Output accumulation -----------------------------------------------------------
   top_out_acc #(.PePerLine(PePerLine), .FDepth(YfDepth)) u_acc (
     .clk_i(clk_i), .rst_ni(rst_ni), .refresh_i(refresh), .dy_shift_i(dy_shift),
-    .push_i(in_comp & rsp_fire), .push_data_i(rd_rsp_data_i), .count_o(yf_cnt),
+    .push_i(in_comp & rsp_fire & !rsp_w), .push_data_i(rd_rsp_data_i), .count_o(yf_cnt),
     .pe_valid_i(pe_out_valid & in_comp), .pe_ready_o(pe_out_ready), .pe_data_i(pe_out_data),
     .wr_valid_o(wr_valid_o), .wr_ready_i(wr_ready_i), .wr_data_o(wr_data_o), .wr_last_o(wr_last));
   assign wr_addr_o = o_adr[AddrW-1:0];
@@ -289,12 +317,16 @@ module specvla_top #(
   // the group ends before row feat_row: it does not fit although every requested row has closed
   wire pre_cut   = in_pre && condensed && !enter_q && !idone_q && row_start && !adm_fit && adm_closed;
   wire pre_done  = in_pre && !enter_q && idone_q && (os_q == 0) && !pair_v_q && lanes_closed;
-  wire wl_done   = in_wl && !enter_q && wl_loaded;
+  wire wl_done   = !enter_q && wl_loaded;
   wire comp_done = in_comp && wr_fire && wr_last && y_wr_row_last;
-  wire last_tile = ({{(32-TileW){1'b0}}, tile_q} + 1 >= tiles32);
-  wire [BidxW-1:0] g0_next = g0_q + gn_q;
-  wire [BidxW-1:0] left    = rows - g0_next;
-  wire [BidxW-1:0] gn_next = (left < grp_rows) ? left : grp_rows;
+
+  top_phase_ctrl #(.BidxW(BidxW), .TileW(TileW)) u_ctrl (
+    .clk_i(clk_i), .rst_ni(rst_ni), .start_i(start), .cfg_err_i(cfg_err), .tile_outer_i(tile_outer),
+    .overlap_i(overlap), .rows_i(rows), .grp_rows_i(grp_rows), .tiles_i(tiles), .pre_cut_i(pre_cut),
+    .cut_row_i(feat_row), .pre_done_i(pre_done), .wl_done_i(wl_done), .comp_done_i(comp_done),
+    .busy_o(busy), .done_o(done), .err_o(err), .in_pre_o(in_pre), .in_wl_o(in_wl), .in_comp_o(in_comp),
+    .enter_o(enter_q), .g0_o(g0_q), .gn_o(gn_q), .tile_o(tile_q), .pf_o(pf), .pf_tile_o(pf_tile),
+    .bank_o(bank), .comp_fin_o(comp_fin));
 
   // beats into the PE array, low and high blocks out of the preprocessing, this cycle
   reg [31:0] n_beats, n_low, n_high;
@@ -308,38 +340,46 @@ module specvla_top #(
     end
   end
 
-  // ---- Sequencer ----------------------------------------------------------------------
+  // ---- Request bookkeeping, pair register, counters ---------------------------------
+  wire yrsp_fire = rsp_fire & in_comp & !rsp_w;
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      state_q <= SIdle;  done_q <= 1'b0;  err_q <= ErrNone;  enter_q <= 1'b0;
-      g0_q <= {BidxW{1'b0}};  gn_q <= {BidxW{1'b0}};  tile_q <= {TileW{1'b0}};  wloaded_q <= 1'b0;
-      single_q <= 1'b0;
-      os_q <= {OsW{1'b0}};
-      idone_q <= 1'b0;  cur_q <= {MemW{1'b0}};
+      os_q <= {OsW{1'b0}};  yos_q <= {OsW{1'b0}};
+      idone_q <= 1'b0;  whold_q <= 1'b0;  cur_q <= {MemW{1'b0}};
       pair_v_q <= 1'b0;  pair_last_q <= 1'b0;  pair_cur_q <= {MemW{1'b0}};
       pair_prev_q <= {MemW{1'b0}};  pair_b_q <= {BidxW{1'b0}};
       cnt_q <= {(NCnt*32){1'b0}};
     end else begin
-      enter_q <= 1'b0;
       // outstanding reads
       if (req_fire && !rsp_fire) os_q <= os_q + 1'b1;
       else if (rsp_fire && !req_fire) os_q <= os_q - 1'b1;
+      if (yreq_fire && !yrsp_fire) yos_q <= yos_q + 1'b1;
+      else if (yrsp_fire && !yreq_fire) yos_q <= yos_q - 1'b1;
+      whold_q <= pf_v && !rd_req_ready_i;
 
       // counters: 0 cycles, 1 rd stall, 2 wr stall, 3 rsp wait, 4 PE beats,
-      // 5 low blocks, 6 high blocks, 7 PRE, 8 WLOAD, 9 COMP cycles
-      if (state_q != SIdle) cnt_q[0*32 +: 32] <= cnt_q[0*32 +: 32] + 1;
-      if (rd_req_valid_o && !rd_req_ready_i) cnt_q[1*32 +: 32] <= cnt_q[1*32 +: 32] + 1;
-      if (wr_valid_o && !wr_ready_i) cnt_q[2*32 +: 32] <= cnt_q[2*32 +: 32] + 1;
-      if (os_q != 0 && !rd_rsp_valid_i) cnt_q[3*32 +: 32] <= cnt_q[3*32 +: 32] + 1;
-      cnt_q[4*32 +: 32] <= cnt_q[4*32 +: 32] + n_beats;
-      cnt_q[5*32 +: 32] <= cnt_q[5*32 +: 32] + n_low;
-      cnt_q[6*32 +: 32] <= cnt_q[6*32 +: 32] + n_high;
-      if (in_pre)  cnt_q[7*32 +: 32] <= cnt_q[7*32 +: 32] + 1;
-      if (in_wl)   cnt_q[8*32 +: 32] <= cnt_q[8*32 +: 32] + 1;
-      if (in_comp) cnt_q[9*32 +: 32] <= cnt_q[9*32 +: 32] + 1;
+      // 5 low blocks, 6 high blocks, 7 PRE, 8 WLOAD, 9 COMP cycles (a COMP
+      // whose outputs are written and that waits for its prefetch counts as
+      // WLOAD)
+      if (start && !busy && cfg_err == ErrNone) begin
+        cnt_q <= {(NCnt*32){1'b0}};
+      end else begin
+        if (busy) cnt_q[0*32 +: 32] <= cnt_q[0*32 +: 32] + 1;
+        if (rd_req_valid_o && !rd_req_ready_i) cnt_q[1*32 +: 32] <= cnt_q[1*32 +: 32] + 1;
+        if (wr_valid_o && !wr_ready_i) cnt_q[2*32 +: 32] <= cnt_q[2*32 +: 32] + 1;
+        if (os_q != 0 && !rd_rsp_valid_i) cnt_q[3*32 +: 32] <= cnt_q[3*32 +: 32] + 1;
+        cnt_q[4*32 +: 32] <= cnt_q[4*32 +: 32] + n_beats;
+        cnt_q[5*32 +: 32] <= cnt_q[5*32 +: 32] + n_low;
+        cnt_q[6*32 +: 32] <= cnt_q[6*32 +: 32] + n_high;
+        if (in_pre) cnt_q[7*32 +: 32] <= cnt_q[7*32 +: 32] + 1;
+        if (in_wl || (in_comp && comp_fin)) cnt_q[8*32 +: 32] <= cnt_q[8*32 +: 32] + 1;
+        if (in_comp && !comp_fin) cnt_q[9*32 +: 32] <= cnt_q[9*32 +: 32] + 1;
+      end
 
-      // every request of the phase issued
-      if (req_fire && ((in_pre && feat_last) || (in_wl && w_last) || (in_comp && y_rd_last))) idone_q <= 1'b1;
+      // every request of the phase's own stream issued (cleared in a phase's first cycle)
+      if (enter_q) idone_q <= 1'b0;
+      else if (req_fire && ((in_pre && feat_last) || (in_wl && w_last) || (yreq_fire && y_rd_last))) idone_q <= 1'b1;
+      else if (pre_cut || (in_comp && refresh)) idone_q <= 1'b1;
 
       // responses
       if (pair_fire) pair_v_q <= 1'b0;
@@ -354,68 +394,6 @@ module specvla_top #(
           pair_last_q <= feat_rsp_last;
         end
       end
-      // phase transitions
-      //   group outer (CTRL.TILE_OUTER = 0): per group PRE, then per tile WLOAD + COMP
-      //     (WLOAD skipped when TILES = 1 and the tile is loaded)
-      //   tile outer  (CTRL.TILE_OUTER = 1): per tile WLOAD, then per group PRE + COMP
-      //     (PRE skipped when the layer is one group and it is in the buffer)
-      case (state_q)
-        SIdle: begin
-          if (start) begin
-            done_q <= 1'b0;
-            err_q  <= cfg_err;
-            if (!cfg_bad) begin
-              enter_q <= 1'b1;
-              g0_q <= {BidxW{1'b0}};
-              gn_q <= (rows < grp_rows) ? rows : grp_rows;
-              tile_q <= {TileW{1'b0}};  wloaded_q <= 1'b0;  single_q <= 1'b0;  idone_q <= 1'b0;
-              cnt_q <= {(NCnt*32){1'b0}};
-              state_q <= tile_outer ? SWload : SPre;
-            end
-          end
-        end
-        SPre: begin
-          if (pre_cut) begin
-            idone_q <= 1'b1;  gn_q <= feat_row;
-          end
-          if (pre_done) begin
-            enter_q <= 1'b1;  idone_q <= 1'b0;
-            single_q <= (g0_q == {BidxW{1'b0}}) && (gn_q == rows);
-            if (tile_outer || (tiles32 == 1 && wloaded_q)) begin
-              state_q <= SComp;
-            end else begin
-              state_q <= SWload;
-            end
-          end
-        end
-        SWload: begin
-          if (wl_done) begin
-            enter_q <= 1'b1;  idone_q <= 1'b0;  wloaded_q <= 1'b1;
-            if (tile_outer && !single_q) begin
-              state_q <= SPre;
-            end else begin
-              state_q <= SComp;
-            end
-          end
-        end
-        default: begin  // SComp
-          if (refresh && !enter_q) idone_q <= 1'b1;
-          if (comp_done) begin
-            enter_q <= 1'b1;  idone_q <= 1'b0;
-            if (!tile_outer && !last_tile) begin
-              state_q <= SWload;  tile_q <= tile_q + 1'b1;
-            end else if (g0_next < rows) begin
-              state_q <= SPre;  g0_q <= g0_next;  gn_q <= gn_next;
-              if (!tile_outer) tile_q <= {TileW{1'b0}};
-            end else if (tile_outer && !last_tile) begin
-              state_q <= SWload;  tile_q <= tile_q + 1'b1;  g0_q <= {BidxW{1'b0}};
-              gn_q <= (rows < grp_rows) ? rows : grp_rows;
-            end else begin
-              state_q <= SIdle;  done_q <= 1'b1;
-            end
-          end
-        end
-      endcase
     end
   end
 

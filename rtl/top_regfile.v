@@ -4,7 +4,8 @@
 // ignored while a layer runs (busy_i); counters are read-only and live in the
 // top. Unmapped addresses read 0. CTRL bit 0 (START) is a write-only pulse;
 // bit 3 (CONDENSED) makes GRP_ROWS a cap and sizes each row group by the
-// beats the block buffer actually holds (rtl/top_row_admit.v).
+// beats the block buffer actually holds (rtl/top_row_admit.v); bit 4
+// (OVERLAP) double-buffers the weight tiles (rtl/top_phase_ctrl.v).
 `include "specvla_params.vh"
 `include "prim_assert.vh"
 
@@ -35,6 +36,7 @@ module top_regfile #(
   output reg                  refresh_o,
   output reg                  tile_outer_o,
   output reg                  condensed_o,
+  output reg                  overlap_o,
   output reg  [ThrW-1:0]      tz_o,
   output reg  [ThrW-1:0]      th_o,
   output reg  [QmW-1:0]       qm_o,
@@ -65,7 +67,7 @@ module top_regfile #(
   integer k;
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      refresh_o <= 1'b0;  tile_outer_o <= 1'b0;  condensed_o <= 1'b0;  tz_o <= {ThrW{1'b0}};  th_o <= {ThrW{1'b1}};
+      refresh_o <= 1'b0;  tile_outer_o <= 1'b0;  condensed_o <= 1'b0;  overlap_o <= 1'b0;  tz_o <= {ThrW{1'b0}};  th_o <= {ThrW{1'b1}};
       qm_o <= {{(QmW-1){1'b0}}, 1'b1};  qsh_o <= {QshW{1'b0}};  dy_shift_o <= 4'd0;
       rows_o <= {BidxW{1'b0}};  kblk_o <= {BidxW{1'b0}};  tiles_o <= {TileW{1'b0}};
       grp_rows_o <= {BidxW{1'b0}};
@@ -78,6 +80,7 @@ module top_regfile #(
           refresh_o    <= reg_wdata_i[1];
           tile_outer_o <= reg_wdata_i[2];
           condensed_o  <= reg_wdata_i[3];
+          overlap_o    <= reg_wdata_i[4];
         end
         ATz:    tz_o         <= reg_wdata_i[ThrW-1:0];
         ATh:    th_o         <= reg_wdata_i[ThrW-1:0];
@@ -109,7 +112,7 @@ module top_regfile #(
   always @* begin
     reg_rdata_o = 32'd0;
     case (reg_addr_i)
-      ACtrl:   reg_rdata_o = {28'd0, condensed_o, tile_outer_o, refresh_o, 1'b0};
+      ACtrl:   reg_rdata_o = {27'd0, overlap_o, condensed_o, tile_outer_o, refresh_o, 1'b0};
       AStatus: reg_rdata_o = {24'd0, err_code_i, 1'b0, (err_code_i != 4'd0), done_i, busy_i};
       ATz:     reg_rdata_o = {{(32-ThrW){1'b0}}, tz_o};
       ATh:     reg_rdata_o = {{(32-ThrW){1'b0}}, th_o};
@@ -139,18 +142,19 @@ module top_regfile #(
   end
   // cover points (make coverage): each rejected configuration, by the code the
   // top reports in STATUS.ERR_CODE (specvla_top: 1 zero shape, 2 weight buffer,
-  // 3 block buffer), and a configuration write refused while busy
+  // 3 block buffer, 4 weight double buffer), and a configuration write refused while busy
   `PRIM_COVER(RejectShape_C, err_code_i == 4'd1)
   `PRIM_COVER(RejectWbuf_C, err_code_i == 4'd2)
   `PRIM_COVER(RejectBbuf_C, err_code_i == 4'd3)
+  `PRIM_COVER(RejectDbuf_C, err_code_i == 4'd4)
   `PRIM_COVER(WriteWhileBusy_C, reg_we_i && busy_i)
 
 `ifdef SPECVLA_FORMAL
   // Error paths, proven by formal/formal.py (Yosys SAT k-induction from reset):
   // a write while busy changes nothing and starts nothing; reads of unmapped
   // addresses and of the write-only START bit return 0.
-  localparam integer CfgW = 3 + 2 * ThrW + QmW + QshW + 4 + 3 * BidxW + TileW + 5 * 32 + Dims * CoefW + 2 * SpThrW;
-  wire [CfgW-1:0] f_cfg = {refresh_o, tile_outer_o, condensed_o, tz_o, th_o, qm_o, qsh_o, dy_shift_o, rows_o, kblk_o, tiles_o,
+  localparam integer CfgW = 4 + 2 * ThrW + QmW + QshW + 4 + 3 * BidxW + TileW + 5 * 32 + Dims * CoefW + 2 * SpThrW;
+  wire [CfgW-1:0] f_cfg = {refresh_o, tile_outer_o, condensed_o, overlap_o, tz_o, th_o, qm_o, qsh_o, dy_shift_o, rows_o, kblk_o, tiles_o,
                            grp_rows_o, xcur_base_o, xprev_base_o, w_base_o, yprev_base_o, y_base_o, sp_coef_o,
                            sp_ts_o, sp_td_o};
   reg             f_busy_q;

@@ -2,8 +2,8 @@
 // WLOAD phase's read requests for one tile (KBLK x PePerLine words, column m
 // block b at base + m KBLK + b, columns of the tile in order) and the
 // weight-buffer position of each response (block, PE of the tile). last_o
-// marks the tile's last request, done_o says every response has been
-// written. restart_i (the phase's first cycle) rewinds both sides.
+// marks the tile's last request, issued_o says every request has been
+// taken, done_o says every response has been written. restart_i (the phase's first cycle) rewinds both sides.
 `include "specvla_params.vh"
 
 module top_w_agen #(
@@ -21,6 +21,7 @@ module top_w_agen #(
   input  wire             rsp_fire_i,
   output wire [31:0]      addr_o,
   output wire             last_o,
+  output wire             issued_o,
   output wire [BidxW-1:0] wr_bidx_o,
   output wire [7:0]       wr_pe_o,
   output wire             done_o
@@ -32,6 +33,7 @@ module top_w_agen #(
 
   assign addr_o    = w_base_i + {{(32-TileW){1'b0}}, tile_i} * words_i + wi_q;
   assign last_o    = (wi_q + 32'd1 == words_i);
+  assign issued_o  = (wi_q == words_i);
   assign wr_bidx_o = wb_q;
   assign wr_pe_o   = wp_q;
   assign done_o    = (wn_q == words_i);

@@ -93,8 +93,9 @@ std::string bound_line(const perf::Bounds& b, double seconds, const perf::HwConf
                      b.once_bytes() / 1e9);
 }
 
-// Where the time and the bytes go (the phases never overlap in this RTL, so
-// the phase times add up to the total): each phase beside the compute bound,
+// Where the time and the bytes go (the phase counters add up to the total: a
+// weight prefetch overlapped with COMP (CTRL.OVERLAP) counts as COMP, only
+// its wait after the outputs as WLOAD): each phase beside the compute bound,
 // each read stream beside its once-traffic.
 void print_split(const Totals& t, const perf::HwConfig& hw) {
   const double f = hw.freq_hz, cb = t.b.compute_s;

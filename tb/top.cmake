@@ -4,6 +4,7 @@
 set(SPECVLA_TOP_RTL
   ${PROJECT_SOURCE_DIR}/rtl/specvla_top.v
   ${PROJECT_SOURCE_DIR}/rtl/top_regfile.v
+  ${PROJECT_SOURCE_DIR}/rtl/top_phase_ctrl.v
   ${PROJECT_SOURCE_DIR}/rtl/top_row_admit.v
   ${PROJECT_SOURCE_DIR}/rtl/top_feat_agen.v
   ${PROJECT_SOURCE_DIR}/rtl/top_w_agen.v

@@ -91,7 +91,7 @@ class TopHarness {
     reg_write(reg::CTRL, ctrl_bits(r));
   }
   static uint32_t ctrl_bits(const LayerRegs& r) {
-    return (r.refresh ? 2u : 0u) | (r.tile_outer ? 4u : 0u) | (r.condensed ? 8u : 0u);
+    return (r.refresh ? 2u : 0u) | (r.tile_outer ? 4u : 0u) | (r.condensed ? 8u : 0u) | (r.overlap ? 16u : 0u);
   }
   // Asynchronous reset of the whole top (registers included).
   void reset(Memory& mem) {

@@ -61,6 +61,8 @@ inline LayerCase random_case(std::mt19937_64& rng, const TopConfig& c, double p_
   // the others with worst-case groups
   lc.regs.condensed = ui(0, 2) != 0;
   lc.regs.grp_rows = ui(1, lc.regs.condensed ? rows : std::min(rows, max_group_rows(kb, c)));
+  // CTRL.OVERLAP (make_regs sets it when two tiles fit) in two of three layers
+  lc.regs.overlap = lc.regs.overlap && ui(0, 2) != 0;
   lc.wp = pad_weights(lc.w, kb, lc.regs.tiles, c);
   lc.yprev = YMat(rows, lc.regs.tiles * c.pe_per_line);
   const int64_t ylim = (ui(0, 4) == 0) ? Y_MAX : (int64_t{1} << 40);

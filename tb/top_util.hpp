@@ -26,9 +26,9 @@ inline std::string first_mismatch(const YMat& got, const YMat& want) {
 }
 
 inline std::string describe(const LayerRegs& r) {
-  return fmt::format("rows {} kblk {} tiles {} grp {} tz {} th {} qm {} qsh {} shift {} refresh {} tile_outer {} condensed {}",
+  return fmt::format("rows {} kblk {} tiles {} grp {} tz {} th {} qm {} qsh {} shift {} refresh {} tile_outer {} condensed {} overlap {}",
                      r.rows, r.k_blocks, r.tiles, r.grp_rows, r.pp.tz, r.pp.th, r.pp.qm, r.pp.qsh,
-                     r.dy_shift, r.refresh, r.tile_outer, r.condensed);
+                     r.dy_shift, r.refresh, r.tile_outer, r.condensed, r.overlap);
 }
 
 // The block and beat counters (CNT5, CNT6, CNT4) a layer run must end with,

@@ -209,8 +209,13 @@ TYPED_TEST(Top, RegistersAndBadConfig) {
     r.condensed = false;  // with CTRL.CONDENSED GRP_ROWS is only a cap
     r.grp_rows = max_group_rows(r.k_blocks, c) + 1;
   });
+  add("two tiles beyond weight buffer", [&](LayerRegs& r) {
+    r.overlap = true;
+    r.k_blocks = c.lanes * (c.wb_depth / 2 + 1);
+    r.grp_rows = 1;
+  });
   const RegsError want[] = {RegsError::Shape, RegsError::Shape, RegsError::Shape, RegsError::Shape,
-                           RegsError::WeightBuffer, RegsError::BlockBuffer};
+                           RegsError::WeightBuffer, RegsError::BlockBuffer, RegsError::DoubleBuffer};
   for (size_t i = 0; i < bad.size(); ++i) EXPECT_EQ(regs_error(bad[i].r, c), want[i]) << bad[i].what;
   for (const auto& b : bad) {
     EXPECT_FALSE(regs_valid(b.r, c)) << b.what;
@@ -299,4 +304,79 @@ TEST(TopDirected, CondensedGroups) {
   }
 }
 
+}  // namespace
+
+namespace {
+// Double-buffered weight tiles (CTRL.OVERLAP): 8 rows x 4 blocks -> 12
+// columns (3 tiles; two tiles of 2 blocks per lane fill the 4-entry banks),
+// random residual data in condensed groups of the 16-entry block buffer
+// (several groups), both loop orders, with and without overlap, on a
+// fixed-latency, a bandwidth-limited and a noisy memory. Y_t bit-exact in
+// every run; the model exact to the cycle on the deterministic memories and
+// within 2 % of the mean under wait states; overlap never slower there.
+TEST(TopDirected, OverlapTiles) {
+  const TopConfig c = Cfg<Vtop_l2p4>::get();
+  for (uint64_t seed : stb::seeds(5000, 4)) {
+    std::mt19937_64 rng(seed);
+    auto ui = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+    LayerCase lc;
+    const int rows = 8, kb = 4, k = kb * param::BLOCK;
+    lc.cols = 12;
+    lc.prev = FeatMat(rows, k);
+    lc.cur = FeatMat(rows, k);
+    for (int n = 0; n < rows; ++n)
+      for (int b = 0; b < kb; ++b) {
+        const int amp = std::array<int, 3>{0, 24, 3000}[static_cast<size_t>(ui(0, 2))];  // zero, low, high
+        for (int e = 0; e < param::BLOCK; ++e) {
+          const int j = b * param::BLOCK + e;
+          lc.prev(n, j) = static_cast<int16_t>(ui(-8000, 8000));
+          lc.cur(n, j) = static_cast<int16_t>(lc.prev(n, j) + ui(-amp, amp));
+        }
+      }
+    lc.w = pe::WeightMat(k, lc.cols);
+    for (int i = 0; i < k; ++i)
+      for (int m = 0; m < lc.cols; ++m) lc.w(i, m) = static_cast<int16_t>(ui(-32768, 32767));
+    PreprocConfig pp;
+    pp.tz = 300;
+    pp.th = 6000;
+    pp.qm = 40000;
+    pp.qsh = 16;
+    lc.regs = make_regs(rows, kb, lc.cols, pp, 1, false, c);
+    lc.wp = pad_weights(lc.w, kb, lc.regs.tiles, c);
+    lc.yprev = YMat(rows, lc.regs.tiles * c.pe_per_line);
+    for (int n = 0; n < rows; ++n)
+      for (int m = 0; m < lc.yprev.cols(); ++m) lc.yprev(n, m) = ui(-1000000, 1000000);
+    ASSERT_EQ(lc.regs.tiles, 3);
+    ASSERT_TRUE(lc.regs.overlap) << "make_regs overlaps when two tiles fit";
+    for (bool tile_outer : {false, true}) {
+      std::array<uint32_t, 2> cyc{};
+      for (bool ovl : {false, true}) {
+        lc.regs.tile_outer = tile_outer;
+        lc.regs.overlap = ovl;
+        const auto ref = layer_step(lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, c);
+        const auto groups = perf::row_groups(lc.regs, c, perf::beat_counts(ref.streams, ref.qr, c.lanes));
+        EXPECT_GE(groups.size(), 2u) << "seed " << seed;
+        const std::string name = fmt::format("top_l2p4_overlap{}_{}_{}", ovl, tile_outer ? "tile" : "group", seed);
+        TopHarness<Vtop_l2p4> h(name, c);
+        MemTiming fixed;
+        fixed.latency = 6;
+        MemTiming bw;
+        bw.latency = 20;
+        bw.bytes_per_cycle = 24;
+        MemTiming noisy;
+        noisy.seed = seed;
+        noisy.latency = 3;
+        noisy.req_stall = 0.3;
+        noisy.rsp_gap = 0.3;
+        noisy.wr_stall = 0.4;
+        for (const MemTiming& mt : {fixed, bw, noisy}) check_layer_case(h, lc, ref, c, mt, seed, name, 8);
+        Memory mem(fixed);
+        cyc[ovl ? 1 : 0] = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs).cnt[CYCLES];
+      }
+      fmt::print("[perf] overlap seed {} {} outer: {} cycles without, {} with\n", seed, tile_outer ? "tile" : "group",
+                 cyc[0], cyc[1]);
+      EXPECT_LT(cyc[1], cyc[0]) << "seed " << seed;
+    }
+  }
+}
 }  // namespace

@@ -49,6 +49,7 @@ double accept(BandwidthGate& g, double ready, Waits& w) {
 struct PhaseIo {
   double cycles = 0;
   double gate_out = -1;
+  double tail = 0;  // of the cycles, a COMP's wait for its prefetch after its outputs (counted as WLOAD)
 };
 BandwidthGate phase_gate(const DramConfig& d, double gate_in) {
   BandwidthGate g(d.bytes_per_cycle, WORD_BYTES);
@@ -88,9 +89,18 @@ double stream_end_draw(int64_t n, const DramConfig& d, int max_out, BandwidthGat
 }
 
 // The per-(group, tile) part of the model, from per-row per-lane beats
-// beats[r][l]. Returns the COMP cycles.
+// beats[r][l]. Returns the COMP cycles. pf_words > 0: the COMP prefetches
+// that many weight words of the next tile (CTRL.OVERLAP) on the same port.
+// The RTL presents a weight request only in a cycle in which Y_{t-1} does not
+// request, and holds a presented one until it is taken: the two streams merge
+// in the order of the cycle from which each request is ready (ties to
+// Y_{t-1}), every request subject to the one bandwidth gate and the shared
+// outstanding limit (request k waits for the response of request k - max_out).
+// Responses return in request order. The phase ends when the last output word
+// is written and the cycle after the last weight word is in, whichever is
+// later; the cycles after the outputs are the `tail`.
 PhaseIo comp_cycles(const std::vector<std::vector<double>>& beats, const top::TopConfig& c, const DramConfig& d,
-                    bool refresh, Waits& wt, double gate_in) {
+                    bool refresh, Waits& wt, double gate_in, int64_t pf_words = 0) {
   const int rows = static_cast<int>(beats.size());
   const int lanes = c.lanes, wpt = c.words_per_tile();
   const double P = c.pe_per_line;
@@ -101,19 +111,42 @@ PhaseIo comp_cycles(const std::vector<std::vector<double>>& beats, const top::To
   // slot (a slot is held from the request until the word is written: the
   // RTL issues while outstanding + FIFO count < yf_depth), subject to the
   // bandwidth gate; it is usable the cycle after its response.
-  const int yslots = std::min(c.yf_depth, c.max_out);
+  const int yslots = c.yf_depth;
   BandwidthGate gate = phase_gate(d, gate_in);
   std::vector<double> wtime;
-  double yreq_prev = 0, yrsp_prev = 0;
+  std::vector<double> ring(static_cast<size_t>(c.max_out), 0.0);  // response of merged request k - max_out
+  int64_t k = 0;
+  double rsp_prev = 0;
+  auto slot_free = [&](double ready) { return k >= c.max_out ? std::max(ready, ring[static_cast<size_t>(k % c.max_out)] + 1) : ready; };
+  auto issue = [&](double ready) {
+    const double acc = accept(gate, ready, wt);
+    rsp_prev = std::max(acc + d.latency, rsp_prev + 1) + wt.rsp();
+    ring[static_cast<size_t>(k % c.max_out)] = rsp_prev;
+    ++k;
+    return acc;
+  };
+  // the prefetch: weight words issued before a Y_{t-1} request ready from `limit`
+  int64_t wi = 0;
+  double w_ready = 1, w_rsp_last = 0;
+  auto pump = [&](double limit) {
+    while (wi < pf_words) {
+      const double r = slot_free(w_ready);
+      if (!(r < slot_free(limit))) break;
+      w_ready = issue(r) + 1;
+      w_rsp_last = rsp_prev;
+      ++wi;
+    }
+  };
+  double yreq_prev = 0;
   int64_t yi = 0;
   auto y_avail = [&]() -> double {
     if (refresh) return 0;
     double ready = yi == 0 ? 1.0 : yreq_prev + 1;
     if (yi >= yslots) ready = std::max(ready, wtime[static_cast<size_t>(yi - yslots)] + 1);
     ++yi;
-    yreq_prev = accept(gate, ready, wt);
-    yrsp_prev = std::max(yreq_prev + d.latency, yrsp_prev + 1) + wt.rsp();
-    return yrsp_prev + 1;
+    pump(ready);
+    yreq_prev = issue(slot_free(ready));
+    return rsp_prev + 1;
   };
   double w_prev = 0;
   for (int r = 0; r < rows; ++r) {
@@ -138,7 +171,12 @@ PhaseIo comp_cycles(const std::vector<std::vector<double>>& beats, const top::To
     }
     wlast[r] = w;
   }
-  return phase_end(gate, std::ceil(wlast.back()) + 1, gate_in);
+  pump(std::numeric_limits<double>::infinity());
+  const double outs = std::ceil(wlast.back()) + 1;
+  const double end = pf_words > 0 ? std::max(outs, std::ceil(w_rsp_last) + 2) : outs;
+  PhaseIo io = phase_end(gate, end, gate_in);
+  io.tail = end - outs;
+  return io;
 }
 
 // PRE from the block mix (analytic model): last response at R; the pair
@@ -265,7 +303,7 @@ PhaseIo wload_cycles(int64_t words, const DramConfig& d, int max_out, Waits& w, 
 
 struct Plan {
   int64_t groups, tiles, grp_rows, kb;
-  bool tile_outer;
+  bool tile_outer, overlap;
   std::vector<RowGroup> grp;  // the groups the top forms
 };
 
@@ -277,6 +315,7 @@ Plan plan_of(const top::LayerRegs& r, std::vector<RowGroup> grp) {
   p.grp = std::move(grp);
   p.groups = static_cast<int64_t>(p.grp.size());
   p.tile_outer = r.tile_outer;
+  p.overlap = r.overlap;
   return p;
 }
 
@@ -317,6 +356,43 @@ struct PhaseSums {
   double total() const { return pre + wload + comp; }
 };
 
+// The phase sequence with CTRL.OVERLAP (rtl/top_phase_ctrl.v): a COMP whose
+// successor COMP computes another tile prefetches it (pf), so that tile
+// needs no WLOAD.
+//   group outer: for g { PRE(g); for t { WLOAD unless loaded; COMP(g, pf = TILES > 1 and not the layer's last) } }
+//   tile outer:  WLOAD(0); for t { for g { PRE(g) (not again if one group); COMP(g, pf = last group, t < TILES - 1) } }
+// pre(g, gate), comp(g, pf, gate), wl(gate) give one phase (PhaseIo).
+template <class Pre, class Comp, class Wl>
+PhaseSums sum_phases_overlap(const Plan& p, Pre pre, Comp comp, Wl wl) {
+  PhaseSums s;
+  double gate = -1;
+  auto add = [&](double& sum, const PhaseIo& io) {
+    sum += io.cycles - io.tail;
+    s.wload += io.tail;
+    gate = io.gate_out;
+  };
+  if (p.tile_outer) {
+    add(s.wload, wl(gate));
+    for (int64_t t = 0; t < p.tiles; ++t)
+      for (int64_t g = 0; g < p.groups; ++g) {
+        if (t == 0 || p.groups > 1) add(s.pre, pre(g, gate));
+        add(s.comp, comp(g, t + 1 < p.tiles && g + 1 == p.groups, gate));
+      }
+  } else {
+    bool loaded = false;
+    for (int64_t g = 0; g < p.groups; ++g) {
+      add(s.pre, pre(g, gate));
+      for (int64_t t = 0; t < p.tiles; ++t) {
+        if (!loaded) add(s.wload, wl(gate));
+        const bool pf = p.tiles > 1 && (t + 1 < p.tiles || g + 1 < p.groups);
+        add(s.comp, comp(g, pf, gate));
+        loaded = pf || p.tiles == 1;
+      }
+    }
+  }
+  return s;
+}
+
 // Sums the phases in the RTL's loop order (docs/arch.md):
 //   group outer: for g { PRE(g); for t { WLOAD (not again if one tile); COMP(g) } }
 //   tile outer:  for t { WLOAD; for g { PRE(g) (not again if one group); COMP(g) } }
@@ -327,9 +403,10 @@ struct PhaseSums {
 // more than one bandwidth interval after its last request) the loops are
 // counted instead of run.
 template <class Key, class Pre, class Comp, class Wl>
-PhaseSums sum_phases(const Plan& p, bool stochastic, Waits& w, Key key, Pre pre, Comp comp, Wl wl) {
+PhaseSums sum_phases(const Plan& p, bool stochastic, Waits& w, Key key, Pre pre, Comp comp_pf, Wl wl) {
   using Memo = std::map<std::pair<int64_t, double>, PhaseIo>;
-  Memo pre_memo, comp_memo, wl_memo;
+  Memo pre_memo, comp_memo, wl_memo, pf_memo;
+  auto comp = [&](int64_t g, Waits& ww, double gi) { return comp_pf(g, false, ww, gi); };
   auto run = [&](Memo& m, int64_t k, double gate, auto f) {
     if (stochastic) return f(w, gate);
     const auto mk = std::make_pair(k, gate > 0 ? gate : -1.0);
@@ -340,6 +417,13 @@ PhaseSums sum_phases(const Plan& p, bool stochastic, Waits& w, Key key, Pre pre,
   auto pre_of = [&](int64_t g, double gate) { return run(pre_memo, key(g), gate, [&](Waits& ww, double gi) { return pre(g, ww, gi); }); };
   auto comp_of = [&](int64_t g, double gate) { return run(comp_memo, key(g), gate, [&](Waits& ww, double gi) { return comp(g, ww, gi); }); };
   auto wl_of = [&](double gate) { return run(wl_memo, 0, gate, [&](Waits& ww, double gi) { return wl(ww, gi); }); };
+  if (p.overlap) {
+    auto comp_any = [&](int64_t g, bool pf, double gate) {
+      if (!pf) return comp_of(g, gate);
+      return run(pf_memo, key(g), gate, [&](Waits& ww, double gi) { return comp_pf(g, true, ww, gi); });
+    };
+    return sum_phases_overlap(p, pre_of, comp_any, wl_of);
+  }
   PhaseSums s;
   if (!stochastic) {
     // Every phase from a fresh gate: if none hands a state on, the order
@@ -431,6 +515,7 @@ void finish(LayerTiming& lt, const top::LayerRegs& r, const top::TopConfig& c, i
   lt.grp_rows = r.grp_rows;
   lt.groups = groups;
   lt.tile_outer = r.tile_outer;
+  lt.overlap = r.overlap;
   lt.pe_beats *= r.tiles;
   lt.useful_macs = payload_beats * param::BLOCK * static_cast<double>(real_cols);
   const double mults = static_cast<double>(c.lanes) * c.pe_per_line * param::PE_G;
@@ -700,9 +785,10 @@ LayerTiming layer_timing_one(const LayerShape& s, const BlockMix& mix, const HwC
   auto grp = [&](int64_t g) { return p.grp[static_cast<size_t>(g)]; };
   // Groups of equal size (and cut) have equal timing.
   auto key_of = [&](int64_t g) { return grp(g).rows * 2 + (grp(g).cut ? 1 : 0); };
-  auto comp = [&](int64_t g, Waits& w, double gate) {
+  const int64_t wtile = int64_t{kb} * c.pe_per_line;
+  auto comp = [&](int64_t g, bool pf, Waits& w, double gate) {
     std::vector<std::vector<double>> b(static_cast<size_t>(grp(g).rows), lane_beats);
-    return comp_cycles(b, c, hw.dram, refresh, w, gate);
+    return comp_cycles(b, c, hw.dram, refresh, w, gate, pf ? wtile : 0);
   };
   auto pre = [&](int64_t g, Waits& w, double gate) {
     return pre_cycles(grp(g).rows * kb * wpb, mix.high, grp(g).cut, hw.dram, c.max_out, w, gate);
@@ -755,6 +841,7 @@ LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfi
       t.tiles = p.tiles;
       t.grp_rows = p.grp_rows;
       t.tile_outer = p.tile_outer;
+      t.overlap = p.overlap;
     }
   }
   t.cycles_sd = std::sqrt(var);
@@ -818,12 +905,12 @@ LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatC
     const RowGroup& q = p.grp[static_cast<size_t>(g)];
     return std::make_pair(q.g0, q.rows);
   };
-  auto comp = [&](int64_t g, Waits& w, double gate) {
+  auto comp = [&](int64_t g, bool pf, Waits& w, double gate) {
     const auto [g0, gn] = rows_of(g);
     std::vector<std::vector<double>> b(static_cast<size_t>(gn), std::vector<double>(c.lanes));
     for (int64_t n = 0; n < gn; ++n)
       for (int l = 0; l < c.lanes; ++l) b[n][l] = static_cast<double>(bc.at(static_cast<int>(g0 + n), l));
-    return comp_cycles(b, c, hw.dram, r.refresh, w, gate);
+    return comp_cycles(b, c, hw.dram, r.refresh, w, gate, pf ? p.kb * c.pe_per_line : 0);
   };
   auto pre = [&](int64_t g, Waits& w, double gate) {
     const auto [g0, gn] = rows_of(g);

@@ -87,6 +87,7 @@ LayerRegs make_regs(int rows, int k_blocks, int cols, const PreprocConfig& pp, i
     r.condensed = true;
     r.grp_rows = rows;
   }
+  r.overlap = c.overlap_tiles && r.tiles > 1 && overlap_fits(k_blocks, c);
   return r;
 }
 
@@ -116,10 +117,13 @@ Traffic traffic(const LayerRegs& r, const TopConfig& c, int64_t groups) {
   return t;
 }
 
+bool overlap_fits(int k_blocks, const TopConfig& c) { return 2 * blocks_per_lane(k_blocks, c) <= c.wb_depth; }
+
 RegsError regs_error(const LayerRegs& r, const TopConfig& c) {
   if (r.rows <= 0 || r.k_blocks <= 0 || r.tiles <= 0 || r.grp_rows <= 0) return RegsError::Shape;
   if (blocks_per_lane(r.k_blocks, c) > c.wb_depth) return RegsError::WeightBuffer;
   if (int64_t{r.condensed ? 1 : r.grp_rows} * blocks_per_lane(r.k_blocks, c) * 2 > c.bb_depth) return RegsError::BlockBuffer;
+  if (r.overlap && !overlap_fits(r.k_blocks, c)) return RegsError::DoubleBuffer;
   return RegsError::None;
 }
 
@@ -137,6 +141,9 @@ std::string regs_error_text(const LayerRegs& r, const TopConfig& c) {
       return fmt::format("GRP_ROWS {} x 2 x {} blocks per lane = {} beats exceed the block buffer's {} entries per lane",
                          r.grp_rows, blocks_per_lane(r.k_blocks, c),
                          int64_t{r.grp_rows} * 2 * blocks_per_lane(r.k_blocks, c), c.bb_depth);
+    case RegsError::DoubleBuffer:
+      return fmt::format("CTRL.OVERLAP: two tiles of KBLK {} need 2 x {} entries per PE, the weight buffer holds {}",
+                         r.k_blocks, blocks_per_lane(r.k_blocks, c), c.wb_depth);
     default:
       return {};
   }

@@ -7,7 +7,8 @@
 //  * layer_timing(LayerRegs, BeatCounts, HwConfig): the same recurrences fed
 //    with the exact per-row, per-lane beat counts of a frame (from the golden
 //    model), used to validate the model against the RTL's cycle counter.
-// Both follow the RTL's phase structure (PRE / WLOAD / COMP, no overlap) with
+// Both follow the RTL's phase structure (PRE / WLOAD / COMP; with CTRL.OVERLAP
+// the next tile's weights are fetched during COMP) with
 // a DRAM stream model (latency, bandwidth, burst = one 64-byte word,
 // outstanding-request limit) and, optionally, random wait states on the
 // memory port's channels, evaluated by Monte Carlo (docs/perf_model.md).
@@ -124,10 +125,12 @@ struct LayerTiming {
                                             // phases; with wait states the sum of the rounded
                                             // phase means over the trials
   double cycles_sd = 0;                     // spread of one draw (0 for a deterministic DRAM)
-  int64_t pre_cycles = 0, wload_cycles = 0, comp_cycles = 0;
+  int64_t pre_cycles = 0, wload_cycles = 0, comp_cycles = 0;  // wload: WLOAD phases and the COMP
+                                            // cycles that wait for a prefetch (the RTL's counters)
   int64_t groups = 0, tiles = 0, grp_rows = 0;
   int64_t k_parts = 1;                      // host K split (block buffer too small for one row)
   bool tile_outer = false;
+  bool overlap = false;                     // CTRL.OVERLAP (weight prefetch during COMP)
   int64_t dram_read_bytes = 0, dram_write_bytes = 0;
   // dram_read_bytes by stream (top::traffic): X_t and X_{t-1} (re-read per
   // tile in tile-outer order), weights (re-read per group in group-outer

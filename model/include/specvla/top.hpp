@@ -34,6 +34,10 @@ struct TopConfig {
   // Host policy, not an RTL parameter: make_regs programs CTRL.CONDENSED
   // (groups sized by their beats) unless this is false (worst-case groups).
   bool condensed_groups = true;
+  // Host policy: make_regs programs CTRL.OVERLAP (double-buffered weight
+  // tiles, the next tile fetched during COMP) when the layer has more than one
+  // tile and two tiles fit a PE's bank (2 ceil(KBLK / lanes) <= wb_depth).
+  bool overlap_tiles = true;
   // Throws std::invalid_argument on a size the RTL does not support (lanes not
   // a power of two, any size < 1).
   void check() const;
@@ -53,6 +57,8 @@ struct LayerRegs {
   bool tile_outer = false;  // CTRL.TILE_OUTER: loop order (docs/arch.md)
   bool condensed = false;   // CTRL.CONDENSED: a group holds the rows whose condensed beats fit the
                             // block buffer (GRP_ROWS is a cap; rtl/top_row_admit.v, docs/arch.md)
+  bool overlap = false;     // CTRL.OVERLAP: double-buffered weight tiles, the next tile fetched while
+                            // a tile computes (rtl/top_phase_ctrl.v, docs/arch.md)
   int rows = 0;           // ROWS (N)
   int k_blocks = 0;       // KBLK (K / 32, padded)
   int tiles = 0;          // TILES (ceil(M / PePerLine))
@@ -66,7 +72,8 @@ int blocks_per_lane(int k_blocks, const TopConfig& c);
 // 2 beats): bb_depth / (2 * blocks_per_lane); 0 if not even one row fits.
 int max_group_rows(int k_blocks, const TopConfig& c);
 // Registers for a layer of rows x (k_blocks*32) -> cols with the largest group
-// and the loop order with the fewer DRAM bytes (traffic below). condensed:
+// and the loop order with the fewer DRAM bytes (traffic below), CTRL.OVERLAP
+// as c.overlap_tiles and overlap_fits say. condensed:
 // CTRL.CONDENSED with GRP_ROWS = rows (the top sizes the groups by their beats);
 // the loop order is then chosen for the worst-case groups (an upper bound on
 // the groups the top forms). Otherwise GRP_ROWS = the worst-case group.
@@ -97,7 +104,10 @@ enum class RegsError : uint32_t {
   WeightBuffer = 2,  // ceil(KBLK / lanes) > wb_depth: a row's weights do not fit a PE's bank
   BlockBuffer = 3,   // GRP_ROWS (1 with CTRL.CONDENSED) x 2 ceil(KBLK / lanes) > bb_depth: the group
                      // (one row) does not fit the block buffer in the worst case
+  DoubleBuffer = 4,  // CTRL.OVERLAP and 2 ceil(KBLK / lanes) > wb_depth: two tiles do not fit a PE's bank
 };
+// Two weight tiles of k_blocks blocks fit a PE's bank (CTRL.OVERLAP can run).
+bool overlap_fits(int k_blocks, const TopConfig& c);
 RegsError regs_error(const LayerRegs& r, const TopConfig& c);
 // A sentence naming the limit and the values (empty for None).
 std::string regs_error_text(const LayerRegs& r, const TopConfig& c);
