@@ -308,20 +308,24 @@ TEST(TopDirected, CondensedGroups) {
 
 namespace {
 // Double-buffered weight tiles (CTRL.OVERLAP): 8 rows x 4 blocks -> 12
-// columns (3 tiles; two tiles of 2 blocks per lane fill the 4-entry banks),
+// columns (3 tiles; two tiles of 2 blocks per lane fill the 4-entry banks) and
+// 16 rows x 2 blocks -> 8 columns,
 // random residual data in condensed groups of the 16-entry block buffer
 // (several groups), both loop orders, with and without overlap, on a
-// fixed-latency, a bandwidth-limited and a noisy memory. Y_t bit-exact in
+// fixed-latency, two bandwidth-limited and a noisy memory. Y_t bit-exact in
 // every run; the model exact to the cycle on the deterministic memories and
 // within 2 % of the mean under wait states; overlap never slower there.
 TEST(TopDirected, OverlapTiles) {
   const TopConfig c = Cfg<Vtop_l2p4>::get();
   for (uint64_t seed : stb::seeds(5000, 4)) {
+    // seeds 5000, 5002: 8 rows x 4 blocks -> 12 columns; 5001, 5003: 16 rows x 2 blocks -> 8 columns (8-word
+    // tiles against 1-word Y_{t-1} rows: the two streams interleave at the outstanding limit)
+    const bool wide = seed % 2 == 0;
     std::mt19937_64 rng(seed);
     auto ui = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
     LayerCase lc;
-    const int rows = 8, kb = 4, k = kb * param::BLOCK;
-    lc.cols = 12;
+    const int rows = wide ? 8 : 16, kb = wide ? 4 : 2, k = kb * param::BLOCK;
+    lc.cols = wide ? 12 : 8;
     lc.prev = FeatMat(rows, k);
     lc.cur = FeatMat(rows, k);
     for (int n = 0; n < rows; ++n)
@@ -346,7 +350,7 @@ TEST(TopDirected, OverlapTiles) {
     lc.yprev = YMat(rows, lc.regs.tiles * c.pe_per_line);
     for (int n = 0; n < rows; ++n)
       for (int m = 0; m < lc.yprev.cols(); ++m) lc.yprev(n, m) = ui(-1000000, 1000000);
-    ASSERT_EQ(lc.regs.tiles, 3);
+    ASSERT_EQ(lc.regs.tiles, wide ? 3 : 2);
     ASSERT_TRUE(lc.regs.overlap) << "make_regs overlaps when two tiles fit";
     for (bool tile_outer : {false, true}) {
       std::array<uint32_t, 2> cyc{};
@@ -363,13 +367,16 @@ TEST(TopDirected, OverlapTiles) {
         MemTiming bw;
         bw.latency = 20;
         bw.bytes_per_cycle = 24;
+        MemTiming ddr4;  // the ddr4-3200 preset: 35.84 B/cycle, 30 cycles
+        ddr4.latency = 30;
+        ddr4.bytes_per_cycle = 35.84;
         MemTiming noisy;
         noisy.seed = seed;
         noisy.latency = 3;
         noisy.req_stall = 0.3;
         noisy.rsp_gap = 0.3;
         noisy.wr_stall = 0.4;
-        for (const MemTiming& mt : {fixed, bw, noisy}) check_layer_case(h, lc, ref, c, mt, seed, name, 8);
+        for (const MemTiming& mt : {fixed, bw, ddr4, noisy}) check_layer_case(h, lc, ref, c, mt, seed, name, 8);
         Memory mem(fixed);
         cyc[ovl ? 1 : 0] = h.run_layer(mem, lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs).cnt[CYCLES];
       }

@@ -94,7 +94,8 @@ double stream_end_draw(int64_t n, const DramConfig& d, int max_out, BandwidthGat
 // The RTL presents a weight request only in a cycle in which Y_{t-1} does not
 // request, and holds a presented one until it is taken: the two streams merge
 // in the order of the cycle from which each request is ready (ties to
-// Y_{t-1}), every request subject to the one bandwidth gate and the shared
+// Y_{t-1}; a weight request is ready no earlier than the cycle after the
+// last Y_{t-1} request was taken), every request subject to the one bandwidth gate and the shared
 // outstanding limit (request k waits for the response of request k - max_out).
 // Responses return in request order. The phase ends when the last output word
 // is written and the cycle after the last weight word is in, whichever is
@@ -146,6 +147,7 @@ PhaseIo comp_cycles(const std::vector<std::vector<double>>& beats, const top::To
     ++yi;
     pump(ready);
     yreq_prev = issue(slot_free(ready));
+    w_ready = std::max(w_ready, yreq_prev + 1);  // no weight request is presented while Y_{t-1} waits
     return rsp_prev + 1;
   };
   double w_prev = 0;
