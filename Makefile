@@ -11,7 +11,7 @@ CTEST  = ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 SAN_BUILD ?= build-asan
 SAN_CXX   ?= clang++-14
 
-.PHONY: all help setup configure build test test-long test-sanitize sanitize-build lint coverage demo bench synth synth-osu018 clean format format-check
+.PHONY: all help setup configure build test test-long test-sanitize sanitize-build lint coverage demo eval-tables bench synth synth-osu018 clean format format-check
 
 all: build ## same as build
 
@@ -58,6 +58,13 @@ coverage: setup ## RTL line/toggle/cover-point table of the quick RTL tests (own
 # The main job: builds only its own targets, then results/report.html.
 demo: configure ## the main job: short evaluation + preprocessing RTL demo -> results/report.html
 	@bash scripts/demo.sh $(BUILD) $(JOBS)
+
+# docs/sw.md's evaluation tables: every 20-episode run behind them (scripts/eval_tables.sh, under
+# nice, JOBS at a time), then the generated blocks of docs/sw.md rewritten in place.
+EVAL_OUT ?= results/eval_tables
+eval-tables: configure ## rerun the 20-episode evaluations behind docs/sw.md and rewrite its tables (long: ~20 CPU-minutes)
+	@cmake --build $(BUILD) --target specvla_eval -j$(JOBS)
+	@JOBS=$(JOBS) bash scripts/eval_tables.sh $(BUILD)/bin/specvla_eval $(EVAL_OUT) docs/sw.md
 
 bench: build ## throughput benchmarks (build/bin/bench_*)
 	@bash scripts/bench.sh $(BUILD)

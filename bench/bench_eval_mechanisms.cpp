@@ -57,6 +57,7 @@ void corki(const std::shared_ptr<const PolicyWeights>& wp, const std::string& su
   for (Stream var : {Stream::AsBaseline, Stream::KeepFirst, Stream::FreshReplan, Stream::OneAction}) {
     int success = 0;
     long steps = 0, segments = 0, seg_actions = 0, grip_cuts = 0;
+    std::string failed_stage;  // sub-tasks completed by each failed episode
     for (int e = 0; e < episodes; ++e) {
       env->reset(1 + static_cast<uint64_t>(e));
       std::vector<Action> chunk = vla.predict_chunk(*env, 8);
@@ -78,12 +79,13 @@ void corki(const std::shared_ptr<const PolicyWeights>& wp, const std::string& su
       }
       steps += env->observe().step;
       success += env->success();
+      if (!env->success()) failed_stage += (failed_stage.empty() ? "" : ",") + std::to_string(env->stage());
     }
     std::printf(
         "  %-64s success %3.0f %%, steps/episode %5.0f, actions/segment %.2f, segments ending at a gripper change "
-        "%4.1f %%\n",
+        "%4.1f %%, sub-tasks done by the failed episodes: %s\n",
         stream_name(var), 100.0 * success / episodes, double(steps) / episodes, double(seg_actions) / double(segments),
-        100.0 * double(grip_cuts) / double(segments));
+        100.0 * double(grip_cuts) / double(segments), failed_stage.empty() ? "-" : failed_stage.c_str());
   }
 }
 

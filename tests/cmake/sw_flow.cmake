@@ -32,3 +32,9 @@ add_test(NAME sw_cli_full
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_cli_full.sh" "$<TARGET_FILE:specvla_eval>"
           "${PROJECT_BINARY_DIR}/test_cli_full_out")
 set_tests_properties(sw_cli_full PROPERTIES LABELS "long;sw;cli" TIMEOUT 1800)
+
+# docs/sw.md's evaluation tables: the generator (make eval-tables) on a 1-episode configuration.
+add_test(NAME sw_eval_tables
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_eval_tables.sh" "$<TARGET_FILE:specvla_eval>"
+          "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}/test_eval_tables_scratch")
+set_tests_properties(sw_eval_tables PROPERTIES LABELS "quick;sw;cli" TIMEOUT 600)
