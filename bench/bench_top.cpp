@@ -60,9 +60,9 @@ void speed(const char* name, const TopConfig& c, int layers, int max_rows, int r
   std::vector<Rep> runs;
   std::array<uint64_t, NCOUNTERS> phase{};
   int bad = 0;
-  // reps runs for the headline figure, then one more with the eval clock on
-  // (one eval in 31 timed, Dut::measure_eval; its clock reads still cost a
-  // few per cent on the quick configuration, so that run only gives the share).
+  // reps runs for the headline figure, then (paper size) one more with every
+  // eval timed (Dut::measure_eval; its clock reads slow that run a little, so
+  // it only gives the share).
   for (int r = 0; r < reps + (eval_share ? 1 : 0); ++r) {
     TopHarness<V> h(fmt::format("bench_top_{}", name), c, false);
     h.dut().measure_eval(r == reps);

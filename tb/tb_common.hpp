@@ -167,13 +167,12 @@ class Dut {
     }
     ++cycle_;
   }
-  // Benchmarks: estimate the thread CPU time spent inside the model's eval()
-  // (the Verilated code alone, apart from the harness around it). Off by
-  // default. A CPU clock read costs about as much as a quick configuration's
-  // eval, so one eval call in kSample is timed and the sum scaled (kSample is
-  // odd: the calls alternate between the input eval and the clock edge).
-  // The cost of the clock reads themselves (an empty interval, the minimum of
-  // 64) is subtracted from every timed eval.
+  // Benchmarks: the thread CPU time spent inside the model's eval() (the
+  // Verilated code alone, apart from the harness around it). Off by default.
+  // A CPU clock read costs about 1 us here, so this is meant for models whose
+  // eval costs far more (bench_top's paper-size top). The cost of the clock
+  // reads themselves (an empty interval, the minimum of 64) is subtracted
+  // from every timed eval.
   void measure_eval(bool on) {
     measure_ = on;
     clock_ns_ = INT64_MAX;
@@ -182,7 +181,7 @@ class Dut {
       clock_ns_ = std::min(clock_ns_, thread_cpu_ns() - t0);
     }
   }
-  double eval_cpu_seconds() const { return static_cast<double>(eval_ns_) * kSample * 1e-9; }
+  double eval_cpu_seconds() const { return static_cast<double>(eval_ns_) * 1e-9; }
   // Asynchronous active-low reset held for `cycles` clock cycles.
   void reset(int cycles = 2) {
     m_->rst_ni = 0;
@@ -215,7 +214,7 @@ class Dut {
     return int64_t{ts.tv_sec} * 1000000000 + ts.tv_nsec;
   }
   void model_eval() {
-    if (!measure_ || ++eval_calls_ % kSample != 0) {
+    if (!measure_) {
       m_->eval();
       return;
     }
@@ -229,9 +228,8 @@ class Dut {
   std::unique_ptr<VerilatedFstC> fst_;
   std::filesystem::path path_;
   bool keep_ = false;
-  static constexpr int64_t kSample = 31;
   bool measure_ = false;
-  int64_t eval_ns_ = 0, eval_calls_ = 0, clock_ns_ = 0;
+  int64_t eval_ns_ = 0, clock_ns_ = 0;
   uint64_t cycle_ = 0;
 };
 
