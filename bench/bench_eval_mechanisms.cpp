@@ -58,17 +58,21 @@ void corki(const std::shared_ptr<const PolicyWeights>& wp, const std::string& su
     int success = 0;
     long steps = 0, segments = 0, seg_actions = 0, grip_cuts = 0;
     std::string failed_stage;  // sub-tasks completed by each failed episode
+    std::string failed_detail;  // per failed episode: segments at a gripper change, steps with the gripper closed
     for (int e = 0; e < episodes; ++e) {
       env->reset(1 + static_cast<uint64_t>(e));
       std::vector<Action> chunk = vla.predict_chunk(*env, 8);
+      long ep_segments = 0, ep_grip = 0, ep_closed = 0;
       while (!env->done()) {
         int n = var == Stream::OneAction ? 1 : waypoint_cut(chunk, angle_deg);
         n = std::min<int>(n, static_cast<int>(chunk.size()));
-        if (n < static_cast<int>(chunk.size()) && (chunk[n - 1].v[6] >= 0) != (chunk[n].v[6] >= 0)) ++grip_cuts;
-        ++segments;
+        const bool grip = n < static_cast<int>(chunk.size()) && (chunk[n - 1].v[6] >= 0) != (chunk[n].v[6] >= 0);
+        grip_cuts += grip, ep_grip += grip;
+        ++segments, ++ep_segments;
         std::vector<Action> next;
         for (int i = 0; i < n && !env->done(); ++i) {
           if (i == n - 1 && var != Stream::FreshReplan) next = vla.predict_chunk(*env, 8);
+          ep_closed += chunk[i].v[6] >= 0;
           env->step(chunk[i]);
           ++seg_actions;
         }
@@ -79,13 +83,23 @@ void corki(const std::shared_ptr<const PolicyWeights>& wp, const std::string& su
       }
       steps += env->observe().step;
       success += env->success();
-      if (!env->success()) failed_stage += (failed_stage.empty() ? "" : ",") + std::to_string(env->stage());
+      if (!env->success()) {
+        failed_stage += (failed_stage.empty() ? "" : ",") + std::to_string(env->stage());
+        char buf[160];
+        std::snprintf(
+            buf, sizeof buf,
+            "    seed %d: %ld segments, %.0f %% ending at a gripper change, gripper closed in %.0f %% of %ld steps\n",
+            1 + e, ep_segments, 100.0 * double(ep_grip) / double(ep_segments),
+            100.0 * double(ep_closed) / double(env->observe().step), static_cast<long>(env->observe().step));
+        failed_detail += buf;
+      }
     }
     std::printf(
         "  %-64s success %3.0f %%, steps/episode %5.0f, actions/segment %.2f, segments ending at a gripper change "
         "%4.1f %%, sub-tasks done by the failed episodes: %s\n",
         stream_name(var), 100.0 * success / episodes, double(steps) / episodes, double(seg_actions) / double(segments),
         100.0 * double(grip_cuts) / double(segments), failed_stage.empty() ? "-" : failed_stage.c_str());
+    if (var == Stream::AsBaseline) std::printf("%s", failed_detail.c_str());
   }
 }
 
@@ -142,7 +156,8 @@ int main(int argc, char** argv) {
   CLI::App app{"bench_eval_mechanisms: measurements behind docs/sw.md's gap explanations (learned policy)"};
   int episodes = 20, quant_episodes = 5;
   double angle = 30;
-  std::vector<std::string> quant_suites{"maniskill_pickcube", "maniskill_pushcube", "maniskill_plugcharger"};
+  std::vector<std::string> quant_suites{"libero_spatial", "maniskill_pickcube", "maniskill_pushcube",
+                                        "maniskill_plugcharger"};
   app.add_option("--episodes", episodes, "episodes of each Dadu-Corki-like variant")->check(CLI::PositiveNumber);
   app.add_option("--corki-angle", angle, "waypoint turn angle, degrees (the evaluation's corki_angle_deg)")
       ->check(CLI::Range(1.0, 179.0));
