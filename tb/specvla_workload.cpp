@@ -187,6 +187,55 @@ void print_limits(const wl::Workload& w, const perf::BlockMix& mix, const std::s
              need > 1 ? ": NOT reachable with this port, at any DRAM" : "");
 }
 
+// --budget-kb: every split of an on-chip budget between the weight buffer
+// (WbDepth entries per PE) and the block buffer (the rest, whole 147-bit
+// entries per lane), each modelled on the whole workload with the headline
+// mix; prints time, bounds and ratio per split and the best one. The Y_{t-1}
+// FIFO and the result FIFOs are not counted (a few KB).
+void print_budget(const wl::Workload& w, const perf::BlockMix& mix, const std::string& mix_name, double budget_kb) {
+  const top::TopConfig base = w.hw.top;
+  const double entry_bytes = base.bb_bytes() / base.bb_depth;  // one entry in every lane
+  fmt::print("\non-chip budget {:.0f} KB = weight buffer + block buffer (mix '{}', {}):\n", budget_kb, mix_name, w.hw.dram.name);
+  fmt::print("{:>8} {:>8} {:>9} {:>9} {:>10} {:>11} {:>9} {:>8} {:>9}\n", "WbDepth", "BbDepth", "WB KiB", "BB KB", "time ms",
+             "compute ms", "DRAM ms", "x bound", "DRAM GB");
+  double best_s = 0, best_ratio = 0;
+  int best_wb = 0, best_bb = 0;
+  for (int wb = 1;; ++wb) {
+    top::TopConfig c = base;
+    c.wb_depth = wb;
+    const double left = budget_kb * 1e3 - c.wb_bytes();
+    if (left < 2 * entry_bytes) break;
+    c.bb_depth = static_cast<int>(left / entry_bytes);
+    perf::HwConfig hw = w.hw;
+    hw.top = c;
+    std::map<std::pair<int64_t, int64_t>, std::pair<perf::LayerTiming, perf::Bounds>> seen;  // by (K, M)
+    double cycles = 0, bytes = 0;
+    perf::Bounds b;
+    for (const auto& l : w.layers) {
+      auto it = seen.find({l.k, l.m});
+      if (it == seen.end())
+        it = seen.emplace(std::make_pair(l.k, l.m), std::make_pair(perf::layer_timing({w.tokens, l.k, l.m}, mix, hw),
+                                                                    perf::layer_bounds({w.tokens, l.k, l.m}, mix, hw))).first;
+      cycles += static_cast<double>(it->second.first.cycles);
+      bytes += static_cast<double>(it->second.first.dram_read_bytes + it->second.first.dram_write_bytes);
+      b += it->second.second;
+    }
+    const double sec = w.steps * cycles / hw.freq_hz, ratio = cycles / hw.freq_hz / b.bound_s();
+    fmt::print("{:>8} {:>8} {:>9.0f} {:>9.1f} {:>10.4g} {:>11.4g} {:>9.4g} {:>8.2f} {:>9.4g}\n", wb, c.bb_depth,
+               c.wb_bytes() / 1024, c.bb_bytes() / 1e3, sec * 1e3, w.steps * b.compute_s * 1e3, w.steps * b.dram_s * 1e3,
+               ratio, w.steps * bytes / 1e9);
+    if (best_wb == 0 || sec < best_s) {
+      best_s = sec;
+      best_ratio = ratio;
+      best_wb = wb;
+      best_bb = c.bb_depth;
+    }
+  }
+  if (best_wb == 0) throw std::invalid_argument(fmt::format("--budget-kb {}: no split leaves room for both buffers", budget_kb));
+  fmt::print("best split within {:.0f} KB: WbDepth {} + BbDepth {}: {:.4g} ms per frame = {:.2f} x max(bounds)\n", budget_kb,
+             best_wb, best_bb, best_s * 1e3, best_ratio);
+}
+
 struct DseOpts {
   bool on = false;
   double target_ms = perf::PAPER_SVLA_CALL_S * 1e3;
@@ -415,6 +464,7 @@ int run(int argc, char** argv) {
   int frames = 0, port_bytes = 0, bb_depth = 0, wb_depth = 0, yf_depth = 0, pe_per_line = 0, lanes = 0;
   double max_macs = 2e9;
   DseOpts dse;
+  double budget_kb = 0;
   app.add_option("workload", name, "workload name (workloads/<name>.json) or a path to a .json file")->required();
   app.add_option("--dir", dir, "workload directory");
   app.add_flag("--rtl", rtl, "also run the Verilated top (2 lanes x 4 PEs; small workloads only)");
@@ -431,6 +481,8 @@ int run(int argc, char** argv) {
   app.add_option("--yf-depth", yf_depth, "override hw.yf_depth (Y_(t-1) prefetch words)")->check(CLI::Range(1, 1 << 20));
   app.add_flag("--dse", dse.on, "also print the design-space table for a target latency");
   app.add_option("--target-ms", dse.target_ms, "--dse target latency in ms (default: the paper's ~27.3 ms per sVLA call)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--budget-kb", budget_kb, "also model every split of this on-chip budget (KB) between the weight and block buffers")
       ->check(CLI::PositiveNumber);
   app.add_option("--max-macs", max_macs, "largest workload (MACs per frame) the golden model runs");
   try {
@@ -502,6 +554,10 @@ int run(int argc, char** argv) {
                s.t.seconds(w.hw) / s.t.b.bound_s(), st * s.t.bytes / 1e9, st * s.t.b.once_bytes() / 1e9,
                s.t.bytes / s.t.b.once_bytes(), 100 * s.t.util);
   if (dse.on) print_dse(w, dse);
+  if (budget_kb > 0) {
+    if (!w.has_mix) throw std::invalid_argument("--budget-kb needs a workload with fixed block mixes");
+    print_budget(w, w.mixes[0].mix, w.mixes[0].name, budget_kb);
+  }
   return 0;
 }
 
