@@ -9,16 +9,21 @@ of each coverage point, and prints per RTL module:
 
   line    Verilator line coverage (--coverage-line: statement blocks and both
           arms of every branch), a point counted once per module (hit if any
-          instance, in any tested configuration, executed it)
+          instance of that parameterization executed it)
   toggle  Verilator toggle coverage (--coverage-toggle): each bit of each
           signal of the module, hit if it rose and fell in some instance
   cover   the user cover points (PRIM_COVER of rtl/prim_assert.vh), each hit if
           it held at a clock edge in some instance
 
 then every cover point with its count and the uncovered line points. Line
-points matched by the waiver list (tests/coverage_waivers.txt: unreachable
-lines, each with its reason) are left out of the line figures and counted as
-waived; a waiver that matches no point is an error (the list stays current).
+points matched by the waiver list (tests/coverage_waivers.txt: points that no
+input can reach in one Verilated configuration, each with its reason) are left
+out of the line figures and counted as waived; a waiver that matches no point,
+or a waived point that was hit, is an error (the list stays current and true).
+
+"Module" is Verilator's name of one parameterization (pe_unit__AB1c_R8,
+top_y_agen__W1, ...): a point is counted once per such module, hit if any of
+its instances executed it.
 
 Exit status: 0 when the line coverage of rtl/ is >= --min-line (default 95)
 and every cover point is hit, 1 otherwise, 2 on bad input.
@@ -60,7 +65,8 @@ def read_counts(paths):
 
 
 def read_waivers(path):
-    """[(file, text, reason)] from lines "rtl/<file>.v | <text on the line> | <reason>"."""
+    """[(file, module, arm, text, reason)] from lines
+    "rtl/<file>.v | <module> | <arm> | <text on the line> | <reason>"."""
     out = []
     with open(path) as f:
         for n, ln in enumerate(f, 1):
@@ -68,10 +74,16 @@ def read_waivers(path):
             if not ln or ln.startswith("#"):
                 continue
             parts = [p.strip() for p in ln.split("|")]
-            if len(parts) != 3 or not all(parts):
-                raise ValueError(f"{path}:{n}: expected '<file> | <text on the line> | <reason>'")
-            out.append((os.path.basename(parts[0]), parts[1], parts[2]))
+            if len(parts) != 5 or not all(parts):
+                raise ValueError(f"{path}:{n}: expected '<file> | <module> | <arm> | <text on the line> | <reason>'")
+            out.append((os.path.basename(parts[0]), parts[1], parts[2], parts[3], parts[4]))
     return out
+
+
+def waiver_of(waivers, fname, module, arm, text):
+    """Index of the first waiver matching a line point, or None."""
+    return next((i for i, (wf, wm, wa, wt, _) in enumerate(waivers)
+                 if wf == fname and wm == module and wa == arm and wt in text), None)
 
 
 class Source:
@@ -146,22 +158,24 @@ def main():
     per = aggregate(counts)
     modules = sorted({m for (_, m) in per})
     used_waivers = set()
-    rows, uncovered, covers = [], [], []
+    rows, uncovered, covers, waived_hit = [], [], [], []
     tot = collections.Counter()
     for m in modules:
         line_hit = line_tot = waived = 0
         for (fname, lineno, col, comment), n in sorted(per[("line", m)].items()):
             text = src.line(fname, lineno)
-            w = next((i for i, (wf, wt, _) in enumerate(waivers) if wf == fname and wt in text), None)
+            w = waiver_of(waivers, fname, m, comment, text)
             if w is not None:
                 used_waivers.add(w)
                 waived += 1
+                if n > 0:
+                    waived_hit.append((m, fname, lineno, comment, text, n))
                 continue
             line_tot += 1
             if n > 0:
                 line_hit += 1
             else:
-                uncovered.append((fname, lineno, comment, text))
+                uncovered.append((m, fname, lineno, comment, text))
         tg = per[("toggle", m)]
         tg_hit = sum(1 for n in tg.values() if n > 0)
         cv = per[("cover", m)]
@@ -189,15 +203,17 @@ def main():
         print(f"  {m + '.' + name:<40} {n:>12}  {'HIT' if n else 'NOT HIT'}  rtl/{fname}:{lineno}")
     if uncovered:
         print(f"\nuncovered line points ({len(uncovered)}; first {min(len(uncovered), a.show_uncovered)}):")
-        for fname, lineno, comment, text in uncovered[:a.show_uncovered]:
-            print(f"  rtl/{fname}:{lineno} [{comment}] {text}")
+        for m, fname, lineno, comment, text in uncovered[:a.show_uncovered]:
+            print(f"  rtl/{fname}:{lineno} {m} [{comment}] {text}")
     print(f"\nwaived line points: {tot['w']} (by {len(used_waivers)} of {len(waivers)} entries of "
           f"{os.path.relpath(a.waivers, ROOT)})")
 
     fail = []
     stale = [waivers[i] for i in range(len(waivers)) if i not in used_waivers]
-    for wf, wt, _ in stale:
-        fail.append(f"waiver matches no line point: {wf} | {wt}")
+    for wf, wm, wa, wt, _ in stale:
+        fail.append(f"waiver matches no line point: {wf} | {wm} | {wa} | {wt}")
+    for m, fname, lineno, comment, text, n in waived_hit:
+        fail.append(f"waived line point was hit {n} times (the waiver is wrong): rtl/{fname}:{lineno} {m} [{comment}] {text}")
     line_pct = 100.0 * tot["lh"] / tot["lt"] if tot["lt"] else 0.0
     if line_pct < a.min_line:
         fail.append(f"line coverage {line_pct:.2f} % below the target {a.min_line:.2f} %")

@@ -14,7 +14,6 @@
 namespace specvla::cosim {
 
 namespace p = specvla::param;
-using specvla::tb::set_bits;
 namespace ttb = specvla::top::tb;
 static_assert(std::tuple_size_v<decltype(TopRun::cnt)> == ttb::NCOUNTERS, "TopRun holds every counter");
 
@@ -70,69 +69,10 @@ void safe_teardown() {
   Verilated::threadContextp(anchor);
 }
 
-namespace {
-struct SpBeat {
-  bool mode = false, hdr = false, last = false, gs = false;
-  sp::ActionRaw a{}, b{};
-};
-}  // namespace
-
 struct TopUnit::Impl {
   ttb::TopHarness<Vtop_l2p4> h;
   ttb::Memory mem;
   Impl(const std::string& name, bool trace, const DramModel& d) : h(name, top_config(), trace), mem(d.timing) {}
-
-  void drive(const SpBeat& b) {
-    auto& v = h.dut().m();
-    v.sp_in_mode_i = b.mode;
-    v.sp_in_hdr_i = b.hdr;
-    v.sp_in_last_i = b.last;
-    v.sp_in_gs_i = b.gs;
-    for (int k = 0; k < sp::DIMS; ++k) {
-      set_bits(v.sp_in_a_i, p::SP_IN_W * k, p::SP_IN_W, static_cast<uint16_t>(b.a[k]));
-      set_bits(v.sp_in_b_i, p::SP_IN_W * k, p::SP_IN_W, static_cast<uint16_t>(b.b[k]));
-    }
-  }
-  // Presents the beats back to back with the output always ready, until the
-  // transaction's one result has been taken. The memory port is idle.
-  SpResult run_sp(const std::vector<SpBeat>& beats) {
-    auto& dut = h.dut();
-    auto& v = dut.m();
-    v.rd_req_ready_i = 0;
-    v.rd_rsp_valid_i = 0;
-    v.wr_ready_i = 0;
-    SpResult r;
-    r.beats = static_cast<int>(beats.size());
-    size_t bi = 0;
-    bool got = false;
-    for (int64_t cyc = 0; cyc < 100000 && !got; ++cyc) {
-      const bool valid = bi < beats.size();
-      if (valid) drive(beats[bi]);
-      v.sp_in_valid_i = valid;
-      v.sp_out_ready_i = 1;
-      dut.eval();
-      const bool fire = valid && v.sp_in_ready_o;
-      if (v.sp_terminate_o) {
-        ++r.terminate_pulses;
-        if (!v.sp_out_valid_o) r.terminate_outside = true;
-      }
-      if (v.sp_out_valid_o) {
-        r.state = v.sp_out_mode_o;
-        r.accept = v.sp_out_accept_o;
-        r.active = v.sp_out_active_o;
-        r.count = v.sp_out_count_o;
-        r.dist = v.sp_out_dist_o;
-        r.cycles = cyc + 1;
-        got = true;
-      }
-      dut.tick();
-      if (fire) ++bi;
-    }
-    v.sp_in_valid_i = 0;
-    dut.eval();
-    if (!got) throw std::runtime_error("state predictor RTL (specvla_top sp_* ports): no result within 100000 cycles (hang)");
-    return r;
-  }
 };
 
 TopUnit::TopUnit(const std::string& name, bool trace, const DramModel& dram)
@@ -145,39 +85,32 @@ std::string TopUnit::keep_wave() { return impl_->h.dut().keep(); }
 uint64_t TopUnit::sim_cycles() const { return impl_->h.dut().cycle(); }
 top::tb::Memory& TopUnit::dram() { return impl_->mem; }
 
-void TopUnit::set_sp_config(const sp::Config& c) {
-  auto& h = impl_->h;
-  for (int k = 0; k < sp::DIMS; ++k) h.reg_write(ttb::reg::SP_COEF0 + k, c.coef[k]);
-  h.reg_write(ttb::reg::SP_TS_LO, static_cast<uint32_t>(c.ts));
-  h.reg_write(ttb::reg::SP_TS_HI, static_cast<uint32_t>(c.ts >> 32));
-  h.reg_write(ttb::reg::SP_TD_LO, static_cast<uint32_t>(c.td));
-  h.reg_write(ttb::reg::SP_TD_HI, static_cast<uint32_t>(c.td >> 32));
-}
+void TopUnit::set_sp_config(const sp::Config& c) { ttb::program_sp(impl_->h, c); }
 
 SpResult TopUnit::verify(const sp::ActionRaw& predicted, const sp::ActionRaw& expected) {
-  SpBeat b;
+  ttb::SpBeat b;
   b.a = predicted;
   b.b = expected;
   b.last = true;
-  return impl_->run_sp({b});
+  return ttb::run_sp(impl_->h, {b});
 }
 
 SpResult TopUnit::state(bool closed, const sp::CoordRaw& g, const std::vector<sp::CoordRaw>& objs) {
-  std::vector<SpBeat> beats;
-  SpBeat hd;
+  std::vector<ttb::SpBeat> beats;
+  ttb::SpBeat hd;
   hd.mode = hd.hdr = true;
   hd.gs = closed;
   for (int k = 0; k < 3; ++k) hd.a[k] = g[k];
   hd.last = objs.empty();
   beats.push_back(hd);
   for (size_t i = 0; i < objs.size(); ++i) {
-    SpBeat o;
+    ttb::SpBeat o;
     o.mode = true;
     for (int k = 0; k < 3; ++k) o.a[k] = objs[i][k];
     o.last = i + 1 == objs.size();
     beats.push_back(o);
   }
-  return impl_->run_sp(beats);
+  return ttb::run_sp(impl_->h, beats);
 }
 
 TopRun TopUnit::run_layer(const top::LayerRegs& r, const top::tb::Bases& b, uint64_t max_cycles) {

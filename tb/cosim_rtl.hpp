@@ -18,6 +18,7 @@
 #include "specvla/state_predictor.hpp"
 #include "specvla/top.hpp"
 #include "top_mem.hpp"
+#include "top_sp_port.hpp"
 
 namespace specvla::cosim {
 
@@ -46,16 +47,8 @@ struct DramModel {
 };
 DramModel dram_model(const std::string& preset);  // throws std::invalid_argument on an unknown name
 
-// ---- state predictor (through the top's sp_* ports) ------------------------------
-struct SpResult {
-  bool state = false, accept = false, active = false;
-  int count = 0;
-  uint64_t dist = 0;
-  int terminate_pulses = 0;        // sp_terminate_o pulses seen during the transaction
-  bool terminate_outside = false;  // sp_terminate_o high in a cycle without a valid result
-  int64_t cycles = 0;              // first input beat .. result handshake, inclusive
-  int beats = 0;
-};
+// ---- state predictor (through the top's sp_* ports: tb/top_sp_port.hpp) -----------
+using SpResult = top::tb::SpResult;
 
 // ---- one layer run (one K pass) ---------------------------------------------------
 struct TopRun {

@@ -103,9 +103,15 @@ class TopHarness {
   // `stop_at` cycles after start when stop_at >= 0, leaving it mid-layer).
   // Returns false on a timeout or when stopped.
   bool start_and_run(Memory& mem, RunResult& r, uint64_t max_cycles, int64_t stop_at = -1) {
-    auto& m = dut_.m();
     reg_write(reg::CTRL, reg_read(reg::CTRL) | 1u);
-    const uint64_t t0 = dut_.cycle();
+    t_start_ = dut_.cycle();
+    return resume(mem, r, max_cycles, stop_at);
+  }
+  // Continues a layer that start_and_run stopped (stop_at), the same way;
+  // r.sim_cycles counts from the START.
+  bool resume(Memory& mem, RunResult& r, uint64_t max_cycles, int64_t stop_at = -1) {
+    auto& m = dut_.m();
+    const uint64_t t0 = t_start_;
     for (uint64_t i = 0; i < max_cycles; ++i) {
       if (stop_at >= 0 && static_cast<int64_t>(i) == stop_at) return false;
       if (!m.busy_o) {
@@ -176,6 +182,7 @@ class TopHarness {
 
   TopConfig cfg_;
   specvla::tb::Dut<V> dut_;
+  uint64_t t_start_ = 0;  // cycle of the last START
 };
 
 }  // namespace specvla::top::tb

@@ -76,7 +76,11 @@ bool Memory::req_ready(uint64_t cycle) {
   const bool stall = coin(t_.req_stall);  // drawn every cycle, as a free-running wait-state source
   return !stall && gate_.open(static_cast<int64_t>(cycle));
 }
-bool Memory::wr_ready() { return !coin(t_.wr_stall); }
+bool Memory::wr_ready() {
+  const bool stall = coin(t_.wr_stall);  // drawn every cycle, as for the request channel
+  const bool held = wr_polls_++ < t_.wr_hold;
+  return !stall && !held;
+}
 bool Memory::rsp_valid(uint64_t cycle) {
   if (pending_.empty() || pending_.front().due > cycle || coin(t_.rsp_gap)) return false;
   head_ = read(pending_.front().addr);

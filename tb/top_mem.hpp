@@ -27,6 +27,7 @@ struct MemTiming {
   double req_stall = 0.0;   // probability that rd_req_ready is low in a cycle
   double rsp_gap = 0.0;     // probability that a due response is withheld in a cycle
   double wr_stall = 0.0;    // probability that wr_ready is low in a cycle
+  uint64_t wr_hold = 0;     // wr_ready low in the port's first wr_hold cycles (a long write stall)
   uint64_t seed = 1;
 };
 
@@ -81,6 +82,7 @@ class Memory {
   std::deque<Pending> pending_;
   Word head_{};
   uint64_t writes_ = 0;
+  uint64_t wr_polls_ = 0;  // wr_ready() calls (one per cycle), for wr_hold
 };
 
 }  // namespace specvla::top::tb

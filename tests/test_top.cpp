@@ -1,6 +1,8 @@
 // Accelerator top (rtl/specvla_top.v) vs golden model (specvla::top): random
 // single layers on two small configurations with memory backpressure, reset
-// in the middle of a layer, register checks, bad configurations.
+// in the middle of a layer, register checks, bad configurations; directed
+// layers for saturation, a long write stall and writes while busy; the state
+// predictor's registers through the top.
 #include <random>
 
 #include <gtest/gtest.h>
@@ -9,6 +11,7 @@
 #include "Vtop_l2p4.h"
 #include "specvla/perf_model.hpp"
 #include "top_check.hpp"
+#include "top_sp_port.hpp"
 
 using namespace specvla;
 using namespace specvla::top;
@@ -190,6 +193,14 @@ TYPED_TEST(Top, RegistersAndBadConfig) {
     h.reg_write(reg::SP_COEF0 + k, 0x123456u + k);
     EXPECT_EQ(h.reg_read(reg::SP_COEF0 + k), 0x123456u + k);
   }
+  // T_s, T_d: u44 as a low word and the high 12 bits (docs/arch.md register map)
+  for (int lo : {reg::SP_TS_LO, reg::SP_TD_LO}) {
+    const uint32_t vlo = static_cast<uint32_t>(rng()), vhi = static_cast<uint32_t>(rng());
+    h.reg_write(lo, vlo);
+    h.reg_write(lo + 1, vhi);
+    EXPECT_EQ(h.reg_read(lo), vlo) << "register " << lo;
+    EXPECT_EQ(h.reg_read(lo + 1), vhi & 0xfffu) << "register " << lo + 1;
+  }
   EXPECT_EQ(h.reg_read(63), 0u) << "unmapped address reads 0";
   Memory mem(MemTiming{});
   struct Bad {
@@ -301,6 +312,173 @@ TEST(TopDirected, CondensedGroups) {
     EXPECT_EQ(first_mismatch(res.y, ref.y), "") << "tile_outer " << tile_outer;
     check_counters(res, ref, r, c, 0);
     check_perf(res, ref, r, c, MemTiming{}, 0, tile_outer ? "condensed_tile_outer" : "condensed_group_outer");
+  }
+}
+
+// Saturation of Y_t (numerics §10, top_out_acc), on both configurations (one
+// and two output words per row): Y_{t-1} next to Y_MAX and Y_MIN with
+// accumulations of the same sign, shifted by DY_SHIFT 15, clip to the bounds;
+// a row with Y_{t-1} = 0 does not clip. Every block low with code dX = 2 (as
+// in SmallLayerPhaseCycles), so each accumulation is known without the
+// model: 64 elements x 2 x w.
+TYPED_TEST(Top, SaturatedAccumulation) {
+  using V = TypeParam;
+  const TopConfig c = Cfg<V>::get();
+  const int cols = c.pe_per_line, shift = 15;
+  FeatMat cur = FeatMat::Constant(3, 64, 3), prev = FeatMat::Constant(3, 64, 1);
+  pe::WeightMat w(64, cols);
+  for (int m = 0; m < cols; ++m) w.col(m).setConstant(static_cast<int16_t>(m % 2 ? -32768 : 32767 - m));
+  PreprocConfig pp;
+  pp.th = (1u << 22) - 1;
+  pp.qm = 1;
+  LayerRegs r = make_regs(3, 2, cols, pp, shift, false, c, false);
+  YMat yp = YMat::Zero(3, cols);
+  for (int m = 0; m < cols; ++m) {
+    yp(0, m) = m % 2 ? Y_MIN + 1 + m : Y_MAX - 1 - m;  // clips
+    yp(1, m) = m % 2 ? Y_MIN : Y_MAX;                  // already at the bound: stays
+  }
+  const auto wp = pad_weights(w, 2, 1, c);
+  const auto ref = layer_step(cur, prev, wp, yp, r, c);
+  TopHarness<V> h(std::string(Cfg<V>::name) + "_saturation", c);
+  Memory mem(MemTiming{});
+  const RunResult res = h.run_layer(mem, cur, prev, wp, yp, r);
+  EXPECT_EQ(first_mismatch(res.y, ref.y), "") << "FST " << h.dut().keep();
+  for (int m = 0; m < cols; ++m) {
+    const int64_t acc = int64_t{64} * 2 * w(0, m);
+    EXPECT_EQ(res.y(0, m), m % 2 ? Y_MIN : Y_MAX) << "column " << m;
+    EXPECT_EQ(res.y(1, m), m % 2 ? Y_MIN : Y_MAX) << "column " << m;
+    EXPECT_EQ(res.y(2, m), acc * (int64_t{1} << shift)) << "column " << m;
+  }
+  check_counters(res, ref, r, c, 0);
+  check_perf(res, ref, r, c, MemTiming{}, 0, std::string(Cfg<V>::name) + "_saturation");
+}
+
+// A long write stall: wr_ready low for the first 4000 cycles (the layer takes
+// far fewer), so finished rows pile up until every PE's result FIFO is full
+// (ResDepth 8 rows) and the line refuses the next row end (admission stall).
+// 12 rows in one condensed group (every block low: one beat per row and
+// lane), two tiles, random data: Y_t bit-exact and the counters.
+TEST(TopDirected, LongWriteStall) {
+  const TopConfig c = Cfg<Vtop_l2p4>::get();
+  ASSERT_EQ(c.res_depth, 8);
+  const int rows = 12, kb = 2, cols = 8;
+  std::mt19937_64 rng(stb::seeds(6000, 1).front());
+  std::uniform_int_distribution<int> xd(-8000, 8000), dd(1, 3), wd(-32768, 32767);
+  FeatMat cur(rows, kb * param::BLOCK), prev(rows, kb * param::BLOCK);
+  for (int n = 0; n < rows; ++n)
+    for (int j = 0; j < kb * param::BLOCK; ++j) {
+      prev(n, j) = static_cast<int16_t>(xd(rng));
+      cur(n, j) = static_cast<int16_t>(prev(n, j) + dd(rng));
+    }
+  pe::WeightMat w(kb * param::BLOCK, cols);
+  for (int i = 0; i < w.rows(); ++i)
+    for (int m = 0; m < cols; ++m) w(i, m) = static_cast<int16_t>(wd(rng));
+  PreprocConfig pp;
+  pp.th = (1u << 22) - 1;  // every changed block low
+  pp.qm = 1;
+  LayerRegs r = make_regs(rows, kb, cols, pp, 0, false, c, true);
+  r.tile_outer = false;
+  YMat yp(rows, cols);
+  for (int n = 0; n < rows; ++n)
+    for (int m = 0; m < cols; ++m) yp(n, m) = static_cast<int64_t>(rng() % 2000001) - 1000000;
+  const auto wp = pad_weights(w, kb, r.tiles, c);
+  const auto ref = layer_step(cur, prev, wp, yp, r, c);
+  ASSERT_EQ(perf::row_groups(r, c, perf::beat_counts(ref.streams, ref.qr, c.lanes)).size(), 1u);
+  TopHarness<Vtop_l2p4> h("top_directed_write_stall", c);
+  MemTiming mt;
+  mt.wr_hold = 4000;
+  Memory mem(mt);
+  const RunResult res = h.run_layer(mem, cur, prev, wp, yp, r);
+  EXPECT_EQ(first_mismatch(res.y, ref.y), "") << "FST " << h.dut().keep();
+  check_counters(res, ref, r, c, 0);
+  EXPECT_GT(res.cnt[CYCLES], mt.wr_hold) << "the layer ended inside the stall";
+  EXPECT_GT(res.cnt[WR_STALL], 0u);
+}
+
+// Writes while BUSY are ignored (docs/arch.md register map): in the middle of
+// a layer every configuration register is written with other values and CTRL
+// with START; each still reads its old value, the layer is not restarted, and
+// it ends bit-exact with the counters of the programmed configuration.
+TEST(TopDirected, WriteWhileBusy) {
+  const TopConfig c = Cfg<Vtop_l2p4>::get();
+  const uint64_t seed = stb::seeds(6100, 1).front();
+  std::mt19937_64 rng(seed);
+  const LayerCase lc = random_case(rng, c, 0.0);
+  const auto ref = layer_step(lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, c);
+  TopHarness<Vtop_l2p4> h("top_directed_write_busy", c);
+  Memory mem(MemTiming{});
+  const Bases b;
+  mem.load_features(b.xcur, lc.cur, lc.regs.k_blocks);
+  mem.load_features(b.xprev, lc.prev, lc.regs.k_blocks);
+  mem.load_y(b.yprev, lc.yprev, lc.regs.tiles, c);
+  mem.load_weights(b.w, lc.wp, lc.regs.k_blocks);
+  h.program(lc.regs, b);
+  std::vector<uint32_t> before(64);
+  for (int a = 0; a < 64; ++a) before[a] = h.reg_read(a);
+  RunResult res;
+  ASSERT_FALSE(h.start_and_run(mem, res, 10'000'000, 20)) << "seed " << seed;
+  ASSERT_TRUE(h.reg_read(reg::STATUS) & 1u) << "seed " << seed;
+  std::vector<int> cfg_regs;
+  for (int a = reg::CTRL; a <= reg::YOUT; ++a)
+    if (a != reg::STATUS) cfg_regs.push_back(a);
+  for (int a = reg::SP_COEF0; a <= reg::SP_TD_HI; ++a) cfg_regs.push_back(a);
+  for (int a : cfg_regs) h.reg_write(a, ~before[a]);  // CTRL: START set, the other bits flipped
+  for (int a : cfg_regs) EXPECT_EQ(h.reg_read(a), before[a]) << "register " << a << " written while busy";
+  ASSERT_TRUE(h.resume(mem, res, 10'000'000)) << "seed " << seed;
+  EXPECT_FALSE(res.err);
+  const YMat y = mem.read_y(b.y, lc.regs.rows, lc.regs.tiles, c);
+  EXPECT_EQ(first_mismatch(y, ref.y), "") << "seed " << seed << "; FST " << h.dut().keep();
+  check_counters(res, ref, lc.regs, c, seed);
+}
+
+// The state predictor's registers take effect: C[k], T_s and T_d written over
+// the register port, read back, and transactions through the top's sp_* ports
+// give the model's results. T_s and T_d sit on the largest distance of the
+// transactions (at least 2^32, so both words of each matter) and one above,
+// which flips that transaction's acceptance and near count.
+TEST(TopDirected, StatePredictorRegisters) {
+  namespace spm = specvla::sp;
+  namespace sptb = specvla::tb::sp;
+  const TopConfig c = Cfg<Vtop_l2p4>::get();
+  TopHarness<Vtop_l2p4> h("top_directed_sp_regs", c);
+  for (uint64_t seed : stb::seeds(6200, 2)) {
+    std::mt19937_64 rng(seed);
+    spm::Config cfg = sptb::random_config(rng);
+    for (auto& k : cfg.coef) k = std::max<uint32_t>(k, spm::COEF_MAX / 2);  // distances above 2^32
+    const std::vector<sptb::Txn> txns = sptb::random_txns(rng, 24);
+    uint64_t vmax = 0, smax = 0;
+    for (const auto& t : txns) {
+      if (!t.state) vmax = std::max(vmax, spm::verify_dist_raw(cfg, t.a, t.b));
+      for (const auto& o : t.objs) smax = std::max(smax, spm::sq_dist_raw(t.g, o));
+    }
+    ASSERT_GE(vmax, uint64_t{1} << 32) << "seed " << seed;
+    std::vector<sptb::Result> want[2];
+    for (int up = 0; up < 2; ++up) {
+      cfg.ts = vmax + static_cast<uint64_t>(up);
+      cfg.td = smax + static_cast<uint64_t>(up);
+      program_sp(h, cfg);
+      for (int k = 0; k < spm::DIMS; ++k) EXPECT_EQ(h.reg_read(reg::SP_COEF0 + k), cfg.coef[k]);
+      const uint64_t ts = h.reg_read(reg::SP_TS_LO) | (uint64_t{h.reg_read(reg::SP_TS_HI)} << 32);
+      const uint64_t td = h.reg_read(reg::SP_TD_LO) | (uint64_t{h.reg_read(reg::SP_TD_HI)} << 32);
+      EXPECT_EQ(ts, cfg.ts);
+      EXPECT_EQ(td, cfg.td);
+      for (size_t i = 0; i < txns.size(); ++i) {
+        want[up].push_back(sptb::expected(cfg, txns[i]));
+        std::vector<SpBeat> beats;
+        sptb::beats_of(txns[i], beats);
+        const SpResult r = run_sp(h, beats);
+        sptb::Result got;
+        got.state = r.state;
+        got.accept = r.accept;
+        got.active = r.active;
+        got.count = r.count;
+        got.dist = r.dist;
+        EXPECT_EQ(got, want[up][i]) << fmt::format("seed {} T_s {} T_d {} transaction {}: RTL {} model {}", seed,
+                                                    cfg.ts, cfg.td, i, sptb::to_string(got),
+                                                    sptb::to_string(want[up][i]));
+      }
+    }
+    EXPECT_NE(want[0], want[1]) << "seed " << seed << ": the threshold step changed no result";
   }
 }
 
