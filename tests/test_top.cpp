@@ -354,14 +354,15 @@ TYPED_TEST(Top, SaturatedAccumulation) {
 }
 
 // A long write stall: wr_ready low for the first 4000 cycles (the layer takes
-// far fewer), so finished rows pile up until every PE's result FIFO is full
-// (ResDepth 8 rows) and the line refuses the next row end (admission stall).
-// 12 rows in one condensed group (every block low: one beat per row and
-// lane), two tiles, random data: Y_t bit-exact and the counters.
+// far fewer), so finished rows pile up: one in top_out_acc, one in the PE
+// array's reduction register, then ResDepth = 8 in every PE's result FIFO,
+// and the line refuses the next row end (admission stall). 14 rows in one
+// condensed group (every block low: one beat per row and lane; 13 + 2 <= 16
+// entries), two tiles, random data: Y_t bit-exact and the counters.
 TEST(TopDirected, LongWriteStall) {
   const TopConfig c = Cfg<Vtop_l2p4>::get();
   ASSERT_EQ(c.res_depth, 8);
-  const int rows = 12, kb = 2, cols = 8;
+  const int rows = 14, kb = 2, cols = 8;
   std::mt19937_64 rng(stb::seeds(6000, 1).front());
   std::uniform_int_distribution<int> xd(-8000, 8000), dd(1, 3), wd(-32768, 32767);
   FeatMat cur(rows, kb * param::BLOCK), prev(rows, kb * param::BLOCK);
