@@ -9,6 +9,7 @@
 #include "Vtop_l2p4.h"
 #include "specvla/perf_model.hpp"
 #include "tb_common.hpp"
+#include "top_configs.hpp"
 #include "top_harness.hpp"
 
 namespace specvla::cosim {
@@ -35,16 +36,7 @@ std::string to_string(FaultKind k) {
   return "?";
 }
 
-top::TopConfig top_config() {
-  top::TopConfig c;  // tb/top.cmake: specvla_vtop_l2p4 (-GLanes=2 -GPePerLine=4 -GBbDepth=16 -GWbDepth=4 -GMaxOut=8 -GYfDepth=4)
-  c.lanes = 2;
-  c.pe_per_line = 4;
-  c.bb_depth = 16;
-  c.wb_depth = 4;
-  c.max_out = 8;
-  c.yf_depth = 4;
-  return c;
-}
+top::TopConfig top_config() { return ttb::l2p4_config(); }
 
 DramModel dram_model(const std::string& preset) {
   const perf::DramConfig d = perf::dram_preset(preset);

@@ -18,6 +18,7 @@
 
 #include "Vtop_l2p4.h"
 #include "specvla/workload.hpp"
+#include "top_configs.hpp"
 #include "top_engine.hpp"
 
 using namespace specvla;
@@ -402,8 +403,7 @@ int run_golden(const wl::Workload& w, bool rtl) {
   std::unique_ptr<top::tb::TopEngine<Vtop_l2p4>> rtl_engine;
   wl::Engine eng;
   if (rtl) {
-    top::TopConfig rc;
-    rc.lanes = 2; rc.pe_per_line = 4; rc.bb_depth = 16; rc.wb_depth = 4; rc.max_out = 8; rc.yf_depth = 4;
+    const top::TopConfig rc = top::tb::l2p4_config();
     if (c.lanes != rc.lanes || c.pe_per_line != rc.pe_per_line || c.bb_depth != rc.bb_depth ||
         c.wb_depth != rc.wb_depth || c.max_out != rc.max_out || c.yf_depth != rc.yf_depth)
       throw std::runtime_error("--rtl: the workload's hw must be lanes 2, pe_per_line 4, bb_depth 16, wb_depth 4, max_out 8, yf_depth 4 (the Verilated configuration)");

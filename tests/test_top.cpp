@@ -11,6 +11,7 @@
 #include "Vtop_l2p4.h"
 #include "specvla/perf_model.hpp"
 #include "top_check.hpp"
+#include "top_configs.hpp"
 #include "top_sp_port.hpp"
 
 using namespace specvla;
@@ -24,21 +25,12 @@ template <class V>
 struct Cfg;
 template <>
 struct Cfg<Vtop_l2p4> {
-  static TopConfig get() {
-    TopConfig c;
-    c.lanes = 2; c.pe_per_line = 4; c.bb_depth = 16; c.wb_depth = 4; c.max_out = 8; c.yf_depth = 4;
-    return c;
-  }
+  static TopConfig get() { return top::tb::l2p4_config(); }
   static constexpr const char* name = "top_l2p4";
 };
 template <>
 struct Cfg<Vtop_l2p10> {
-  static TopConfig get() {
-    TopConfig c;
-    c.lanes = 2; c.pe_per_line = 10; c.bb_depth = 12; c.wb_depth = 3; c.max_out = 4; c.yf_depth = 3;
-    c.res_depth = 2;
-    return c;
-  }
+  static TopConfig get() { return top::tb::l2p10_config(); }
   static constexpr const char* name = "top_l2p10";
 };
 

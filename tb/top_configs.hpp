@@ -1,0 +1,34 @@
+// The TopConfig of each Verilated specvla_top build in tb/top.cmake. The
+// parameters there and the fields here must agree; every testbench takes its
+// configuration from this one place.
+#pragma once
+#include "specvla/top.hpp"
+
+namespace specvla::top::tb {
+
+// Vtop_l2p4: 2 lanes x 4 PEs, 16-entry block buffer lanes, 4-entry weight banks.
+inline TopConfig l2p4_config() {
+  TopConfig c;
+  c.lanes = 2;
+  c.pe_per_line = 4;
+  c.bb_depth = 16;
+  c.wb_depth = 4;
+  c.max_out = 8;
+  c.yf_depth = 4;
+  return c;
+}
+
+// Vtop_l2p10: 2 lanes x 10 PEs (two output words per row), tight buffers.
+inline TopConfig l2p10_config() {
+  TopConfig c;
+  c.lanes = 2;
+  c.pe_per_line = 10;
+  c.bb_depth = 12;
+  c.wb_depth = 3;
+  c.max_out = 4;
+  c.yf_depth = 3;
+  c.res_depth = 2;
+  return c;
+}
+
+}  // namespace specvla::top::tb
