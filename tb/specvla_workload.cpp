@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "Vtop_l2p4.h"
+#include "specvla/top_plan.hpp"
 #include "specvla/workload.hpp"
 #include "top_configs.hpp"
 #include "top_engine.hpp"
@@ -29,13 +30,26 @@ struct Row {
   std::string name;
   int64_t k = 0, m = 0;
   int count = 1;                       // identical layers folded into this row ("repeat")
-  int64_t passes = 1;                  // host K split (top::k_slices)
+  int64_t passes = 1;                  // host plan (top::plan_layer): K-split passes,
+  bool tile_outer = false, overlap = false, condensed = false;  // and every pass's CTRL bits
   double zero = 0, low = 0, high = 0;  // block counts (summed over the frames averaged)
   double cycles = 0, util = 0, bytes = 0, flops_full = 0, flops_svla = 0, rtl = 0;
   perf::Bounds bounds;                 // summed over the frames averaged
   // where the cycles and bytes go: phase cycles, read bytes per stream
   double pre = 0, wload = 0, comp = 0, feat = 0, weight = 0, yprev = 0;
   int n = 0;
+  bool mixed = false;                  // golden runs: the plan changed between frames (shown: the last)
+  void set_plan(const perf::LayerTiming& t) {
+    mixed = mixed || (n > 0 && (passes != t.k_parts || tile_outer != t.tile_outer || overlap != t.overlap ||
+                                condensed != t.condensed));
+    passes = t.k_parts;
+    tile_outer = t.tile_outer;
+    overlap = t.overlap;
+    condensed = t.condensed;
+  }
+  std::string plan() const {
+    return fmt::format("{}{}{}{}", tile_outer ? "T" : "G", overlap ? "O" : "-", condensed ? "C" : "W", mixed ? "*" : "");
+  }
   void add_split(const perf::LayerTiming& t) {
     pre += static_cast<double>(t.pre_cycles);
     wload += static_cast<double>(t.wload_cycles);
@@ -112,8 +126,10 @@ void print_split(const Totals& t, const perf::HwConfig& hw) {
 Totals print_table(const std::vector<Row>& in, const perf::HwConfig& hw, bool rtl, const std::string& what, int steps) {
   const std::vector<Row> rows = fold(in);
   fmt::print("{}\n", what);
-  fmt::print("{:<12} {:>4} {:>6} {:>6} {:>4} {:>6} {:>6} {:>6} {:>12} {:>7} {:>10} {:>11} {:>11} {:>7} {:>7}{}\n", "layer",
-             "x", "K", "M", "pass", "zero%", "low%", "high%", "cycles/each", "PEutil", "DRAM MB", "time us", "bound us",
+  fmt::print("  (pass/plan: the host's layer plan, top::plan_layer: K-split passes; G/T group- or tile-outer loop order, "
+             "O CTRL.OVERLAP or -, C condensed or W worst-case groups; * the plan differed between frames, shown: the last)\n");
+  fmt::print("{:<12} {:>4} {:>6} {:>6} {:>4} {:>4} {:>6} {:>6} {:>6} {:>12} {:>7} {:>10} {:>11} {:>11} {:>7} {:>7}{}\n", "layer",
+             "x", "K", "M", "pass", "plan", "zero%", "low%", "high%", "cycles/each", "PEutil", "DRAM MB", "time us", "bound us",
              "xbound", "FLOPs%", rtl ? "   rtl cycles   err%" : "");
   Totals t;
   double fs = 0, ff = 0, rc = 0, mac = 0;
@@ -121,8 +137,8 @@ Totals print_table(const std::vector<Row>& in, const perf::HwConfig& hw, bool rt
     const double nb = r.zero + r.low + r.high;
     const double c = r.cycles / r.n;  // all instances, per frame
     const double bs = r.bounds.bound_s() / r.n;
-    fmt::print("{:<12} {:>4} {:>6} {:>6} {:>4} {:>6.1f} {:>6.1f} {:>6.1f} {:>12.0f} {:>6.1f}% {:>10.3f} {:>11.2f} {:>11.2f} "
-               "{:>7.2f} {:>6.1f}%", r.name, r.count, r.k, r.m, r.passes, 100 * r.zero / nb, 100 * r.low / nb,
+    fmt::print("{:<12} {:>4} {:>6} {:>6} {:>4} {:>4} {:>6.1f} {:>6.1f} {:>6.1f} {:>12.0f} {:>6.1f}% {:>10.3f} {:>11.2f} {:>11.2f} "
+               "{:>7.2f} {:>6.1f}%", r.name, r.count, r.k, r.m, r.passes, r.plan(), 100 * r.zero / nb, 100 * r.low / nb,
                100 * r.high / nb, c / r.count, 100 * r.util / r.n / r.count, r.bytes / r.n / 1e6, c / hw.freq_hz * 1e6,
                bs * 1e6, c / hw.freq_hz / bs, 100 * r.flops_svla / r.flops_full);
     if (rtl) fmt::print(" {:>12.0f} {:>+6.2f}", r.rtl / r.n, 100 * (r.cycles - r.rtl) / r.rtl);
@@ -141,8 +157,8 @@ Totals print_table(const std::vector<Row>& in, const perf::HwConfig& hw, bool rt
     mac += r.util / r.n / r.count * c;  // identical instances: their utilization is the row's
   }
   t.util = mac / t.cycles;
-  fmt::print("{:<12} {:>4} {:>6} {:>6} {:>4} {:>6} {:>6} {:>6} {:>12.0f} {:>6.1f}% {:>10.3f} {:>11.2f} {:>11.2f} {:>7.2f} {:>6.1f}%",
-             "TOTAL", "", "", "", "", "", "", "", t.cycles, 100 * t.util, t.bytes / 1e6, t.seconds(hw) * 1e6,
+  fmt::print("{:<12} {:>4} {:>6} {:>6} {:>4} {:>4} {:>6} {:>6} {:>6} {:>12.0f} {:>6.1f}% {:>10.3f} {:>11.2f} {:>11.2f} {:>7.2f} {:>6.1f}%",
+             "TOTAL", "", "", "", "", "", "", "", "", t.cycles, 100 * t.util, t.bytes / 1e6, t.seconds(hw) * 1e6,
              t.b.bound_s() * 1e6, t.seconds(hw) / t.b.bound_s(), 100 * fs / ff);
   if (rtl) fmt::print(" {:>12.0f} {:>+6.2f}", rc, 100 * (t.cycles - rc) / rc);
   fmt::print("\n  time at {:.0f} MHz: {:.4g} ms per {}; {}\n", hw.freq_hz / 1e6, t.seconds(hw) * 1e3,
@@ -367,6 +383,7 @@ std::vector<Row> empty_rows(const wl::Workload& w) {
 Totals perf_table(const wl::Workload& w, const perf::BlockMix* mix, const std::string& title) {
   std::vector<Row> rows = empty_rows(w);
   std::map<int64_t, perf::BlockMix> mixes;
+  std::map<std::tuple<int64_t, int64_t, double, double, double>, top::PlanChoice> plans;
   for (size_t i = 0; i < w.layers.size(); ++i) {
     const auto& l = w.layers[i];
     perf::BlockMix mx;
@@ -377,11 +394,15 @@ Totals perf_table(const wl::Workload& w, const perf::BlockMix* mix, const std::s
       if (it == mixes.end()) it = mixes.emplace(l.k, generator_mix(w, l.k)).first;
       mx = it->second;
     }
-    const perf::LayerTiming t = perf::layer_timing({w.tokens, l.k, l.m}, mx, w.hw);
+    // Identical layers ("repeat") are planned and timed once.
+    const auto key = std::make_tuple(l.k, l.m, mx.zero, mx.low, mx.high);
+    auto pit = plans.find(key);
+    if (pit == plans.end()) pit = plans.emplace(key, top::plan_layer({w.tokens, l.k, l.m}, mx, w.hw)).first;
+    const perf::LayerTiming& t = pit->second.timing;
     const double nb = static_cast<double>(w.tokens) * ((l.k + param::BLOCK - 1) / param::BLOCK);
     Row& r = rows[i];
     r.zero = mx.zero * nb; r.low = mx.low * nb; r.high = mx.high * nb;
-    r.passes = t.k_parts;
+    r.set_plan(t);
     r.cycles = static_cast<double>(t.cycles);
     r.util = t.pe_util;
     r.bytes = static_cast<double>(t.dram_read_bytes + t.dram_write_bytes);
@@ -423,7 +444,7 @@ int run_golden(const wl::Workload& w, bool rtl) {
   for (const auto& s : rep.steps) {
     Row& r = s.refresh ? refresh[static_cast<size_t>(s.layer)] : rows[static_cast<size_t>(s.layer)];
     r.zero += s.zero; r.low += s.low; r.high += s.high;
-    r.passes = s.k_parts;
+    r.set_plan(s.timing);
     r.cycles += static_cast<double>(s.timing.cycles);
     r.util += s.timing.pe_util;
     r.bytes += static_cast<double>(s.timing.dram_read_bytes + s.timing.dram_write_bytes);

@@ -5,6 +5,7 @@
 // RTL comparisons are in test_top*.cpp.
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <random>
 
 #include <fmt/format.h>
@@ -23,6 +24,9 @@ top::TopConfig small() {
   c.lanes = 2; c.pe_per_line = 4; c.bb_depth = 16; c.wb_depth = 4; c.max_out = 8; c.yf_depth = 4;
   return c;
 }
+
+// The plan that runs exactly the registers r (one pass).
+top::LayerPlan plan_of(const top::LayerRegs& r) { return top::LayerPlan{1, r.tile_outer, r.overlap, r.condensed}; }
 
 // One random layer step (two drifting frames of rows x k features) through
 // the golden preprocessing at the paper's thresholds, and its beat counts.
@@ -171,7 +175,15 @@ TEST(PerfModel, KSlices) {
   EXPECT_THROW(top::k_slices(0, c), std::invalid_argument);
   EXPECT_THROW(top::k_slices(top::K_MAX + 1, paper), std::invalid_argument);
   HwConfig hw;
-  EXPECT_EQ(layer_timing({4, 11008, 64}, BlockMix{}, hw).k_parts, 2);
+  EXPECT_EQ(top::min_k_parts(11008, paper), 2);
+  EXPECT_GE(layer_timing({4, 11008, 64}, BlockMix{}, hw).k_parts, 2);  // the planner's choice, at least the fewest
+  EXPECT_EQ(layer_timing({4, 11008, 64}, BlockMix{}, hw, false, top::LayerPlan{2, false, false, true}).k_parts, 2);
+  // An explicit count: slices as equal as possible (344 blocks in 3: 115 + 115 + 114).
+  v = top::k_slices(11008, 3, paper);
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0].k_blocks, 115);
+  EXPECT_EQ(v[2].k_blocks, 114);
+  EXPECT_EQ(v[2].k0 + v[2].k, 11008);
 }
 
 TEST(PerfModel, TrafficIsTheRtlAddressStreams) {
@@ -249,7 +261,7 @@ TEST(PerfModel, AnalyticVsExact) {
       const double nb = static_cast<double>(bc.zero + bc.low + bc.high);
       const top::LayerRegs r = top::make_regs(rows, k / 32, m, pp, 0, false, hw.top);
       const LayerTiming ex = layer_timing(r, m, bc, hw);
-      const LayerTiming an = layer_timing({rows, k, m}, BlockMix{bc.zero / nb, bc.low / nb, bc.high / nb}, hw);
+      const LayerTiming an = layer_timing({rows, k, m}, BlockMix{bc.zero / nb, bc.low / nb, bc.high / nb}, hw, false, plan_of(r));
       const double err = (static_cast<double>(an.cycles) - ex.cycles) / ex.cycles;
       worst = std::max(worst, std::abs(err));
       if (cond) continue;
@@ -279,7 +291,7 @@ TEST(PerfModel, AnalyticVsExactCondensed) {
     const top::LayerRegs r = top::make_regs(rows, k / 32, m, pp, 0, false, hw.top);
     ASSERT_TRUE(r.condensed);
     const LayerTiming ex = layer_timing(r, m, bc, hw);
-    const LayerTiming an = layer_timing({rows, k, m}, BlockMix{bc.zero / nb, bc.low / nb, bc.high / nb}, hw);
+    const LayerTiming an = layer_timing({rows, k, m}, BlockMix{bc.zero / nb, bc.low / nb, bc.high / nb}, hw, false, plan_of(r));
     const double err = (static_cast<double>(an.cycles) - ex.cycles) / ex.cycles;
     worst = std::max(worst, std::abs(err));
     EXPECT_LE(std::abs(an.groups - ex.groups), 1) << "seed " << seed;
@@ -295,8 +307,12 @@ TEST(PerfModel, FullModelShapes) {
     const wl::Workload w = wl::load_workload(name, dir);
     const auto t0 = std::chrono::steady_clock::now();
     double cyc = 0, bytes = 0;
+    std::map<std::pair<int64_t, int64_t>, LayerTiming> seen;  // identical layers are planned and timed once
     for (const auto& l : w.layers) {
-      const LayerTiming t = layer_timing({w.tokens, l.k, l.m}, BlockMix{0.3, 0.6, 0.1}, w.hw);
+      auto it = seen.find({l.k, l.m});
+      if (it == seen.end())
+        it = seen.emplace(std::make_pair(l.k, l.m), layer_timing({w.tokens, l.k, l.m}, BlockMix{0.3, 0.6, 0.1}, w.hw)).first;
+      const LayerTiming& t = it->second;
       ASSERT_GT(t.cycles, 0);
       ASSERT_TRUE(std::isfinite(t.pe_util) && t.pe_util > 0 && t.pe_util <= 1) << l.name;
       cyc += static_cast<double>(t.cycles);

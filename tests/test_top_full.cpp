@@ -85,7 +85,7 @@ TEST(TopFull, DownProjKSplit) {
           "hw": {"dram": "ideal"}})",
       "top_full_ksplit", 5, w);
   for (const auto& s : rep.steps) {
-    EXPECT_EQ(s.k_parts, 2);
+    EXPECT_GE(s.k_parts, 2);  // the host plan: at least the fewest passes (344 blocks, 224 per row)
     const double err = (static_cast<double>(s.timing.cycles) - s.rtl_cycles) / s.rtl_cycles;
     fmt::print("[perf] down_proj K split frame {}{}: rtl {} model {} err {:+.2f}%; blocks zero {} low {} high {}\n",
                s.frame, s.refresh ? " (refresh)" : "", s.rtl_cycles, s.timing.cycles, 100 * err, s.zero, s.low, s.high);

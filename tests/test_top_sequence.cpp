@@ -51,8 +51,16 @@ void run(uint64_t seed, bool noisy, bool ksplit = false) {
   ASSERT_EQ(rep.steps.size(), frames.size() * net.size());
   int64_t zero = 0, low = 0, high = 0;
   double worst = 0;
+  int split_overlap = 0;  // steps the planner split beyond the fewest passes and overlapped
   for (const auto& s : rep.steps) {
-    EXPECT_EQ(s.k_parts, ksplit && s.layer == 0 ? 2 : 1) << "frame " << s.frame << " layer " << s.layer;
+    // The host's plan (wl::plan_step): at least the fewest passes that fit.
+    const int64_t k = w.layers[static_cast<size_t>(s.layer)].k;
+    EXPECT_GE(s.k_parts, top::min_k_parts(k, w.hw.top)) << "frame " << s.frame << " layer " << s.layer;
+    EXPECT_EQ(s.k_parts, s.plan.k_parts);
+    if (ksplit && s.layer == 0) {
+      EXPECT_GE(s.k_parts, 2);
+    }
+    split_overlap += s.k_parts > top::min_k_parts(k, w.hw.top) && s.plan.overlap;
     zero += s.zero;
     low += s.low;
     high += s.high;
@@ -67,9 +75,14 @@ void run(uint64_t seed, bool noisy, bool ksplit = false) {
     EXPECT_LE(std::abs(err), noisy ? 0.02 : 0.0) << "frame " << s.frame << " layer " << s.layer << " seed " << seed
                                    << ": rtl " << s.rtl_cycles << " model " << s.timing.cycles;
   }
-  fmt::print("[seq] seed {} {} memory{}: {} frames x {} layers bit-exact ({} RTL layer runs); blocks zero {} low {} "
-             "high {}; max |perf err| {:.2f}%\n", seed, noisy ? "noisy" : "ideal", ksplit ? ", K split" : "",
-             frames.size(), net.size(), rtl.runs, zero, low, high, 100 * worst);
+  fmt::print("[seq] seed {} {} memory{}: {} frames x {} layers bit-exact ({} RTL layer runs, {} steps split for "
+             "CTRL.OVERLAP); blocks zero {} low {} high {}; max |perf err| {:.2f}%\n", seed, noisy ? "noisy" : "ideal",
+             ksplit ? ", K split" : "", frames.size(), net.size(), rtl.runs, split_overlap, zero, low, high, 100 * worst);
+  // The planner's split-for-overlap plans run through the RTL here (on the
+  // l2p4 top K 300 in 3+ passes double-buffers; 2 passes of 5 blocks cannot).
+  if (ksplit) {
+    EXPECT_GT(split_overlap, 0) << "seed " << seed;
+  }
   EXPECT_GT(zero, 0) << "the workload should exercise zero blocks";
   EXPECT_GT(low, 0);
   EXPECT_GT(high, 0);
@@ -84,10 +97,10 @@ TEST(TopSequence, KSplitBitExact) {
   for (uint64_t seed : stb::seeds(31, 2)) run(seed, false, true);
 }
 
-// Model only: the split layer gives the same Y_t as the unsplit one on a
-// configuration whose buffers hold the whole row (no saturation in between
-// here), so the split itself adds no error: same drift to the last bit, same
-// block classes.
+// Model only: the split layer (the planner's passes, >= 2) gives the same Y_t
+// as the unsplit one on a configuration whose buffers hold the whole row,
+// run in one pass (no saturation in between here), so the split itself adds
+// no error: same drift to the last bit, same block classes.
 TEST(TopSequence, KSplitEqualsUnsplit) {
   wl::Workload w = small_workload();
   w.layers[0].k = KSPLIT_K;
@@ -95,7 +108,8 @@ TEST(TopSequence, KSplitEqualsUnsplit) {
   const auto frames = wl::generate_frames(w.gen, w.tokens, w.layers[0].k);
   const auto split = wl::run_sequence(w, net, frames, nullptr);
   wl::Workload big = w;
-  big.hw.top.wb_depth = 8;  // 2 lanes x 8 = 16 blocks per row
+  big.hw.top.wb_depth = 8;     // 2 lanes x 8 = 16 blocks per row
+  big.hw.top.max_k_parts = 1;  // and the host runs it in one pass
   const auto whole = wl::run_sequence(big, net, frames, nullptr);
   ASSERT_EQ(split.steps.size(), whole.steps.size());
   int checked = 0;
@@ -104,7 +118,7 @@ TEST(TopSequence, KSplitEqualsUnsplit) {
     const auto& b = whole.steps[i];
     EXPECT_EQ(b.k_parts, 1);
     if (a.layer == 0) {
-      EXPECT_EQ(a.k_parts, 2);
+      EXPECT_GE(a.k_parts, 2);
       ++checked;
     }
     EXPECT_EQ(a.drift_max, b.drift_max) << "frame " << a.frame << " layer " << a.layer;

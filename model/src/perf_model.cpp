@@ -1,5 +1,7 @@
 #include "specvla/perf_model.hpp"
 
+#include "specvla/top_plan.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -518,6 +520,7 @@ void finish(LayerTiming& lt, const top::LayerRegs& r, const top::TopConfig& c, i
   lt.groups = groups;
   lt.tile_outer = r.tile_outer;
   lt.overlap = r.overlap;
+  lt.condensed = r.condensed;
   lt.pe_beats *= r.tiles;
   lt.useful_macs = payload_beats * param::BLOCK * static_cast<double>(real_cols);
   const double mults = static_cast<double>(c.lanes) * c.pe_per_line * param::PE_G;
@@ -762,7 +765,8 @@ int64_t stream_end(int64_t n, const DramConfig& d, int max_out) {
 }
 
 namespace {
-LayerTiming layer_timing_one(const LayerShape& s, const BlockMix& mix, const HwConfig& hw, bool refresh) {
+LayerTiming layer_timing_one(const LayerShape& s, const BlockMix& mix, const HwConfig& hw, bool refresh,
+                             const top::LayerPlan& plan) {
   hw.dram.check();
   hw.top.check();
   if (s.rows <= 0 || s.k <= 0 || s.m <= 0) throw std::invalid_argument("layer_timing: empty shape");
@@ -771,8 +775,9 @@ LayerTiming layer_timing_one(const LayerShape& s, const BlockMix& mix, const HwC
   const int kb = static_cast<int>((s.k + param::BLOCK - 1) / param::BLOCK);
   if (kb > c.max_k_blocks())
     throw std::invalid_argument(fmt::format("layer_timing: K = {} ({} blocks) exceeds the weight buffer ({} blocks)", s.k, kb, c.max_k_blocks()));
-  const top::LayerRegs r = top::make_regs(static_cast<int>(s.rows), kb, static_cast<int>(s.m), PreprocConfig{}, 0, refresh, c);
-  if (!top::regs_valid(r, c)) throw std::invalid_argument("layer_timing: the block buffer cannot hold one row");
+  const top::LayerRegs r = top::plan_regs(plan, static_cast<int>(s.rows), kb, static_cast<int>(s.m), PreprocConfig{}, 0, refresh, c);
+  if (!top::regs_valid(r, c))
+    throw std::invalid_argument(fmt::format("layer_timing: plan '{}': {}", top::plan_text(plan), top::regs_error_text(r, c)));
   // Expected beats per (row, lane): lane l holds ceil or floor of kb / lanes blocks.
   const double per_block = mix.low + 2 * mix.high;
   std::vector<double> lane_beats(c.lanes, 0.0);
@@ -809,7 +814,12 @@ LayerTiming layer_timing_one(const LayerShape& s, const BlockMix& mix, const HwC
 }
 }  // namespace
 
-LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfig& hw_in, bool refresh) {
+LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfig& hw, bool refresh) {
+  return top::plan_layer(s, mix, hw, refresh).timing;
+}
+
+LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfig& hw_in, bool refresh,
+                         const top::LayerPlan& plan) {
   mix.check();
   HwConfig hw = hw_in;
   hw.dram = hw_in.effective_dram();  // checks; a clip the caller allowed
@@ -818,33 +828,14 @@ LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfi
   // K split (host, top::k_slices): each pass adds its dY to Y (pass 0 may be
   // a refresh; later passes read the partial Y back, with X_{t-1} pointed at
   // a zero buffer in a refresh frame).
-  const std::vector<top::KSlice> sl = top::k_slices(s.k, hw.top);
-  if (sl.size() == 1) return layer_timing_one(s, mix, hw, refresh);
+  const std::vector<top::KSlice> sl = top::k_slices(s.k, plan.k_parts, hw.top);
+  if (sl.size() == 1) return layer_timing_one(s, mix, hw, refresh, plan);
   LayerTiming t;
   double var = 0;
   for (size_t i = 0; i < sl.size(); ++i) {
-    const LayerTiming p = layer_timing_one({s.rows, sl[i].k, s.m}, mix, hw, refresh && i == 0);
-    t.cycles += p.cycles;
-    t.pre_cycles += p.pre_cycles;
-    t.wload_cycles += p.wload_cycles;
-    t.comp_cycles += p.comp_cycles;
+    const LayerTiming p = layer_timing_one({s.rows, sl[i].k, s.m}, mix, hw, refresh && i == 0, plan);
+    add_pass(t, p, i == 0);
     var += p.cycles_sd * p.cycles_sd;
-    t.dram_read_bytes += p.dram_read_bytes;
-    t.dram_write_bytes += p.dram_write_bytes;
-    t.feat_read_bytes += p.feat_read_bytes;
-    t.weight_read_bytes += p.weight_read_bytes;
-    t.yprev_read_bytes += p.yprev_read_bytes;
-    t.pe_beats += p.pe_beats;
-    t.useful_macs += p.useful_macs;
-    t.flops_full += p.flops_full;
-    t.flops_svla += p.flops_svla;
-    t.groups += p.groups;
-    if (i == 0) {  // per-pass shape fields: pass 0's (as wl::run_sequence reports)
-      t.tiles = p.tiles;
-      t.grp_rows = p.grp_rows;
-      t.tile_outer = p.tile_outer;
-      t.overlap = p.overlap;
-    }
   }
   t.cycles_sd = std::sqrt(var);
   t.k_parts = static_cast<int64_t>(sl.size());
@@ -852,6 +843,31 @@ LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfi
   t.pe_util = t.useful_macs / (mults * static_cast<double>(t.cycles));
   t.seconds = static_cast<double>(t.cycles) / hw.freq_hz;
   return t;
+}
+
+void add_pass(LayerTiming& t, const LayerTiming& p, bool first) {
+  t.cycles += p.cycles;
+  t.pre_cycles += p.pre_cycles;
+  t.wload_cycles += p.wload_cycles;
+  t.comp_cycles += p.comp_cycles;
+  t.dram_read_bytes += p.dram_read_bytes;
+  t.dram_write_bytes += p.dram_write_bytes;
+  t.feat_read_bytes += p.feat_read_bytes;
+  t.weight_read_bytes += p.weight_read_bytes;
+  t.yprev_read_bytes += p.yprev_read_bytes;
+  t.pe_beats += p.pe_beats;
+  t.useful_macs += p.useful_macs;
+  t.flops_full += p.flops_full;
+  t.flops_svla += p.flops_svla;
+  t.groups += p.groups;
+  t.seconds += p.seconds;
+  if (first) {  // per-pass shape fields: pass 0's (every pass has the plan's CTRL bits)
+    t.tiles = p.tiles;
+    t.grp_rows = p.grp_rows;
+    t.tile_outer = p.tile_outer;
+    t.overlap = p.overlap;
+    t.condensed = p.condensed;
+  }
 }
 
 BeatCounts beat_counts(const pe::Streams& streams, const QuantizedResidual& qr, int lanes) {

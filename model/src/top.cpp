@@ -16,6 +16,7 @@ void TopConfig::check() const {
   if (pe_per_line < 1 || pe_per_line > 255 || bb_depth < 1 || wb_depth < 1 || max_out < 1 ||
       yf_depth < 1 || res_depth < 1)
     throw std::invalid_argument("top: every size must be >= 1 (pe_per_line <= 255)");
+  if (max_k_parts < 1) throw std::invalid_argument(fmt::format("top: max_k_parts = {} must be >= 1 (host plan)", max_k_parts));
 }
 
 pe::ArrayConfig TopConfig::array() const {
@@ -46,16 +47,38 @@ int max_row_blocks(const TopConfig& c) {
   return static_cast<int>(std::min<int64_t>({bb, wb, std::numeric_limits<int>::max()}));
 }
 
-std::vector<KSlice> k_slices(int64_t k, const TopConfig& c) {
+namespace {
+int k_blocks_of(int64_t k) {
   if (k < 1 || k > K_MAX)
     throw std::invalid_argument(fmt::format("K = {} outside 1..{} (PE accumulator bound, numerics §7)", k, K_MAX));
-  const int kb = static_cast<int>((k + param::BLOCK - 1) / param::BLOCK);
+  return static_cast<int>((k + param::BLOCK - 1) / param::BLOCK);
+}
+int row_blocks_or_throw(const TopConfig& c) {
   const int kb_max = max_row_blocks(c);
   if (kb_max < 1)
     throw std::invalid_argument(fmt::format("k_slices: no row fits: the block buffer ({} entries per lane) must hold one high "
                                             "block (2 beats) and the weight buffer ({} entries per PE) one block",
                                             c.bb_depth, c.wb_depth));
-  const int parts = (kb + kb_max - 1) / kb_max;
+  return kb_max;
+}
+}  // namespace
+
+int min_k_parts(int64_t k, const TopConfig& c) {
+  const int kb = k_blocks_of(k), kb_max = row_blocks_or_throw(c);
+  return (kb + kb_max - 1) / kb_max;
+}
+
+std::vector<KSlice> k_slices(int64_t k, const TopConfig& c) { return k_slices(k, min_k_parts(k, c), c); }
+
+std::vector<KSlice> k_slices(int64_t k, int parts, const TopConfig& c) {
+  const int kb = k_blocks_of(k), kb_max = row_blocks_or_throw(c);
+  if (parts < 1 || parts > kb)
+    throw std::invalid_argument(fmt::format("k_slices: {} passes for K = {} ({} blocks): 1..{} (whole blocks per pass)", parts, k,
+                                            kb, kb));
+  if ((kb + parts - 1) / parts > kb_max)
+    throw std::invalid_argument(fmt::format("k_slices: {} passes of K = {} give slices of {} blocks; one row holds at most {} "
+                                            "(block buffer {} entries per lane, weight buffer {} per PE, {} lanes)",
+                                            parts, k, (kb + parts - 1) / parts, kb_max, c.bb_depth, c.wb_depth, c.lanes));
   std::vector<KSlice> v;
   int b0 = 0;
   for (int i = 0; i < parts; ++i) {
@@ -69,8 +92,13 @@ std::vector<KSlice> k_slices(int64_t k, const TopConfig& c) {
   return v;
 }
 
-LayerRegs make_regs(int rows, int k_blocks, int cols, const PreprocConfig& pp, int dy_shift,
-                    bool refresh, const TopConfig& c, bool condensed) {
+std::string plan_text(const LayerPlan& p) {
+  return fmt::format("{} pass{}, {}, {}, {}", p.k_parts, p.k_parts == 1 ? "" : "es", p.tile_outer ? "tile-outer" : "group-outer",
+                     p.overlap ? "overlap" : "no overlap", p.condensed ? "condensed" : "worst-case groups");
+}
+
+LayerRegs plan_regs(const LayerPlan& p, int rows, int k_blocks, int cols, const PreprocConfig& pp, int dy_shift,
+                    bool refresh, const TopConfig& c) {
   LayerRegs r;
   r.pp = pp;
   r.dy_shift = dy_shift;
@@ -78,11 +106,55 @@ LayerRegs make_regs(int rows, int k_blocks, int cols, const PreprocConfig& pp, i
   r.rows = rows;
   r.k_blocks = k_blocks;
   r.tiles = tiles_for(cols, c);
-  r.grp_rows = std::min(rows, max_group_rows(k_blocks, c));
-  LayerRegs a = r, b = r;
-  a.tile_outer = false;
+  r.tile_outer = p.tile_outer;
+  r.overlap = p.overlap;
+  r.condensed = p.condensed;
+  r.grp_rows = p.condensed ? rows : std::min(rows, max_group_rows(k_blocks, c));
+  return r;
+}
+
+std::vector<LayerPlan> plan_candidates(int64_t rows, int64_t k, int64_t cols, const TopConfig& c) {
+  c.check();
+  if (rows < 1 || cols < 1 || rows >= (int64_t{1} << param::BIDX_W))
+    throw std::invalid_argument(fmt::format("plan: rows {} must lie in 1..{} and cols {} be >= 1", rows,
+                                            (int64_t{1} << param::BIDX_W) - 1, cols));
+  const int kb = k_blocks_of(k), p0 = min_k_parts(k, c);
+  const int p1 = std::min(kb, std::max(p0, c.max_k_parts));
+  const int tiles = tiles_for(static_cast<int>(cols), c);
+  std::vector<LayerPlan> v;
+  int last_bpl = 0;
+  for (int parts = p0; parts <= p1; ++parts) {
+    // More passes only where they lower the busiest lane's blocks of a slice
+    // (what decides whether two tiles fit a bank and how long a row is).
+    const int bpl = blocks_per_lane((kb + parts - 1) / parts, c);
+    if (parts > p0 && bpl >= last_bpl) continue;
+    last_bpl = bpl;
+    const std::vector<KSlice> sl = k_slices(k, parts, c);
+    for (int cond = c.condensed_groups ? 1 : 0; cond >= 0; --cond)
+      for (int to = 0; to < 2; ++to)
+        for (int ov = 0; ov < 2; ++ov) {
+          const LayerPlan p{parts, to == 1, ov == 1, cond == 1};
+          if (p.overlap && (!c.overlap_tiles || tiles < 2)) continue;
+          bool ok = true;
+          for (const KSlice& s : sl)
+            ok = ok && regs_error(plan_regs(p, static_cast<int>(rows), s.k_blocks, static_cast<int>(cols), {}, 0, false, c), c) ==
+                           RegsError::None;
+          if (ok) v.push_back(p);
+        }
+  }
+  if (v.empty())
+    throw std::invalid_argument(fmt::format("plan: no plan runs K = {} on this top (block buffer {} entries per lane, weight "
+                                            "buffer {} per PE)", k, c.bb_depth, c.wb_depth));
+  return v;
+}
+
+LayerRegs make_regs(int rows, int k_blocks, int cols, const PreprocConfig& pp, int dy_shift,
+                    bool refresh, const TopConfig& c, bool condensed) {
+  // Worst-case groups first: the loop order with fewer DRAM bytes for them.
+  LayerRegs r = plan_regs(LayerPlan{1, false, false, false}, rows, k_blocks, cols, pp, dy_shift, refresh, c);
+  LayerRegs b = r;
   b.tile_outer = true;
-  r.tile_outer = traffic(b, c).bytes() < traffic(a, c).bytes();
+  r.tile_outer = traffic(b, c).bytes() < traffic(r, c).bytes();
   if (condensed) {
     r.condensed = true;
     r.grp_rows = rows;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "specvla/json_num.hpp"
+#include "specvla/top_plan.hpp"
 
 namespace specvla::wl {
 namespace {
@@ -294,16 +296,67 @@ struct Pass {
   top::KSlice sl;
   pe::WeightMat wp;  // rows sl.k0 .. sl.k0 + sl.k of W, padded
 };
-std::vector<Pass> passes_of(const NetLayer& l, const top::TopConfig& c) {
+std::vector<Pass> passes_of(const NetLayer& l, int parts, const top::TopConfig& c) {
   std::vector<Pass> v;
   const int tiles = top::tiles_for(static_cast<int>(l.spec.m), c);
-  for (const top::KSlice& sl : top::k_slices(l.spec.k, c)) {
+  for (const top::KSlice& sl : top::k_slices(l.spec.k, parts, c)) {
     const pe::WeightMat w = l.w.middleRows(sl.k0, sl.k);
     v.push_back({sl, top::pad_weights(w, sl.k_blocks, tiles, c)});
   }
   return v;
 }
+
+// The inputs of pass i of a layer step: X_t's slice and the X_{t-1} the
+// pass reads (a zero buffer after pass 0 of a refresh frame; X_t itself for
+// the refresh pass, whose X_{t-1} the top ignores).
+struct PassIn {
+  FeatMat cur, prev;
+  bool refresh = false;
+};
+PassIn pass_in(const FeatMat& x, const FeatMat& prev_x, const top::KSlice& sl, bool refresh_frame, bool first) {
+  PassIn p;
+  p.cur = x.middleCols(sl.k0, sl.k);
+  p.refresh = refresh_frame && first;
+  if (p.refresh) p.prev = p.cur;
+  else if (refresh_frame) p.prev = FeatMat::Zero(p.cur.rows(), p.cur.cols());
+  else p.prev = prev_x.middleCols(sl.k0, sl.k);
+  return p;
+}
 }  // namespace
+
+top::PlanChoice plan_step(const NetLayer& l, const FeatMat& x, const FeatMat& prev_x, const top::LayerRegs& r0,
+                          bool refresh_frame, const perf::HwConfig& hw) {
+  const top::TopConfig& c = hw.top;
+  const int rows = static_cast<int>(x.rows()), cols = static_cast<int>(l.spec.m);
+  perf::HwConfig det = hw;  // the host plans for the memory without wait states (deterministic, one draw)
+  det.dram.req_stall = det.dram.rsp_gap = det.dram.wr_stall = 0;
+  std::map<int, std::vector<perf::BeatCounts>> beats;  // per pass count: each pass's exact beat counts
+  auto beats_of = [&](int parts) -> const std::vector<perf::BeatCounts>& {
+    auto it = beats.find(parts);
+    if (it != beats.end()) return it->second;
+    std::vector<perf::BeatCounts> v;
+    const std::vector<top::KSlice> sl = top::k_slices(l.spec.k, parts, c);
+    for (size_t i = 0; i < sl.size(); ++i) {
+      const PassIn in = pass_in(x, prev_x, sl[i], refresh_frame, i == 0);
+      const FeatMat zero = FeatMat::Zero(in.cur.rows(), in.cur.cols());
+      const QuantizedResidual qr = quantize_residual(in.cur, in.refresh ? zero : in.prev, r0.pp);
+      v.push_back(perf::beat_counts(condense(qr, c.lanes), qr, c.lanes));
+    }
+    return beats.emplace(parts, std::move(v)).first->second;
+  };
+  auto time = [&](const top::LayerPlan& p) {
+    const std::vector<top::KSlice> sl = top::k_slices(l.spec.k, p.k_parts, c);
+    const std::vector<perf::BeatCounts>& bc = beats_of(p.k_parts);
+    perf::LayerTiming t;
+    for (size_t i = 0; i < sl.size(); ++i) {
+      const top::LayerRegs r = top::plan_regs(p, rows, sl[i].k_blocks, cols, r0.pp, r0.dy_shift, refresh_frame && i == 0, c);
+      perf::add_pass(t, perf::layer_timing(r, l.spec.m, bc[i], det), i == 0);
+    }
+    t.k_parts = p.k_parts;
+    return t;
+  };
+  return top::choose_plan(top::plan_candidates(rows, l.spec.k, l.spec.m, c), time);
+}
 
 SequenceReport run_sequence(const Workload& w, const std::vector<NetLayer>& net, const Frames& frames,
                             const Engine* rtl) {
@@ -314,8 +367,7 @@ SequenceReport run_sequence(const Workload& w, const std::vector<NetLayer>& net,
   SequenceReport rep;
   std::vector<FeatMat> prev_in(L);
   std::vector<top::YMat> prev_y(L);
-  std::vector<std::vector<Pass>> passes;
-  for (const auto& l : net) passes.push_back(passes_of(l, c));
+  std::map<std::pair<size_t, int>, std::vector<Pass>> passes;  // by (layer, pass count): the host's weight slices
   for (size_t t = 0; t < frames.size(); ++t) {
     const bool refresh = t == 0 || (w.refresh_period > 0 && t % static_cast<size_t>(w.refresh_period) == 0);
     RealMat xf = frames[t];
@@ -324,49 +376,38 @@ SequenceReport run_sequence(const Workload& w, const std::vector<NetLayer>& net,
       const NetLayer& l = net[li];
       const double xmax = x.size() ? static_cast<double>(x.cast<int>().cwiseAbs().maxCoeff()) / 256.0 : 0.0;
       const top::LayerRegs r0 = refresh ? refresh_regs(l, w.tokens, xmax, c) : normal_regs(l, w.tokens, c);
+      // The host's plan for this step (exact form: the golden model's beat
+      // counts of every candidate's passes, docs/perf_model.md "Host plan").
+      const top::LayerPlan plan = plan_step(l, x, prev_in[li], r0, refresh, w.hw).plan;
+      auto pit = passes.find({li, plan.k_parts});
+      if (pit == passes.end()) pit = passes.emplace(std::make_pair(li, plan.k_parts), passes_of(l, plan.k_parts, c)).first;
+      const std::vector<Pass>& lp = pit->second;
       StepReport sr;
       sr.frame = static_cast<int>(t);
       sr.layer = static_cast<int>(li);
       sr.refresh = refresh;
-      sr.k_parts = static_cast<int>(passes[li].size());
+      sr.k_parts = plan.k_parts;
+      sr.plan = plan;
       // The layer as the host runs it: one pass per K slice, each adding into
       // Y (numerics §10.3). In a refresh frame only pass 0 is a refresh; the
       // later ones read the partial Y back with X_{t-1} = 0 (a zero buffer).
       top::YMat y = refresh ? top::YMat() : prev_y[li];
       top::YMat y_rtl = y;
       double var = 0;
-      for (size_t pi = 0; pi < passes[li].size() && rep.mismatch.empty(); ++pi) {
-        const Pass& ps = passes[li][pi];
-        top::LayerRegs r = top::make_regs(static_cast<int>(w.tokens), ps.sl.k_blocks, static_cast<int>(l.spec.m),
-                                          r0.pp, r0.dy_shift, refresh && pi == 0, c);
-        const FeatMat xs = x.middleCols(ps.sl.k0, ps.sl.k);
-        const FeatMat ps_prev = refresh ? FeatMat(FeatMat::Zero(xs.rows(), xs.cols()))
-                                        : FeatMat(prev_in[li].middleCols(ps.sl.k0, ps.sl.k));
-        const FeatMat& prev = r.refresh ? xs : ps_prev;
+      for (size_t pi = 0; pi < lp.size() && rep.mismatch.empty(); ++pi) {
+        const Pass& ps = lp[pi];
+        const PassIn in = pass_in(x, prev_in[li], ps.sl, refresh, pi == 0);
+        const top::LayerRegs r = top::plan_regs(plan, static_cast<int>(w.tokens), ps.sl.k_blocks, static_cast<int>(l.spec.m),
+                                                r0.pp, r0.dy_shift, in.refresh, c);
+        const FeatMat& xs = in.cur;
+        const FeatMat& prev = in.prev;
         top::StepResult s = top::layer_step(xs, prev, ps.wp, y, r, c);
         const perf::BeatCounts bc = perf::beat_counts(s.streams, s.qr, c.lanes);
         sr.zero += bc.zero;
         sr.low += bc.low;
         sr.high += bc.high;
         const perf::LayerTiming lt = perf::layer_timing(r, l.spec.m, bc, w.hw);
-        if (pi == 0) {
-          sr.timing = lt;
-        } else {
-          sr.timing.cycles += lt.cycles;
-          sr.timing.pre_cycles += lt.pre_cycles;
-          sr.timing.wload_cycles += lt.wload_cycles;
-          sr.timing.comp_cycles += lt.comp_cycles;
-          sr.timing.dram_read_bytes += lt.dram_read_bytes;
-          sr.timing.dram_write_bytes += lt.dram_write_bytes;
-          sr.timing.feat_read_bytes += lt.feat_read_bytes;
-          sr.timing.weight_read_bytes += lt.weight_read_bytes;
-          sr.timing.yprev_read_bytes += lt.yprev_read_bytes;
-          sr.timing.pe_beats += lt.pe_beats;
-          sr.timing.useful_macs += lt.useful_macs;
-          sr.timing.flops_full += lt.flops_full;
-          sr.timing.flops_svla += lt.flops_svla;
-          sr.timing.seconds += lt.seconds;
-        }
+        perf::add_pass(sr.timing, lt, pi == 0);
         var += lt.cycles_sd * lt.cycles_sd;
         if (rtl) {
           uint64_t cyc = 0;
@@ -375,8 +416,8 @@ SequenceReport run_sequence(const Workload& w, const std::vector<NetLayer>& net,
           for (int n = 0; n < s.y.rows() && rep.mismatch.empty(); ++n)
             for (int m = 0; m < s.y.cols(); ++m)
               if (yr.rows() != s.y.rows() || yr.cols() != s.y.cols() || yr(n, m) != s.y(n, m)) {
-                rep.mismatch = fmt::format("frame {} layer {} ('{}') pass {}/{}: first mismatch Y[{}][{}] rtl {} model {}",
-                                           t, li, l.spec.name, pi + 1, passes[li].size(), n, m,
+                rep.mismatch = fmt::format("frame {} layer {} ('{}') pass {}/{} ({}): first mismatch Y[{}][{}] rtl {} model {}",
+                                           t, li, l.spec.name, pi + 1, lp.size(), top::plan_text(plan), n, m,
                                            yr.rows() == s.y.rows() && yr.cols() == s.y.cols() ? yr(n, m) : 0, s.y(n, m));
                 break;
               }

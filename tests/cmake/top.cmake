@@ -16,6 +16,11 @@ target_link_libraries(test_perf_model PRIVATE specvla_model GTest::gtest_main)
 target_compile_definitions(test_perf_model PRIVATE SPECVLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 specvla_gtest(test_perf_model LABELS quick model top)
 
+add_executable(test_top_plan ${CMAKE_CURRENT_SOURCE_DIR}/test_top_plan.cpp)
+target_link_libraries(test_top_plan PRIVATE specvla_model GTest::gtest_main)
+target_compile_definitions(test_top_plan PRIVATE SPECVLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+specvla_gtest(test_top_plan LABELS quick model top)
+
 # The workload command: bad input gives exit status 2 and a message naming the problem
 # (tests/expect_run.py checks both; WILL_FAIL alone would also pass on a crash).
 set(_expect /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/expect_run.py)
@@ -39,7 +44,7 @@ set_tests_properties(workload_cli PROPERTIES LABELS "quick;top")
 add_test(NAME workload_rtl_small COMMAND ${_expect} 0 "bit-exact with the golden model.*exact, to the cycle"
   $<TARGET_FILE:specvla_workload> rtl_small --rtl)
 set_tests_properties(workload_rtl_small PROPERTIES LABELS "quick;rtl;top")
-add_test(NAME workload_rtl_ksplit COMMAND ${_expect} 0 "fc1 +1 +300 +12 +2 .*bit-exact with the golden model.*exact, to the cycle"
+add_test(NAME workload_rtl_ksplit COMMAND ${_expect} 0 "fc1 +1 +300 +12 +[2-9] +[GT][O-][CW] .*bit-exact with the golden model.*exact, to the cycle"
   $<TARGET_FILE:specvla_workload> rtl_ksplit --rtl)
 set_tests_properties(workload_rtl_ksplit PROPERTIES LABELS "quick;rtl;top")
 add_test(NAME workload_openvla7b COMMAND ${_expect} 0 "TOTAL" $<TARGET_FILE:specvla_workload> openvla7b)

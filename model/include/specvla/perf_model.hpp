@@ -131,6 +131,7 @@ struct LayerTiming {
   int64_t k_parts = 1;                      // host K split (block buffer too small for one row)
   bool tile_outer = false;
   bool overlap = false;                     // CTRL.OVERLAP (weight prefetch during COMP)
+  bool condensed = false;                   // CTRL.CONDENSED (groups sized by their beats)
   int64_t dram_read_bytes = 0, dram_write_bytes = 0;
   // dram_read_bytes by stream (top::traffic): X_t and X_{t-1} (re-read per
   // tile in tile-outer order), weights (re-read per group in group-outer
@@ -145,12 +146,22 @@ struct LayerTiming {
 };
 
 // Analytic model from block statistics; `refresh` models a refresh frame
-// (X_{t-1} and Y_{t-1} not read). A K that does not fit one row of the block
-// buffer (worst case) or the weight buffer is run as the host's K slices
-// (top::k_slices; k_parts passes, docs/perf_model.md). Throws
-// std::invalid_argument on an empty shape or K > top::K_MAX.
+// (X_{t-1} and Y_{t-1} not read). The layer runs as the host's plan
+// (top::plan_layer, top_plan.hpp: the fastest of the candidate K splits,
+// loop orders and CTRL.OVERLAP by this model; docs/perf_model.md, "Host
+// plan"). Throws std::invalid_argument on an empty shape or K > top::K_MAX.
 LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfig& hw,
                          bool refresh = false);
+// The same for a given plan: plan.k_parts passes over top::k_slices(k,
+// k_parts) (pass 0 a refresh if `refresh`, later passes add into Y), each
+// with the plan's CTRL bits. Throws std::invalid_argument (naming the limit)
+// if a pass's registers are not ones the RTL runs.
+LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfig& hw, bool refresh,
+                         const top::LayerPlan& plan);
+// Adds pass p of a K split into the layer's timing t (cycles, phases, bytes,
+// beats, FLOPs, groups, seconds; with first, the per-pass shape fields).
+// cycles_sd, k_parts and pe_util are left to the caller.
+void add_pass(LayerTiming& t, const LayerTiming& p, bool first);
 
 // Physical limits of one layer (docs/perf_model.md, "Bounds"), independent of
 // the dataflow:

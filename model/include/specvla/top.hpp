@@ -38,6 +38,10 @@ struct TopConfig {
   // tiles, the next tile fetched during COMP) when the layer has more than one
   // tile and two tiles fit a PE's bank (2 ceil(KBLK / lanes) <= wb_depth).
   bool overlap_tiles = true;
+  // Host policy: the layer planner (top::plan_candidates, top_plan.hpp)
+  // tries K splits of up to this many passes (never fewer than the fewest
+  // that fit the buffers). 1: always the fewest passes.
+  int max_k_parts = 8;
   // Throws std::invalid_argument on a size the RTL does not support (lanes not
   // a power of two, any size < 1).
   void check() const;
@@ -71,7 +75,10 @@ int blocks_per_lane(int k_blocks, const TopConfig& c);
 // Largest group the block buffer holds in the worst case (every block high:
 // 2 beats): bb_depth / (2 * blocks_per_lane); 0 if not even one row fits.
 int max_group_rows(int k_blocks, const TopConfig& c);
-// Registers for a layer of rows x (k_blocks*32) -> cols with the largest group
+// Registers for one pass, chosen without the performance model (explicit
+// callers: the RTL tests' random layers, the co-simulation driver; the
+// workload runner and the analytic model use the layer planner,
+// top_plan.hpp). A layer of rows x (k_blocks*32) -> cols with the largest group
 // and the loop order with the fewer DRAM bytes (traffic below), CTRL.OVERLAP
 // as c.overlap_tiles and overlap_fits say. condensed:
 // CTRL.CONDENSED with GRP_ROWS = rows (the top sizes the groups by their beats);
@@ -127,6 +134,42 @@ int max_row_blocks(const TopConfig& c);
 // exactness bound, numerics §7).
 inline constexpr int64_t K_MAX = 131040;
 std::vector<KSlice> k_slices(int64_t k, const TopConfig& c);
+// The fewest passes whose slices fit (k_slices(k, c).size()).
+int min_k_parts(int64_t k, const TopConfig& c);
+// k in `parts` slices of whole blocks, as equal as possible. Throws
+// std::invalid_argument (naming the limit) if parts < 1, parts exceeds the
+// blocks of k, or a slice does not fit one row (max_row_blocks).
+std::vector<KSlice> k_slices(int64_t k, int parts, const TopConfig& c);
+
+// ---- Host layer plan (docs/perf_model.md, "Host plan") -----------------------
+// How the host runs one layer: the K split and the CTRL bits every pass
+// gets. Only registers the RTL has; the split is the host running slices that
+// add into Y (numerics §10.3).
+struct LayerPlan {
+  int k_parts = 1;          // passes (K slices, k_slices(k, k_parts))
+  bool tile_outer = false;  // CTRL.TILE_OUTER
+  bool overlap = false;     // CTRL.OVERLAP
+  bool condensed = true;    // CTRL.CONDENSED (GRP_ROWS = rows) or worst-case groups
+  bool operator==(const LayerPlan& o) const {
+    return k_parts == o.k_parts && tile_outer == o.tile_outer && overlap == o.overlap && condensed == o.condensed;
+  }
+};
+// "3 passes, group-outer, overlap, condensed".
+std::string plan_text(const LayerPlan& p);
+// Registers of one pass of plan p over a slice of k_blocks blocks (GRP_ROWS
+// as make_regs). Not checked: regs_error says whether the RTL runs them.
+LayerRegs plan_regs(const LayerPlan& p, int rows, int k_blocks, int cols, const PreprocConfig& pp, int dy_shift,
+                    bool refresh, const TopConfig& c);
+// Every plan the host considers for rows x k -> cols: passes from
+// min_k_parts to max(min_k_parts, c.max_k_parts) (at most the blocks of k;
+// a count above min_k_parts only if it lowers blocks_per_lane of the largest
+// slice below every smaller count's),
+// both loop orders, CTRL.OVERLAP off and (c.overlap_tiles, more than one tile,
+// two tiles of every slice fit a bank) on, CTRL.CONDENSED on and off
+// (c.condensed_groups; off only when false). Only plans whose every pass the
+// RTL runs (regs_error None). Throws std::invalid_argument (naming the
+// limit) on rows, cols < 1, rows >= 2^BIDX_W, a bad k (k_slices) or no plan.
+std::vector<LayerPlan> plan_candidates(int64_t rows, int64_t k, int64_t cols, const TopConfig& c);
 
 // Y_t values: rows x (tiles * pe_per_line), Y_W-bit signed.
 using YMat = Eigen::Matrix<int64_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;

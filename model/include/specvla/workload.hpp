@@ -14,6 +14,7 @@
 #include "specvla/fixed.hpp"
 #include "specvla/perf_model.hpp"
 #include "specvla/top.hpp"
+#include "specvla/top_plan.hpp"
 
 namespace specvla::wl {
 
@@ -90,7 +91,8 @@ using Engine = std::function<top::YMat(const FeatMat& cur, const FeatMat& prev, 
 struct StepReport {
   int frame = 0, layer = 0;
   bool refresh = false;
-  int k_parts = 1;                      // passes of the host's K split (top::k_slices)
+  int k_parts = 1;                      // passes of the host's K split (= plan.k_parts)
+  top::LayerPlan plan;                  // the host's plan of this step (plan_step)
   int64_t zero = 0, low = 0, high = 0;  // block classes
   perf::LayerTiming timing;             // perf model (exact beat counts)
   uint64_t rtl_cycles = 0;              // if an RTL engine ran
@@ -103,9 +105,9 @@ struct SequenceReport {
 };
 // Runs every frame through every layer with the golden model and, if rtl is
 // set, the RTL engine too (compared bit for bit; the first difference stops
-// the run and is reported). A layer whose K does not fit the buffers runs as
-// the host's K split (top::k_slices), each pass through the engine. Requires
-// w.chain.
+// the run and is reported). Every layer step runs as the host's plan
+// (plan_step: K-split passes, each through the engine, with the plan's CTRL
+// bits). Requires w.chain.
 SequenceReport run_sequence(const Workload& w, const std::vector<NetLayer>& net, const Frames& frames,
                             const Engine* rtl);
 
@@ -113,6 +115,14 @@ SequenceReport run_sequence(const Workload& w, const std::vector<NetLayer>& net,
 // T_h = 0 (every block high), SH + k with the smallest k such that xmax fits
 // 127 codes, DY_SHIFT = k (numerics §10). Throws if no k <= 15 works.
 top::LayerRegs refresh_regs(const NetLayer& l, int64_t rows, double xmax, const top::TopConfig& c);
+// The host's plan of one layer step, exact form (docs/perf_model.md, "Host
+// plan"): every top::plan_candidates plan timed by perf::layer_timing with
+// the golden model's beat counts of each of its passes (x, prev_x: this and
+// the previous frame's input; r0: the step's PreprocConfig and DY_SHIFT;
+// refresh_frame: pass 0 is a refresh, later passes read a zero X_{t-1}), on
+// hw's memory without wait states. The fastest wins (top::choose_plan).
+top::PlanChoice plan_step(const NetLayer& l, const FeatMat& x, const FeatMat& prev_x, const top::LayerRegs& r0,
+                          bool refresh_frame, const perf::HwConfig& hw);
 top::LayerRegs normal_regs(const NetLayer& l, int64_t rows, const top::TopConfig& c);
 
 }  // namespace specvla::wl
