@@ -7,6 +7,9 @@
 // largest K of OpenVLA-7B; 8 x 32 x 43 x 64 B = 688 KiB, cf. the paper's 680 KB
 // on-chip buffer). The load port writes one 512-bit word per cycle; each PE
 // reads its bank with the PE array's 1-cycle synchronous read (rtl/pe_unit.v).
+// The read registers of all banks are slices of one vector, rdata_q, which is
+// the read bus: no bus is assembled from per-bank registers (docs/arch.md
+// "Simulation speed": Verilator 5.006 built that as a chain of concatenations).
 // The tile field of a read address is not used: only the current tile is held.
 // Requirements: Lanes a power of two.
 `include "specvla_params.vh"
@@ -42,6 +45,9 @@ module top_weight_buffer #(
   wire [BidxW-1:0] wr_entry = wr_bidx_i >> LogL;
   wire [BidxW-1:0] wr_lane  = wr_bidx_i - (wr_entry << LogL);
 
+  // Read registers, bank I at [I*DW +: DW].
+  reg [Lanes*PePerLine*DW-1:0] rdata_q;
+
   genvar l;
   genvar p;
   generate
@@ -49,7 +55,6 @@ module top_weight_buffer #(
       for (p = 0; p < PePerLine; p = p + 1) begin : g_pe
         localparam integer I = l * PePerLine + p;
         reg [DW-1:0] mem [0:Depth-1];
-        reg [DW-1:0] rdata_q;
         wire [AddrW-1:0] a   = rd_addr_i[I*AddrW +: AddrW];
         wire [BidxW-1:0] ent = a[BidxW-1:0] >> LogL;
         wire we = wr_en_i & (wr_lane == l) & (wr_pe_i == p) & (wr_entry < DepthB);
@@ -57,10 +62,9 @@ module top_weight_buffer #(
           if (we) mem[wr_entry[IdxW-1:0]] <= wr_data_i;
         end
         always @(posedge clk_i or negedge rst_ni) begin
-          if (!rst_ni) rdata_q <= {DW{1'b0}};
-          else if (rd_req_i[I]) rdata_q <= (ent < DepthB) ? mem[ent[IdxW-1:0]] : {DW{1'b0}};
+          if (!rst_ni) rdata_q[I*DW +: DW] <= {DW{1'b0}};
+          else if (rd_req_i[I]) rdata_q[I*DW +: DW] <= (ent < DepthB) ? mem[ent[IdxW-1:0]] : {DW{1'b0}};
         end
-        assign rd_data_o[I*DW +: DW] = rdata_q;
         /* verilator lint_off UNUSED */
         wire unused_tile = ^a[AddrW-1:BidxW];  // one tile held at a time (see header)
         /* verilator lint_on UNUSED */
@@ -93,14 +97,15 @@ module top_weight_buffer #(
         end
         always @* begin
           if (f_ent < DepthB && f_written_q) assert (mem[f_ent[IdxW-1:0]] == f_shadow_q);
-          if (f_rd_q && f_exp_valid_q) assert (rdata_q == f_exp_q);
-          if (f_rd_q && f_rd_out_q) assert (rdata_q == {DW{1'b0}});
+          if (f_rd_q && f_exp_valid_q) assert (rdata_q[I*DW +: DW] == f_exp_q);
+          if (f_rd_q && f_rd_out_q) assert (rdata_q[I*DW +: DW] == {DW{1'b0}});
           assert (!(we && wr_entry >= DepthB));
         end
 `endif
       end
     end
   endgenerate
+  assign rd_data_o = rdata_q;
 
 `ifdef SPECVLA_ASSERT
   always @(posedge clk_i) begin
