@@ -174,13 +174,28 @@ PROOFS = {
         {"Lanes": 2, "PePerLine": 2, "Depth": 3, "G": 1, "WW": 3, "BidxW": 3, "TileW": 1},
         8,
         {
-            "lane_decode": M("top_weight_buffer.v", "wire [BidxW-1:0] wr_lane  = wr_bidx_i - (wr_entry << LogL);",
-                             "wire [BidxW-1:0] wr_lane  = wr_bidx_i - wr_entry;",
+            "lane_decode": M("top_weight_buffer.v",
+                             "wire [BidxW-1:0] wr_lane0 = wr_bidx_i - ((wr_bidx_i >> LogL) << LogL);",
+                             "wire [BidxW-1:0] wr_lane0 = wr_bidx_i - (wr_bidx_i >> LogL);",
                              "a block is written into the wrong line's bank"),
             "write_past_depth": M("top_weight_buffer.v",
-                                  "wire we = wr_en_i & (wr_lane == l) & (wr_pe_i == p) & (wr_entry < DepthB);",
-                                  "wire we = wr_en_i & (wr_lane == l) & (wr_pe_i == p);",
+                                  "wire we = wr_take & (wr_pe_i == p) & (wr_entry < DepthB);",
+                                  "wire we = wr_take & (wr_pe_i == p);",
                                   "a block beyond the depth overwrites an entry (index wraps)"),
+        }),
+    # The same bank invariants with a two-word load port (PortWords = 2).
+    "top_weight_buffer_w2": P(
+        "top_weight_buffer", ["top_weight_buffer.v"],
+        {"Lanes": 2, "PePerLine": 2, "Depth": 3, "G": 1, "WW": 3, "BidxW": 3, "TileW": 1, "Words": 2, "LenW": 2},
+        8,
+        {
+            "word_select": M("top_weight_buffer.v", "assign wr_word = wr_data_i[wr_j[WJ-1:0] * DW +: DW];",
+                             "assign wr_word = wr_data_i[DW-1:0];",
+                             "every lane takes the load's first word"),
+            "len_ignored": M("top_weight_buffer.v",
+                             "wire             wr_take  = wr_en_i & (wr_j < {{(BidxW-LenW){1'b0}}, wr_len_i});",
+                             "wire             wr_take  = wr_en_i;",
+                             "a word beyond len is written"),
         }),
 }
 

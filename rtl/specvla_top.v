@@ -24,11 +24,13 @@
 // block buffer (top_row_admit; GRP_ROWS is then only a cap), not the all-high
 // worst case.
 //
-// Memory port (one MemW = 512-bit word per handshake, word addresses):
-//   read request  rd_req_valid_o / rd_req_ready_i / rd_req_addr_o
-//   read response rd_rsp_valid_i / rd_rsp_ready_o / rd_rsp_data_i, in request
-//                 order, any latency; at most MaxOut requests outstanding
-//   write         wr_valid_o / wr_ready_i / wr_addr_o / wr_data_o
+// Memory port (docs/arch.md "Memory port"; word addresses, MemW = 512-bit words):
+//   read request  rd_req_valid_o / rd_req_ready_i / rd_req_addr_o / rd_req_len_o:
+//                 len = 1 .. PortWords consecutive words
+//   read response rd_rsp_valid_i / rd_rsp_ready_o / rd_rsp_data_i (PortWords
+//                 words, word j at [MemW j +: MemW], words >= len don't care),
+//                 in request order, any latency; at most MaxOut requests outstanding
+//   write         wr_valid_o / wr_ready_i / wr_addr_o / wr_data_o (one word)
 // Layout (word addresses relative to the programmed bases):
 //   X_t, X_{t-1}: row n block b at n*KBLK + b (32 x s16, element e at [16e +: 16])
 //   W:            column m block b at m*KBLK + b (W[32b+e, m] at [16e +: 16]),
@@ -46,7 +48,10 @@ module specvla_top #(
   parameter integer YfDepth   = 8,                    // Y_{t-1} prefetch FIFO words
   parameter integer ResDepth  = 8,
   parameter integer TileW     = 12,
-  parameter integer AddrW     = 32
+  parameter integer AddrW     = 32,
+  parameter integer PortWords = 1,                    // words per read request: power of two, <= Lanes
+  // derived: do not override
+  parameter integer LenW      = $clog2(PortWords + 1)
 ) (
   input  wire                        clk_i,
   input  wire                        rst_ni,
@@ -61,9 +66,10 @@ module specvla_top #(
   output wire                        rd_req_valid_o,
   input  wire                        rd_req_ready_i,
   output wire [AddrW-1:0]            rd_req_addr_o,
+  output wire [LenW-1:0]             rd_req_len_o,
   input  wire                        rd_rsp_valid_i,
   output wire                        rd_rsp_ready_o,
-  input  wire [`SPECVLA_MEM_W-1:0]   rd_rsp_data_i,
+  input  wire [PortWords*`SPECVLA_MEM_W-1:0] rd_rsp_data_i,
   // memory write port
   output wire                        wr_valid_o,
   input  wire                        wr_ready_i,
@@ -104,6 +110,12 @@ module specvla_top #(
   localparam integer NCnt   = 10;
   localparam integer DataW  = Block * LpW;
   localparam integer AddrPe = TileW + BidxW;
+  localparam integer PW     = PortWords * MemW;
+  localparam [31:0]      LMask32 = Lanes - 1;
+  localparam [31:0]      Pw32    = PortWords;
+  localparam [BidxW-1:0] LMask   = LMask32[BidxW-1:0];
+  localparam [BidxW-1:0] PwB     = Pw32[BidxW-1:0];
+  localparam integer WJ     = (PortWords > 1) ? $clog2(PortWords) : 1;
 
   // ---- Register file ------------------------------------------------------------
   wire             start, refresh, tile_outer, condensed, overlap;
@@ -157,18 +169,20 @@ module specvla_top #(
   reg  [OsW-1:0]   yos_q;             // of them Y_{t-1} requests (COMP)
   reg              idone_q;           // every request of the phase's own stream issued
   reg              whold_q;           // a weight request is presented and not yet taken
-  // pair register (PRE): X_t word waiting for its X_{t-1} partner, then the pair
-  reg  [MemW-1:0]  cur_q;
-  reg              pair_v_q, pair_last_q;
-  reg  [MemW-1:0]  pair_cur_q, pair_prev_q;
-  reg  [BidxW-1:0] pair_b_q;
+  // pair register (PRE): the X_t words waiting for their X_{t-1} partners,
+  // then up to PortWords pairs (blocks pair_b_q + j, to lanes (pair_b_q + j) mod Lanes)
+  reg  [PW-1:0]        cur_q;
+  reg  [PortWords-1:0] pair_v_q;
+  reg  [PW-1:0]        pair_cur_q, pair_prev_q;
+  reg  [BidxW-1:0]     pair_b_q;
 
   // ---- Read requests ------------------------------------------------------------------
   wire [YcW-1:0] yf_cnt;
   // one address generator per stream (rtl/top_feat_agen.v, top_w_agen.v,
   // top_y_agen.v), each rewound in the first cycle of its phase
   wire [31:0]      pre_adr, wl_adr, yp_adr, o_adr;
-  wire             feat_last, w_last, w_issued, y_rd_last, y_wr_row_last, rsp_is_cur, feat_rsp_last, wl_loaded;
+  wire             feat_last, w_last, w_issued, y_rd_last, y_wr_row_last, rsp_is_cur, wl_loaded;
+  wire [LenW-1:0]  feat_len, w_len, feat_rsp_len, w_wr_len;
   wire [BidxW-1:0] feat_row, rsp_b, w_bidx;
   wire [7:0]       w_pe;
   wire             row_start;
@@ -188,24 +202,25 @@ module specvla_top #(
   wire sel_w  = in_wl || pf_v;
   assign rd_req_valid_o = own_v || pf_v;
   assign rd_req_addr_o  = in_pre ? pre_adr[AddrW-1:0] : sel_w ? wl_adr[AddrW-1:0] : yp_adr[AddrW-1:0];
+  assign rd_req_len_o   = in_pre ? feat_len : sel_w ? w_len : {{(LenW-1){1'b0}}, 1'b1};
   wire req_fire = rd_req_valid_o & rd_req_ready_i;
   wire wreq_fire = req_fire & sel_w;
   wire yreq_fire = req_fire & in_comp & !sel_w;
   wire rsp_fire;
   wire wr_fire = wr_valid_o & wr_ready_i;
   wire wr_last;
-  top_feat_agen #(.Lanes(Lanes), .BidxW(BidxW)) u_feat (
+  top_feat_agen #(.Words(PortWords), .LenW(LenW), .BidxW(BidxW)) u_feat (
     .clk_i(clk_i), .rst_ni(rst_ni), .restart_i(in_pre & enter_q), .refresh_i(refresh), .kblk_i(kblk),
     .g0_i(g0_q), .gn_i(gn_q), .xcur_base_i(xcur_base), .xprev_base_i(xprev_base),
-    .req_fire_i(req_fire & in_pre), .rsp_fire_i(rsp_fire & in_pre), .addr_o(pre_adr), .last_o(feat_last),
-    .row_o(feat_row), .row_start_o(row_start), .rsp_cur_o(rsp_is_cur), .rsp_b_o(rsp_b),
-    .rsp_row_last_o(feat_rsp_last));
+    .req_fire_i(req_fire & in_pre), .rsp_fire_i(rsp_fire & in_pre), .addr_o(pre_adr), .len_o(feat_len),
+    .last_o(feat_last), .row_o(feat_row), .row_start_o(row_start), .rsp_cur_o(rsp_is_cur), .rsp_b_o(rsp_b),
+    .rsp_len_o(feat_rsp_len));
   wire rsp_w;   // the response is a weight word (WLOAD, or a prefetch in COMP)
-  top_w_agen #(.BidxW(BidxW), .TileW(TileW)) u_wgen (
+  top_w_agen #(.Words(PortWords), .LenW(LenW), .BidxW(BidxW), .TileW(TileW)) u_wgen (
     .clk_i(clk_i), .rst_ni(rst_ni), .restart_i((in_wl | (in_comp & pf)) & enter_q), .kblk_i(kblk),
     .tile_i(in_comp ? pf_tile : tile_q), .words_i(pk), .w_base_i(w_base), .req_fire_i(wreq_fire),
-    .rsp_fire_i(rsp_fire & rsp_w), .addr_o(wl_adr), .last_o(w_last), .issued_o(w_issued),
-    .wr_bidx_o(w_bidx), .wr_pe_o(w_pe), .done_o(wl_loaded));
+    .rsp_fire_i(rsp_fire & rsp_w), .addr_o(wl_adr), .len_o(w_len), .last_o(w_last), .issued_o(w_issued),
+    .wr_bidx_o(w_bidx), .wr_len_o(w_wr_len), .wr_pe_o(w_pe), .done_o(wl_loaded));
   top_y_agen #(.BidxW(BidxW), .TileW(TileW), .Wpt(Wpt)) u_ygen (
     .clk_i(clk_i), .rst_ni(rst_ni), .restart_i(in_comp & enter_q), .g0_i(g0_q), .gn_i(gn_q), .tile_i(tile_q),
     .tiles_i(tiles), .yprev_base_i(yprev_base), .y_base_i(y_base), .rd_fire_i(yreq_fire),
@@ -213,10 +228,48 @@ module specvla_top #(
     .wr_row_last_o(y_wr_row_last));
 
   // ---- Read responses ---------------------------------------------------------------
-  wire [Lanes-1:0] pp_in_ready;
-  wire [BidxW-1:0] pair_lane = pair_b_q - ((pair_b_q >> LogL) << LogL);
-  wire pair_fire  = pair_v_q & pp_in_ready[pair_lane[LogL > 0 ? LogL-1 : 0 : 0]];
-  assign rd_rsp_ready_o = in_pre ? (rsp_is_cur | !pair_v_q | pair_fire) : (in_wl | in_comp);
+  // Pair j of the pair register goes to lane (pair_b_q + j) mod Lanes; lane l
+  // takes pair (l - pair_b_q) mod Lanes when that is below PortWords and valid.
+  wire [Lanes-1:0]     pp_in_ready;
+  wire [Lanes-1:0]     pp_in_valid;
+  wire [PortWords-1:0] pair_fire;     // pair j leaves this cycle
+  wire [BidxW-1:0]     pair_lane0 = pair_b_q & LMask;
+  wire [Lanes*MemW-1:0]  pp_cur, pp_prev;
+  wire [Lanes*BidxW-1:0] pp_bidx;
+  wire [Lanes-1:0]       pp_last;
+  wire [Lanes-1:0]       lane_fire = pp_in_valid & pp_in_ready;
+  genvar gl, gj;
+  generate
+    for (gl = 0; gl < Lanes; gl = gl + 1) begin : g_pair
+      localparam [BidxW-1:0] LaneB = gl;
+      wire [BidxW-1:0] j = (LaneB - pair_lane0) & LMask;
+      wire [BidxW-1:0] b = pair_b_q + j;
+      if (PortWords > 1) begin : g_w
+        wire [WJ-1:0] jj = j[WJ-1:0];
+        assign pp_in_valid[gl] = (j < PwB) && pair_v_q[jj];
+        assign pp_cur[gl*MemW +: MemW]  = pair_cur_q[jj * MemW +: MemW];
+        assign pp_prev[gl*MemW +: MemW] = pair_prev_q[jj * MemW +: MemW];
+      end else begin : g_1
+        assign pp_in_valid[gl] = (j == {BidxW{1'b0}}) && pair_v_q[0];
+        assign pp_cur[gl*MemW +: MemW]  = pair_cur_q;
+        assign pp_prev[gl*MemW +: MemW] = pair_prev_q;
+      end
+      assign pp_bidx[gl*BidxW +: BidxW] = b;
+      assign pp_last[gl] = ({{(32-BidxW){1'b0}}, b} + Lanes >= kb32);   // the lane's last block of the row
+    end
+    for (gj = 0; gj < PortWords; gj = gj + 1) begin : g_pfire
+      localparam [31:0] JB = gj;
+      if (Lanes > 1) begin : g_l
+        wire [LogL-1:0] lj = pair_lane0[LogL-1:0] + JB[LogL-1:0];   // mod Lanes
+        assign pair_fire[gj] = pair_v_q[gj] & lane_fire[lj];
+      end else begin : g_1
+        assign pair_fire[gj] = pair_v_q[gj] & lane_fire[0];
+      end
+    end
+  endgenerate
+  // the next X_{t-1} response is taken once every pair of the previous one leaves
+  wire pairs_free = ((pair_v_q & ~pair_fire) == {PortWords{1'b0}});
+  assign rd_rsp_ready_o = in_pre ? (rsp_is_cur | pairs_free) : (in_wl | in_comp);
   assign rsp_fire = rd_rsp_valid_i & rd_rsp_ready_o;
   // COMP: which stream each outstanding request belongs to (responses come
   // in request order), 1 = weights
@@ -233,19 +286,11 @@ module specvla_top #(
   wire [Lanes*DataW-1:0]     pp_out_data;
   wire [Lanes*LabelW-1:0]    pp_out_label;
   wire [Lanes*BidxW-1:0]     pp_out_bidx;
-  wire [Lanes-1:0]           pp_in_valid;
-  genvar gl;
-  generate
-    for (gl = 0; gl < Lanes; gl = gl + 1) begin : g_ppv
-      assign pp_in_valid[gl] = pair_v_q & (pair_lane == gl);
-    end
-  endgenerate
 
   preproc #(.Lanes(Lanes)) u_pre (
     .clk_i(clk_i), .rst_ni(rst_ni), .cfg_tz_i(tz), .cfg_th_i(th), .cfg_qm_i(qm), .cfg_qsh_i(qsh),
     .in_valid_i(pp_in_valid), .in_ready_o(pp_in_ready),
-    .in_cur_i({Lanes{pair_cur_q}}), .in_prev_i({Lanes{pair_prev_q}}),
-    .in_bidx_i({Lanes{pair_b_q}}), .in_row_last_i({Lanes{pair_last_q}}),
+    .in_cur_i(pp_cur), .in_prev_i(pp_prev), .in_bidx_i(pp_bidx), .in_row_last_i(pp_last),
     .out_valid_o(pp_out_valid), .out_ready_i({Lanes{1'b1}}), .out_data_o(pp_out_data),
     .out_label_o(pp_out_label), .out_bidx_o(pp_out_bidx), .out_row_last_o(pp_out_row_last));
 
@@ -273,8 +318,10 @@ module specvla_top #(
   wire             wr_bank  = in_comp ? ~bank : bank;
   wire [BidxW-1:0] w_bidx_b = w_bidx + (wr_bank ? bank_off : {BidxW{1'b0}});
   wire [BidxW-1:0] rd_off   = bank ? bank_off : {BidxW{1'b0}};
-  top_weight_buffer #(.Lanes(Lanes), .PePerLine(PePerLine), .Depth(WbDepth), .TileW(TileW)) u_wb (
-    .clk_i(clk_i), .rst_ni(rst_ni), .wr_en_i(rsp_w & rsp_fire), .wr_bidx_i(w_bidx_b), .wr_pe_i(w_pe),
+  top_weight_buffer #(.Lanes(Lanes), .PePerLine(PePerLine), .Depth(WbDepth), .TileW(TileW), .Words(PortWords),
+                      .LenW(LenW)) u_wb (
+    .clk_i(clk_i), .rst_ni(rst_ni), .wr_en_i(rsp_w & rsp_fire), .wr_bidx_i(w_bidx_b), .wr_len_i(w_wr_len),
+    .wr_pe_i(w_pe),
     .wr_data_i(rd_rsp_data_i), .rd_req_i(w_req), .rd_addr_i(w_addr), .rd_data_o(w_data));
 
   wire [Lanes-1:0] line_en;
@@ -304,7 +351,7 @@ module specvla_top #(
   // ---- Output accumulation -----------------------------------------------------------
   top_out_acc #(.PePerLine(PePerLine), .FDepth(YfDepth)) u_acc (
     .clk_i(clk_i), .rst_ni(rst_ni), .refresh_i(refresh), .dy_shift_i(dy_shift),
-    .push_i(in_comp & rsp_fire & !rsp_w), .push_data_i(rd_rsp_data_i), .count_o(yf_cnt),
+    .push_i(in_comp & rsp_fire & !rsp_w), .push_data_i(rd_rsp_data_i[MemW-1:0]), .count_o(yf_cnt),
     .pe_valid_i(pe_out_valid & in_comp), .pe_ready_o(pe_out_ready), .pe_data_i(pe_out_data),
     .wr_valid_o(wr_valid_o), .wr_ready_i(wr_ready_i), .wr_data_o(wr_data_o), .wr_last_o(wr_last));
   assign wr_addr_o = o_adr[AddrW-1:0];
@@ -316,7 +363,7 @@ module specvla_top #(
     .row_beats_i(row_beats), .fit_o(adm_fit), .closed_o(adm_closed), .done_o(lanes_closed));
   // the group ends before row feat_row: it does not fit although every requested row has closed
   wire pre_cut   = in_pre && condensed && !enter_q && !idone_q && row_start && !adm_fit && adm_closed;
-  wire pre_done  = in_pre && !enter_q && idone_q && (os_q == 0) && !pair_v_q && lanes_closed;
+  wire pre_done  = in_pre && !enter_q && idone_q && (os_q == 0) && (pair_v_q == {PortWords{1'b0}}) && lanes_closed;
   wire wl_done   = !enter_q && wl_loaded;
   wire comp_done = in_comp && wr_fire && wr_last && y_wr_row_last;
 
@@ -342,12 +389,18 @@ module specvla_top #(
 
   // ---- Request bookkeeping, pair register, counters ---------------------------------
   wire yrsp_fire = rsp_fire & in_comp & !rsp_w;
+  // pairs of an X_{t-1} response: words 0 .. len - 1
+  reg [PortWords-1:0] len_mask;
+  integer mj;
+  always @* begin
+    for (mj = 0; mj < PortWords; mj = mj + 1) len_mask[mj] = ({{(32-LenW){1'b0}}, feat_rsp_len} > mj);
+  end
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       os_q <= {OsW{1'b0}};  yos_q <= {OsW{1'b0}};
-      idone_q <= 1'b0;  whold_q <= 1'b0;  cur_q <= {MemW{1'b0}};
-      pair_v_q <= 1'b0;  pair_last_q <= 1'b0;  pair_cur_q <= {MemW{1'b0}};
-      pair_prev_q <= {MemW{1'b0}};  pair_b_q <= {BidxW{1'b0}};
+      idone_q <= 1'b0;  whold_q <= 1'b0;  cur_q <= {PW{1'b0}};
+      pair_v_q <= {PortWords{1'b0}};  pair_cur_q <= {PW{1'b0}};
+      pair_prev_q <= {PW{1'b0}};  pair_b_q <= {BidxW{1'b0}};
       cnt_q <= {(NCnt*32){1'b0}};
     end else begin
       // outstanding reads
@@ -382,16 +435,15 @@ module specvla_top #(
       else if (pre_cut || (in_comp && refresh)) idone_q <= 1'b1;
 
       // responses
-      if (pair_fire) pair_v_q <= 1'b0;
+      pair_v_q <= pair_v_q & ~pair_fire;
       if (rsp_fire && in_pre) begin
         if (rsp_is_cur) begin
           cur_q  <= rd_rsp_data_i;
         end else begin
-          pair_v_q    <= 1'b1;
+          pair_v_q    <= len_mask;
           pair_cur_q  <= refresh ? rd_rsp_data_i : cur_q;
-          pair_prev_q <= refresh ? {MemW{1'b0}} : rd_rsp_data_i;
+          pair_prev_q <= refresh ? {PW{1'b0}} : rd_rsp_data_i;
           pair_b_q    <= rsp_b;
-          pair_last_q <= feat_rsp_last;
         end
       end
     end
@@ -417,6 +469,8 @@ module specvla_top #(
   always @(posedge clk_i) begin
     if (bb_ovf) $error("specvla_top: block buffer overflow");
     if (rsp_fire && os_q == 0) $error("specvla_top: read response without a request");
+    if (PortWords < 1 || PortWords > Lanes || (PortWords & (PortWords - 1)) != 0)
+      $error("specvla_top: PortWords = %0d must be a power of two <= Lanes", PortWords);
   end
 `endif
 endmodule

@@ -1,12 +1,16 @@
-// Weight stream of the accelerator top (docs/arch.md "Accelerator top"): the
-// WLOAD phase's read requests for one tile (KBLK x PePerLine words, column m
-// block b at base + m KBLK + b, columns of the tile in order) and the
-// weight-buffer position of each response (block, PE of the tile). last_o
-// marks the tile's last request, issued_o says every request has been
-// taken, done_o says every response has been written. restart_i (the phase's first cycle) rewinds both sides.
+// Weight stream of the accelerator top (docs/arch.md "Accelerator top",
+// "Memory port"): the WLOAD phase's read requests for one tile (KBLK x
+// PePerLine words, column m block b at base + m KBLK + b, columns of the tile
+// in order; each request a run of len = min(Words, KBLK - b) blocks of one
+// column) and the weight-buffer position of each response (first block, PE of
+// the tile, words). last_o marks the tile's last request, issued_o says every
+// request has been taken, done_o says every response has been written.
+// restart_i (the phase's first cycle) rewinds both sides.
 `include "specvla_params.vh"
 
 module top_w_agen #(
+  parameter integer Words = 1,              // PortWords: blocks per request
+  parameter integer LenW  = 1,              // $clog2(Words + 1)
   parameter integer BidxW = `SPECVLA_BIDX_W,
   parameter integer TileW = 12
 ) (
@@ -20,37 +24,51 @@ module top_w_agen #(
   input  wire             req_fire_i,
   input  wire             rsp_fire_i,
   output wire [31:0]      addr_o,
+  output wire [LenW-1:0]  len_o,
   output wire             last_o,
   output wire             issued_o,
   output wire [BidxW-1:0] wr_bidx_o,
+  output wire [LenW-1:0]  wr_len_o,
   output wire [7:0]       wr_pe_o,
   output wire             done_o
 );
+  localparam [31:0] Words32 = Words;
   reg [31:0]      wi_q;      // request: word in the tile
-  reg [31:0]      wn_q;      // responses written
+  reg [BidxW-1:0] ib_q;      // request: block in the column
+  reg [31:0]      wn_q;      // response words written
   reg [7:0]       wp_q;      // response: PE (column) of the tile
-  reg [BidxW-1:0] wb_q;      // response: block
+  reg [BidxW-1:0] wb_q;      // response: first block
 
+  wire [31:0] kb32  = {{(32-BidxW){1'b0}}, kblk_i};
+  wire [31:0] ileft = kb32 - {{(32-BidxW){1'b0}}, ib_q};
+  wire [31:0] rleft = kb32 - {{(32-BidxW){1'b0}}, wb_q};
+  wire [31:0] ilen  = (ileft < Words32) ? ileft : Words32;
+  wire [31:0] rlen  = (rleft < Words32) ? rleft : Words32;
   assign addr_o    = w_base_i + {{(32-TileW){1'b0}}, tile_i} * words_i + wi_q;
-  assign last_o    = (wi_q + 32'd1 == words_i);
+  assign len_o     = ilen[LenW-1:0];
+  assign last_o    = (wi_q + ilen == words_i);
   assign issued_o  = (wi_q == words_i);
   assign wr_bidx_o = wb_q;
+  assign wr_len_o  = rlen[LenW-1:0];
   assign wr_pe_o   = wp_q;
   assign done_o    = (wn_q == words_i);
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      wi_q <= 32'd0;  wn_q <= 32'd0;  wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
+      wi_q <= 32'd0;  ib_q <= {BidxW{1'b0}};  wn_q <= 32'd0;  wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
     end else if (restart_i) begin
-      wi_q <= 32'd0;  wn_q <= 32'd0;  wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
+      wi_q <= 32'd0;  ib_q <= {BidxW{1'b0}};  wn_q <= 32'd0;  wp_q <= 8'd0;  wb_q <= {BidxW{1'b0}};
     end else begin
-      if (req_fire_i) wi_q <= wi_q + 32'd1;
+      if (req_fire_i) begin
+        wi_q <= wi_q + ilen;
+        ib_q <= (ileft <= Words32) ? {BidxW{1'b0}} : ib_q + Words32[BidxW-1:0];
+      end
       if (rsp_fire_i) begin
-        wn_q <= wn_q + 32'd1;
-        if (wb_q == kblk_i - 1'b1) begin
+        wn_q <= wn_q + rlen;
+        if (rleft <= Words32) begin
           wb_q <= {BidxW{1'b0}};
           wp_q <= wp_q + 8'd1;
-        end else wb_q <= wb_q + 1'b1;
+        end else wb_q <= wb_q + Words32[BidxW-1:0];
       end
     end
   end

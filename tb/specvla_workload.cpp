@@ -189,19 +189,21 @@ void print_limits(const wl::Workload& w, const perf::BlockMix& mix, const std::s
              w.steps > 1 ? "step" : "frame", mix_name, 100 * mix.zero, 100 * mix.low, 100 * mix.high, weights, macs, passes,
              passes, mults, w.hw.freq_hz / 1e6, passes / (mults * w.hw.freq_hz), bw / 1e9, w.hw.dram.name, weights / bw,
              2 * weights / bw);
-  // The floor this RTL's memory port sets (docs/arch.md "Top v2"): one
-  // 64-byte word per cycle, whatever --ports says, so the 16-bit weights
-  // alone take weights x 2 B / (64 B x f) even if every other cycle overlapped.
-  const double port_bw = param::MEM_W / 8.0 * w.hw.freq_hz;
+  // The floor this RTL's memory port sets (docs/arch.md "Memory port"): one
+  // request of PortWords 64-byte words per cycle, whatever --ports says, so
+  // the 16-bit weights alone take weights x 2 B / (64 W B x f) even if every
+  // other cycle overlapped and the DRAM were faster.
+  const int rtl_bytes = w.hw.top.port_words * param::MEM_W / 8;
+  const double port_bw = static_cast<double>(rtl_bytes) * w.hw.freq_hz;
   const double compute_s = passes / (mults * w.hw.freq_hz);
   const double wport_s = 2 * weights / port_bw;
   const double need = 2 * weights / (1.15 * compute_s) / port_bw;
-  fmt::print("port floor of this RTL (one {}-byte word per cycle = {:.1f} GB/s): the 16-bit weights alone take {:.4g} s = "
-             "{:.2f} x the compute bound; a {} within 1.15 x the compute bound needs the weights streamed at {:.1f} GB/s "
-             "= {:.2f} words per cycle, overlapped with compute{}\n",
-             param::MEM_W / 8, port_bw / 1e9, wport_s, wport_s / compute_s, w.steps > 1 ? "step" : "frame",
+  fmt::print("port floor of this RTL (one request of PortWords = {} x 64 B per cycle = {:.1f} GB/s): the 16-bit weights alone take "
+             "{:.4g} s = {:.2f} x the compute bound; a {} within 1.15 x the compute bound needs the weights streamed at {:.1f} "
+             "GB/s = {:.2f} x that, overlapped with compute{}\n",
+             w.hw.top.port_words, port_bw / 1e9, wport_s, wport_s / compute_s, w.steps > 1 ? "step" : "frame",
              2 * weights / (1.15 * compute_s) / 1e9, need,
-             need > 1 ? ": NOT reachable with this port, at any DRAM" : "");
+             need > 1 ? ": NOT reachable with this port and DRAM" : "");
 }
 
 // --budget-kb: every split of an on-chip budget between the weight buffer
@@ -330,15 +332,18 @@ void print_dse(const wl::Workload& w, const DseOpts& o) {
 void print_memory(const perf::HwConfig& hw) {
   bool clipped = false;
   const perf::DramConfig e = hw.effective_dram(&clipped);
-  fmt::print("memory: DRAM {} sustains {:.1f} B/cycle = {:.1f} GB/s (latency {} cycles; {}); port {} x {} B = {:.1f} GB/s{}\n",
+  const int rtl_bytes = hw.top.port_words * param::MEM_W / 8;
+  fmt::print("memory: DRAM {} sustains {:.1f} B/cycle = {:.1f} GB/s (latency {} cycles; {}); port {} x {} B = {:.1f} GB/s "
+             "(RTL PortWords = {}: {} B per request){}\n",
              hw.dram.name, hw.dram.bytes_per_cycle, hw.dram.bytes_per_cycle * hw.freq_hz / 1e9, hw.dram.latency,
-             hw.dram.source, hw.port.count, hw.port.width_bytes, hw.port.bytes_per_cycle() * hw.freq_hz / 1e9,
+             hw.dram.source, hw.port.count, hw.port_width(), hw.port_bytes_per_cycle() * hw.freq_hz / 1e9,
+             hw.top.port_words, rtl_bytes,
              clipped ? fmt::format(": CLIPPED to the port's {:.1f} GB/s (--clip; {} ports would carry it)",
                                    e.bytes_per_cycle * hw.freq_hz / 1e9, hw.ports_needed())
                      : "");
-  if (hw.port.count > 1 || hw.port.width_bytes > 64)
-    fmt::print("  note: the RTL (rtl/specvla_top.v) has one 64-byte port and issues at most one word per cycle; more port "
-               "bandwidth only lifts the bound here, not the modelled time\n");
+  if (hw.port_bytes_per_cycle() > rtl_bytes)
+    fmt::print("  note: the RTL (rtl/specvla_top.v) issues at most one request of {} words ({} B) per cycle; more port "
+               "bandwidth only lifts the bound here, not the modelled time\n", hw.top.port_words, rtl_bytes);
 }
 
 perf::BlockMix generator_mix(const wl::Workload& w, int64_t k) {

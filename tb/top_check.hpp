@@ -36,7 +36,7 @@ inline void check_counters(const RunResult& r, const StepResult& ref, const Laye
 // sampled to a standard error of 0.5 %, sample_cycles).
 inline double check_perf_cycles(double rtl, double rtl_sd, const StepResult& ref, const LayerRegs& regs,
                                 const TopConfig& c, const MemTiming& mt, uint64_t seed, const std::string& tag,
-                                int64_t real_cols = -1, double tol = 0.02) {
+                                int64_t real_cols = -1, double tol = 0.02, const uint32_t* phases = nullptr) {
   const perf::HwConfig hw = hw_of(c, mt);
   const perf::BeatCounts bc = perf::beat_counts(ref.streams, ref.qr, c.lanes);
   const perf::LayerTiming lt = perf::layer_timing(regs, real_cols > 0 ? real_cols : regs.tiles * c.pe_per_line, bc, hw);
@@ -46,6 +46,11 @@ inline double check_perf_cycles(double rtl, double rtl_sd, const StepResult& ref
   fmt::print("[perf] {} seed {}: rtl {:.1f} model {} (pre {} wload {} comp {}){} err {:+.2f}%\n", tag, seed, rtl,
              lt.cycles, lt.pre_cycles, lt.wload_cycles, lt.comp_cycles, spread, 100 * err);
   EXPECT_LE(std::abs(err), tol) << tag << " seed " << seed << ": " << describe(regs);
+  if (phases) {  // deterministic memory: every phase counter to the cycle as well
+    EXPECT_EQ(lt.pre_cycles, static_cast<int64_t>(phases[0])) << tag << " seed " << seed << ": PRE cycles";
+    EXPECT_EQ(lt.wload_cycles, static_cast<int64_t>(phases[1])) << tag << " seed " << seed << ": WLOAD cycles";
+    EXPECT_EQ(lt.comp_cycles, static_cast<int64_t>(phases[2])) << tag << " seed " << seed << ": COMP cycles";
+  }
   return err;
 }
 
@@ -54,7 +59,8 @@ inline double check_perf(const RunResult& r, const StepResult& ref, const LayerR
                          int64_t real_cols = -1, double tol = 0.0) {
   fmt::print("[perf] {} seed {}: rtl phases pre {} wload {} comp {}\n", tag, seed, r.cnt[PRE_CYC], r.cnt[WLOAD_CYC],
              r.cnt[COMP_CYC]);
-  return check_perf_cycles(r.cnt[CYCLES], 0.0, ref, regs, c, mt, seed, tag, real_cols, tol);
+  const uint32_t phases[3] = {r.cnt[PRE_CYC], r.cnt[WLOAD_CYC], r.cnt[COMP_CYC]};
+  return check_perf_cycles(r.cnt[CYCLES], 0.0, ref, regs, c, mt, seed, tag, real_cols, tol, tol == 0.0 ? phases : nullptr);
 }
 
 // One random layer case on the RTL, checked completely: Y_t bit-exact and the

@@ -18,6 +18,13 @@ inline TopConfig l2p4_config() {
   return c;
 }
 
+// Vtop_l2p4w2: the l2p4 top with a two-word memory port (PortWords = 2).
+inline TopConfig l2p4w2_config() {
+  TopConfig c = l2p4_config();
+  c.port_words = 2;
+  return c;
+}
+
 // Vtop_l2p10: 2 lanes x 10 PEs (two output words per row), tight buffers.
 inline TopConfig l2p10_config() {
   TopConfig c;

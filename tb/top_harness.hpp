@@ -146,11 +146,17 @@ class TopHarness {
   }
 
  private:
-  static void set_word(VlWide<16>& dst, const Word& w) {
-    for (int i = 0; i < 8; ++i) {
-      dst[2 * i] = static_cast<uint32_t>(w[i]);
-      dst[2 * i + 1] = static_cast<uint32_t>(w[i] >> 32);
-    }
+  // The response: the request's len words, then (words beyond len are don't
+  // care, docs/arch.md "Memory port") a poison pattern up to the port's width.
+  template <class Wide>
+  void set_words(Wide& dst, const std::vector<Word>& ws) const {
+    for (int j = 0; j < cfg_.port_words; ++j)
+      for (int i = 0; i < 8; ++i) {
+        const uint64_t v = j < static_cast<int>(ws.size()) ? ws[static_cast<size_t>(j)][static_cast<size_t>(i)]
+                                                           : 0xdead'beef'0bad'f00dull ^ static_cast<uint64_t>(j * 8 + i);
+        dst[16 * j + 2 * i] = static_cast<uint32_t>(v);
+        dst[16 * j + 2 * i + 1] = static_cast<uint32_t>(v >> 32);
+      }
   }
   static Word get_word(const VlWide<16>& src) {
     Word w{};
@@ -171,10 +177,15 @@ class TopHarness {
     m.rd_req_ready_i = mem.req_ready(c);
     const bool rv = mem.rsp_valid(c);
     m.rd_rsp_valid_i = rv;
-    if (rv) set_word(m.rd_rsp_data_i, mem.rsp_data());
+    if (rv) set_words(m.rd_rsp_data_i, mem.rsp_data());
     m.wr_ready_i = mem.wr_ready();
     dut_.eval();
-    if (m.rd_req_valid_o && m.rd_req_ready_i) mem.on_req(m.rd_req_addr_o, c);
+    if (m.rd_req_valid_o && m.rd_req_ready_i) {
+      const int len = static_cast<int>(m.rd_req_len_o);
+      if (len < 1 || len > cfg_.port_words)
+        throw std::runtime_error(fmt::format("top: read request length {} outside 1 .. {} (cycle {})", len, cfg_.port_words, c));
+      mem.on_req(m.rd_req_addr_o, len, c);
+    }
     if (rv && m.rd_rsp_ready_o) mem.on_rsp();
     if (m.wr_valid_o && m.wr_ready_i) mem.on_wr(m.wr_addr_o, get_word(m.wr_data_o));
     dut_.tick();

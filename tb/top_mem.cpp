@@ -83,7 +83,9 @@ bool Memory::wr_ready() {
 }
 bool Memory::rsp_valid(uint64_t cycle) {
   if (pending_.empty() || pending_.front().due > cycle || coin(t_.rsp_gap)) return false;
-  head_ = read(pending_.front().addr);
+  const Pending& h = pending_.front();
+  head_.resize(static_cast<size_t>(h.len));
+  for (int j = 0; j < h.len; ++j) head_[static_cast<size_t>(j)] = read(h.addr + static_cast<uint32_t>(j));
   return true;
 }
 

@@ -1,7 +1,7 @@
 // Memory model that serves the accelerator top's memory port in the tests
-// (docs/arch.md "Accelerator top", memory port protocol): 512-bit words at
-// word addresses, a fixed read latency, a bandwidth limit on read requests
-// (perf::BandwidthGate, the rule the performance model uses), random wait
+// (docs/arch.md "Memory port"): requests of len consecutive 512-bit words at
+// word addresses, a fixed read latency, a bandwidth limit on read requests in
+// bytes (perf::BandwidthGate, the rule the performance model uses), random wait
 // states on the request and write channels and random gaps in the response
 // stream. The same object holds
 // the layer images (X_t, X_{t-1}, W, Y_{t-1}) and receives Y_t.
@@ -11,6 +11,7 @@
 #include <deque>
 #include <random>
 #include <unordered_map>
+#include <vector>
 
 #include "specvla/pe_array.hpp"
 #include "specvla/perf_model.hpp"
@@ -23,7 +24,7 @@ using Word = std::array<uint64_t, 8>;  // 512 bits, little-endian 64-bit limbs
 
 struct MemTiming {
   int latency = 4;          // cycles from request handshake to the earliest response
-  double bytes_per_cycle = 64;  // read bandwidth (64: one word per cycle, no limit)
+  double bytes_per_cycle = 64;  // read bandwidth (64: one word per cycle; no limit for one-word requests)
   double req_stall = 0.0;   // probability that rd_req_ready is low in a cycle
   double rsp_gap = 0.0;     // probability that a due response is withheld in a cycle
   double wr_stall = 0.0;    // probability that wr_ready is low in a cycle
@@ -57,21 +58,26 @@ class Memory {
   // ---- port, one call per cycle ----------------------------------------------
   // Before eval: values to drive this cycle.
   bool req_ready(uint64_t cycle);
-  bool rsp_valid(uint64_t cycle);  // also latches the head for rsp_data()
-  const Word& rsp_data() const { return head_; }
+  bool rsp_valid(uint64_t cycle);  // also latches the head's words for rsp_data()
+  const std::vector<Word>& rsp_data() const { return head_; }
   bool wr_ready();
   // After eval, before the clock edge: the handshakes of this cycle.
-  void on_req(uint32_t addr, uint64_t cycle) {
-    pending_.push_back({addr, cycle + t_.latency});
-    gate_.take(static_cast<int64_t>(cycle));
+  void on_req(uint32_t addr, int len, uint64_t cycle) {
+    pending_.push_back({addr, len, cycle + t_.latency});
+    gate_.take(static_cast<int64_t>(cycle), len);
+    ++requests_;
+    req_words_ += static_cast<uint64_t>(len);
   }
   void on_rsp() { pending_.pop_front(); }
   void on_wr(uint32_t addr, const Word& w) { mem_[addr] = w; ++writes_; }
   uint64_t writes() const { return writes_; }
+  uint64_t requests() const { return requests_; }    // read requests taken
+  uint64_t req_words() const { return req_words_; }  // words they asked for
 
  private:
   struct Pending {
     uint32_t addr;
+    int len;
     uint64_t due;
   };
   bool coin(double p) { return p > 0 && std::uniform_real_distribution<double>(0, 1)(rng_) < p; }
@@ -80,8 +86,9 @@ class Memory {
   perf::BandwidthGate gate_;
   std::unordered_map<uint32_t, Word> mem_;
   std::deque<Pending> pending_;
-  Word head_{};
+  std::vector<Word> head_;
   uint64_t writes_ = 0;
+  uint64_t requests_ = 0, req_words_ = 0;
   uint64_t wr_polls_ = 0;  // wr_ready() calls (one per cycle), for wr_hold
 };
 

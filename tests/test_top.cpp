@@ -9,6 +9,7 @@
 
 #include "Vtop_l2p10.h"
 #include "Vtop_l2p4.h"
+#include "Vtop_l2p4w2.h"
 #include "specvla/perf_model.hpp"
 #include "top_check.hpp"
 #include "top_configs.hpp"
@@ -29,6 +30,11 @@ struct Cfg<Vtop_l2p4> {
   static constexpr const char* name = "top_l2p4";
 };
 template <>
+struct Cfg<Vtop_l2p4w2> {
+  static TopConfig get() { return top::tb::l2p4w2_config(); }
+  static constexpr const char* name = "top_l2p4w2";
+};
+template <>
 struct Cfg<Vtop_l2p10> {
   static TopConfig get() { return top::tb::l2p10_config(); }
   static constexpr const char* name = "top_l2p10";
@@ -36,11 +42,12 @@ struct Cfg<Vtop_l2p10> {
 
 template <class V>
 class Top : public ::testing::Test {};
-using Configs = ::testing::Types<Vtop_l2p4, Vtop_l2p10>;
+using Configs = ::testing::Types<Vtop_l2p4, Vtop_l2p10, Vtop_l2p4w2>;
 TYPED_TEST_SUITE(Top, Configs);
 
-// Random layers under three memories: ideal (latency 1..12), bandwidth
-// limited (8..64 bytes per cycle, latency 1..40: the performance model's DRAM
+// Random layers under three memories: ideal (latency 1..12; 64 bytes per
+// cycle per word of the port: never limits), bandwidth limited (8 .. 64 x
+// PortWords bytes per cycle, latency 1..40: the performance model's DRAM
 // model), noisy (random wait states on every channel). Y_t bit-exact in every
 // run; the performance model's cycles equal to the RTL's on the deterministic
 // memories. Under the noisy memory a layer's cycles are a random variable:
@@ -59,9 +66,10 @@ void random_layers(uint64_t base, Mem kind) {
     MemTiming mt;
     mt.seed = seed;
     mt.latency = std::uniform_int_distribution<int>(1, 12)(rng);
+    mt.bytes_per_cycle = 64.0 * c.port_words;
     if (kind == Mem::Bandwidth) {
       mt.latency = std::uniform_int_distribution<int>(1, 40)(rng);
-      mt.bytes_per_cycle = std::uniform_real_distribution<double>(8, 64)(rng);
+      mt.bytes_per_cycle = std::uniform_real_distribution<double>(8, 64.0 * c.port_words)(rng);
     }
     if (kind == Mem::Noisy) {
       mt.req_stall = 0.3;
@@ -270,6 +278,66 @@ TEST(TopDirected, SmallLayerPhaseCycles) {
   EXPECT_EQ(res.cnt[PRE_CYC], 19u);
   EXPECT_EQ(res.cnt[WLOAD_CYC], 14u);
   check_perf(res, ref, r, c, MemTiming{}, 0, "directed_small");
+}
+
+// A two-word port (Vtop_l2p4w2): 3 rows x 3 blocks -> 8 columns (2 tiles),
+// group outer, without and with OVERLAP. Every stream ends inside a wide
+// word (KBLK odd): per row X_t and X_{t-1} runs of 2 + 1 blocks (4 requests,
+// 6 words), per tile and column 2 + 1 weight blocks (2 requests, 3 words),
+// one word per Y_{t-1} request. The memory counts what it was asked for
+// (independent of the model); Y_t bit-exact, cycles and phases equal to the
+// model's on a fixed-latency and on a bandwidth-limited memory.
+TEST(TopDirected, TwoWordPortRequests) {
+  const TopConfig c = Cfg<Vtop_l2p4w2>::get();
+  ASSERT_EQ(c.port_words, 2);
+  const int rows = 3, kb = 3, cols = 8;
+  std::mt19937_64 rng(4242);
+  std::uniform_int_distribution<int> x(-300, 300), wv(-7, 7);
+  FeatMat cur(rows, kb * param::BLOCK), prev(rows, kb * param::BLOCK);
+  for (int n = 0; n < rows; ++n)
+    for (int e = 0; e < kb * param::BLOCK; ++e) {
+      prev(n, e) = static_cast<int16_t>(x(rng));
+      cur(n, e) = static_cast<int16_t>(prev(n, e) + x(rng) / 4);
+    }
+  pe::WeightMat w(kb * param::BLOCK, cols);
+  for (int i = 0; i < w.rows(); ++i)
+    for (int m = 0; m < cols; ++m) w(i, m) = static_cast<int16_t>(wv(rng));
+  PreprocConfig pp;
+  pp.tz = 40;
+  pp.th = 400;
+  pp.qm = 1;
+  pp.qsh = 2;
+  for (bool ovl : {false, true}) {
+    TopConfig cc = c;
+    cc.overlap_tiles = ovl;
+    LayerRegs r = make_regs(rows, kb, cols, pp, 0, false, cc);
+    r.tile_outer = false;
+    ASSERT_EQ(r.tiles, 2);
+    ASSERT_EQ(r.overlap, ovl);
+    const YMat yp = YMat::Constant(rows, cols, 5);
+    const auto wp = pad_weights(w, kb, r.tiles, c);
+    const auto ref = layer_step(cur, prev, wp, yp, r, c);
+    for (double bpc : {128.0, 45.0}) {
+      MemTiming mt;
+      mt.latency = 7;
+      mt.bytes_per_cycle = bpc;
+      const std::string name = fmt::format("top_l2p4w2_requests_ovl{}_{:.0f}", ovl, bpc);
+      TopHarness<Vtop_l2p4w2> h(name, c);
+      Memory mem(mt);
+      const RunResult res = h.run_layer(mem, cur, prev, wp, yp, r);
+      ASSERT_FALSE(res.err);
+      EXPECT_EQ(first_mismatch(res.y, ref.y), "") << name;
+      const int64_t groups = static_cast<int64_t>(perf::row_groups(r, c, perf::beat_counts(ref.streams, ref.qr, c.lanes)).size());
+      ASSERT_EQ(groups, 1) << name;
+      // one group: PRE once; weights once per tile; Y_{t-1} one word per row and tile
+      const uint64_t want_req = rows * 4 + r.tiles * c.pe_per_line * 2 + rows * r.tiles * c.words_per_tile();
+      const uint64_t want_words = rows * 6 + r.tiles * c.pe_per_line * 3 + rows * r.tiles * c.words_per_tile();
+      EXPECT_EQ(mem.requests(), want_req) << name;
+      EXPECT_EQ(mem.req_words(), want_words) << name;
+      check_counters(res, ref, r, c, 0);
+      check_perf(res, ref, r, c, mt, 0, name);
+    }
+  }
 }
 
 // Condensed groups (CTRL.CONDENSED): 12 rows x 8 blocks -> 8 columns, every

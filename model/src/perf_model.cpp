@@ -36,12 +36,24 @@ class Waits {
 
 // The bandwidth gate with the channel's wait states: the cycle in which a
 // request that is ready from cycle `ready` is accepted.
-double accept(BandwidthGate& g, double ready, Waits& w) {
+double accept(BandwidthGate& g, double ready, Waits& w, int words = 1) {
   double c = std::max(ready, static_cast<double>(g.earliest()));
   c += w.req();
-  g.take(static_cast<int64_t>(std::ceil(c)));
+  g.take(static_cast<int64_t>(std::ceil(c)), words);
   return c;
 }
+
+// The requests of a stream that reads `units` rows (features) or columns
+// (weights) of kb blocks in runs of at most w consecutive blocks (the RTL's
+// PortWords, docs/arch.md "Memory port"), `per` requests per run (X_t and
+// X_{t-1}: 2). Request i reads len(i) words.
+struct Runs {
+  int kb = 1, w = 1, per = 1;
+  int64_t units = 0;
+  int64_t runs() const { return (kb + w - 1) / w; }
+  int64_t count() const { return units * runs() * per; }
+  int len(int64_t i) const { return static_cast<int>(std::min<int64_t>(w, kb - (i / per) % runs() * w)); }
+};
 
 // One phase's view of the memory port's bandwidth gate. The testbench's gate
 // runs on across phases; a phase sees the previous one's state through
@@ -69,8 +81,9 @@ PhaseIo phase_end(const BandwidthGate& g, double cycles, double gate_in) {
 // is told the cycle it was. Returns the cycle of the last response.
 // `admit(i, ready)` may delay word i's request (the condensed row admission).
 template <class Hold, class Took, class Admit>
-double stream_draw(int64_t n, const DramConfig& d, int max_out, BandwidthGate& gate, Waits& w, Hold hold, Took took,
+double stream_draw(const Runs& rq, const DramConfig& d, int max_out, BandwidthGate& gate, Waits& w, Hold hold, Took took,
                    Admit admit) {
+  const int64_t n = rq.count();
   if (n <= 0) return 0;
   std::vector<double> rsp(static_cast<size_t>(std::min<int64_t>(max_out, n)), 0.0);  // ring: response of i - max_out
   double req_prev = 0, rsp_prev = 0;
@@ -78,21 +91,21 @@ double stream_draw(int64_t n, const DramConfig& d, int max_out, BandwidthGate& g
     double ready = i == 0 ? 1.0 : req_prev + 1;
     const size_t slot = static_cast<size_t>(i % max_out);
     if (i >= max_out) ready = std::max(ready, rsp[slot] + 1);
-    req_prev = accept(gate, admit(i, ready), w);
+    req_prev = accept(gate, admit(i, ready), w, rq.len(i));
     rsp_prev = hold(i, std::max(req_prev + d.latency, rsp_prev + 1)) + w.rsp();
     took(i, rsp_prev);
     rsp[slot] = rsp_prev;
   }
   return rsp_prev;
 }
-double stream_end_draw(int64_t n, const DramConfig& d, int max_out, BandwidthGate& gate, Waits& w) {
-  return stream_draw(n, d, max_out, gate, w, [](int64_t, double t) { return t; }, [](int64_t, double) {},
+double stream_end_draw(const Runs& rq, const DramConfig& d, int max_out, BandwidthGate& gate, Waits& w) {
+  return stream_draw(rq, d, max_out, gate, w, [](int64_t, double t) { return t; }, [](int64_t, double) {},
                      [](int64_t, double t) { return t; });
 }
 
 // The per-(group, tile) part of the model, from per-row per-lane beats
-// beats[r][l]. Returns the COMP cycles. pf_words > 0: the COMP prefetches
-// that many weight words of the next tile (CTRL.OVERLAP) on the same port.
+// beats[r][l]. Returns the COMP cycles. pf.count() > 0: the COMP prefetches
+// the next tile's weights (CTRL.OVERLAP) on the same port, in those requests.
 // The RTL presents a weight request only in a cycle in which Y_{t-1} does not
 // request, and holds a presented one until it is taken: the two streams merge
 // in the order of the cycle from which each request is ready (ties to
@@ -103,7 +116,8 @@ double stream_end_draw(int64_t n, const DramConfig& d, int max_out, BandwidthGat
 // is written and the cycle after the last weight word is in, whichever is
 // later; the cycles after the outputs are the `tail`.
 PhaseIo comp_cycles(const std::vector<std::vector<double>>& beats, const top::TopConfig& c, const DramConfig& d,
-                    bool refresh, Waits& wt, double gate_in, int64_t pf_words = 0) {
+                    bool refresh, Waits& wt, double gate_in, const Runs& pf = Runs{}) {
+  const int64_t pf_reqs = pf.count();
   const int rows = static_cast<int>(beats.size());
   const int lanes = c.lanes, wpt = c.words_per_tile();
   const double P = c.pe_per_line;
@@ -121,21 +135,21 @@ PhaseIo comp_cycles(const std::vector<std::vector<double>>& beats, const top::To
   int64_t k = 0;
   double rsp_prev = 0;
   auto slot_free = [&](double ready) { return k >= c.max_out ? std::max(ready, ring[static_cast<size_t>(k % c.max_out)] + 1) : ready; };
-  auto issue = [&](double ready) {
-    const double acc = accept(gate, ready, wt);
+  auto issue = [&](double ready, int words) {
+    const double acc = accept(gate, ready, wt, words);
     rsp_prev = std::max(acc + d.latency, rsp_prev + 1) + wt.rsp();
     ring[static_cast<size_t>(k % c.max_out)] = rsp_prev;
     ++k;
     return acc;
   };
-  // the prefetch: weight words issued before a Y_{t-1} request ready from `limit`
+  // the prefetch: weight requests issued before a Y_{t-1} request ready from `limit`
   int64_t wi = 0;
   double w_ready = 1, w_rsp_last = 0;
   auto pump = [&](double limit) {
-    while (wi < pf_words) {
+    while (wi < pf_reqs) {
       const double r = slot_free(w_ready);
       if (!(r < slot_free(limit))) break;
-      w_ready = issue(r) + 1;
+      w_ready = issue(r, pf.len(wi)) + 1;
       w_rsp_last = rsp_prev;
       ++wi;
     }
@@ -148,7 +162,7 @@ PhaseIo comp_cycles(const std::vector<std::vector<double>>& beats, const top::To
     if (yi >= yslots) ready = std::max(ready, wtime[static_cast<size_t>(yi - yslots)] + 1);
     ++yi;
     pump(ready);
-    yreq_prev = issue(slot_free(ready));
+    yreq_prev = issue(slot_free(ready), 1);
     w_ready = std::max(w_ready, yreq_prev + 1);  // no weight request is presented while Y_{t-1} waits
     return rsp_prev + 1;
   };
@@ -177,7 +191,7 @@ PhaseIo comp_cycles(const std::vector<std::vector<double>>& beats, const top::To
   }
   pump(std::numeric_limits<double>::infinity());
   const double outs = std::ceil(wlast.back()) + 1;
-  const double end = pf_words > 0 ? std::max(outs, std::ceil(w_rsp_last) + 2) : outs;
+  const double end = pf_reqs > 0 ? std::max(outs, std::ceil(w_rsp_last) + 2) : outs;
   PhaseIo io = phase_end(gate, end, gate_in);
   io.tail = end - outs;
   return io;
@@ -191,10 +205,10 @@ PhaseIo comp_cycles(const std::vector<std::vector<double>>& beats, const top::To
 // refresh frames with fewer blocks per row than 2 x lanes).
 // A condensed group that ends because its next row does not fit (cut) ends one
 // cycle later: the top sees every lane closed, then ends the requests.
-PhaseIo pre_cycles(int64_t words, double p_last_high, bool cut, const DramConfig& d, int max_out, Waits& w,
+PhaseIo pre_cycles(const Runs& rq, double p_last_high, bool cut, const DramConfig& d, int max_out, Waits& w,
                    double gate_in) {
   BandwidthGate gate = phase_gate(d, gate_in);
-  const double r = stream_end_draw(words, d, max_out, gate, w);
+  const double r = stream_end_draw(rq, d, max_out, gate, w);
   return phase_end(gate, r + 7 + std::round(p_last_high) + (cut ? 1 : 0), gate_in);
 }
 
@@ -220,10 +234,12 @@ struct Admission {
   int row_beats = 0;  // worst-case beats of one row per lane (2 ceil(KBLK / lanes))
   bool cut = false;   // the group ends because its next row does not fit
 };
-PhaseIo pre_exact(const uint8_t* cls, int64_t rows, int kb, int lanes, bool refresh, const DramConfig& d, int max_out,
-                  Waits& w, double gate_in, const Admission* adm = nullptr) {
+PhaseIo pre_exact(const uint8_t* cls, int64_t rows, int kb, int lanes, int port_words, bool refresh, const DramConfig& d,
+                  int max_out, Waits& w, double gate_in, const Admission* adm = nullptr) {
   constexpr size_t CREDITS = 5;
   const int wpb = refresh ? 1 : 2;
+  const Runs rq{kb, port_words, wpb, rows};
+  const int64_t runs = rq.runs();
   struct Lane {
     std::vector<double> busy;  // the cycle up to which each block in the lane holds a credit
     double last_beat = -1e300, close = 0;
@@ -231,15 +247,13 @@ PhaseIo pre_exact(const uint8_t* cls, int64_t rows, int kb, int lanes, bool refr
     std::vector<int64_t> cum{0}; // beats of the first k rows
   };
   std::vector<Lane> ln(static_cast<size_t>(lanes));
-  double fire_prev = 0;  // the previous pair left the pair register in this cycle
+  double fire_prev = 0;  // the previous response's last pair left the pair register in this cycle
   BandwidthGate gate = phase_gate(d, gate_in);
   auto hold = [&](int64_t i, double due) { return (i % wpb == wpb - 1) ? std::max(due, fire_prev) : due; };
-  auto took = [&](int64_t i, double t) {
-    if (i % wpb != wpb - 1) return;
-    const int64_t j = i / wpb;
+  // block j (row-major over the group) enters its lane from cycle x at the earliest
+  auto enter = [&](int64_t j, double x) {
     const int b = static_cast<int>(j % kb);
     Lane& L = ln[static_cast<size_t>(b % lanes)];
-    double x = t + 1;  // the pair register holds the block from the cycle after its response
     auto drop = [&]() {
       L.busy.erase(std::remove_if(L.busy.begin(), L.busy.end(), [&](double e) { return e < x; }), L.busy.end());
     };
@@ -250,17 +264,17 @@ PhaseIo pre_exact(const uint8_t* cls, int64_t rows, int kb, int lanes, bool refr
       x = e[CREDITS - 1] + 1;
       drop();
     }
-    fire_prev = x;
     const auto c = static_cast<BlockClass>(cls[j]);
     const bool last = b + lanes >= kb;
     if (c == BlockClass::Zero && !last) {
       L.busy.push_back(x + 3);  // dropped at S3
-      return;
+      return x;
     }
     const double o = std::max(x + 4, L.last_beat + 1);
     L.last_beat = o + (c == BlockClass::High ? 1 : 0);
     L.busy.push_back(L.last_beat);
     if (last) L.close = L.last_beat;
+    return x;
   };
   // beats of row n in lane l (payload beats, + the marker of a zero last block)
   auto row_beats = [&](int64_t n, int l) {
@@ -271,20 +285,29 @@ PhaseIo pre_exact(const uint8_t* cls, int64_t rows, int kb, int lanes, bool refr
     }
     return v;
   };
-  auto took_rows = [&](int64_t i, double t) {
-    took(i, t);
+  // The response that completes a run's pairs (its X_{t-1} words; every
+  // response in a refresh frame) fills the pair register the next cycle; each
+  // of its len(i) pairs leaves for its own lane (distinct lanes), the register
+  // is free once the last has left.
+  auto took = [&](int64_t i, double t) {
     if (i % wpb != wpb - 1) return;
-    const int64_t j = i / wpb;
-    const int b = static_cast<int>(j % kb);
-    if (b + lanes < kb) return;  // not the lane's last block of the row
-    Lane& L = ln[static_cast<size_t>(b % lanes)];
-    L.closes.push_back(L.close);
-    L.cum.push_back(L.cum.back() + row_beats(j / kb, b % lanes));
+    const int64_t run = i / wpb, n = run / runs;
+    const int b0 = static_cast<int>(run % runs) * port_words;
+    double free = t + 1;
+    for (int q = 0; q < rq.len(i); ++q) free = std::max(free, enter(n * kb + b0 + q, t + 1));
+    fire_prev = free;
+    for (int q = 0; q < rq.len(i); ++q) {
+      const int b = b0 + q;
+      if (b + lanes < kb) continue;  // not the lane's last block of the row
+      Lane& L = ln[static_cast<size_t>(b % lanes)];
+      L.closes.push_back(L.close);
+      L.cum.push_back(L.cum.back() + row_beats(n, b % lanes));
+    }
   };
-  const int64_t row_words = int64_t{kb} * wpb;
+  const int64_t row_reqs = runs * wpb;
   auto admit = [&](int64_t i, double ready) {
-    if (!adm || i % row_words != 0 || i == 0) return ready;
-    const int64_t j = i / row_words;
+    if (!adm || i % row_reqs != 0 || i == 0) return ready;
+    const int64_t j = i / row_reqs;
     for (int l = 0; l < lanes && l < kb; ++l) {
       const Lane& L = ln[static_cast<size_t>(l)];
       int64_t k = 0;
@@ -293,15 +316,15 @@ PhaseIo pre_exact(const uint8_t* cls, int64_t rows, int kb, int lanes, bool refr
     }
     return ready;
   };
-  stream_draw(rows * row_words, d, max_out, gate, w, hold, took_rows, admit);
+  stream_draw(rq, d, max_out, gate, w, hold, took, admit);
   double end = 0;
   for (const Lane& L : ln) end = std::max(end, L.close);
   return phase_end(gate, end + 2 + (adm && adm->cut ? 1 : 0), gate_in);
 }
 
-PhaseIo wload_cycles(int64_t words, const DramConfig& d, int max_out, Waits& w, double gate_in) {
+PhaseIo wload_cycles(const Runs& rq, const DramConfig& d, int max_out, Waits& w, double gate_in) {
   BandwidthGate gate = phase_gate(d, gate_in);
-  const double r = stream_end_draw(words, d, max_out, gate, w);
+  const double r = stream_end_draw(rq, d, max_out, gate, w);
   return phase_end(gate, r + 2, gate_in);
 }
 
@@ -537,18 +560,18 @@ constexpr double GATE_EPS = 1e-6;  // float slack in the gate's comparisons
 BandwidthGate::BandwidthGate(double bytes_per_cycle, int word_bytes) {
   if (!std::isfinite(bytes_per_cycle) || !(bytes_per_cycle > 0) || word_bytes < 1)
     throw std::invalid_argument(fmt::format("bandwidth gate: {} bytes per cycle must be a positive number", bytes_per_cycle));
-  iv_ = std::max(1.0, static_cast<double>(word_bytes) / bytes_per_cycle);
+  word_iv_ = static_cast<double>(word_bytes) / bytes_per_cycle;
 }
 int64_t BandwidthGate::earliest() const {
   return started_ ? static_cast<int64_t>(std::ceil(next_ - GATE_EPS)) : std::numeric_limits<int64_t>::min();
 }
-void BandwidthGate::take(int64_t cycle) {
+void BandwidthGate::take(int64_t cycle, int words) {
   // A word taken as soon as the gate allowed it (less than a cycle after
   // next) keeps the fraction: back-to-back words average 64 / B cycles. A
   // word after a longer gap restarts the schedule: the next one waits a full
   // interval, none goes early.
   const double c = static_cast<double>(cycle);
-  next_ = (started_ && c - next_ < 1.0 - GATE_EPS ? next_ : c) + iv_;
+  next_ = (started_ && c - next_ < 1.0 - GATE_EPS ? next_ : c) + std::max(1.0, word_iv_ * std::max(1, words));
   started_ = true;
 }
 
@@ -614,30 +637,33 @@ void HwConfig::check() const {
   top.check();
   dram.check();
   if (!(freq_hz > 0) || !std::isfinite(freq_hz)) throw std::invalid_argument("hw: the clock must be a positive frequency");
-  if (port.width_bytes < WORD_BYTES || port.width_bytes % WORD_BYTES != 0 || port.count < 1)
+  const int pw = port_width();
+  if (pw < WORD_BYTES || pw % WORD_BYTES != 0 || port.count < 1)
     throw std::invalid_argument(fmt::format("hw: memory port {} x {} bytes: the width must be a multiple of {} bytes (whole blocks) and the count >= 1",
-                                            port.count, port.width_bytes, WORD_BYTES));
-  if (!port.clip && dram.bytes_per_cycle > port.bytes_per_cycle() * (1 + 1e-9))
+                                            port.count, pw, WORD_BYTES));
+  if (!port.clip && dram.bytes_per_cycle > port_bytes_per_cycle() * (1 + 1e-9))
     throw std::invalid_argument(fmt::format(
         "hw: DRAM '{}' sustains {:.1f} B/cycle ({:.1f} GB/s at {:.0f} MHz) but the memory port carries {:.0f} B/cycle "
-        "({} x {} B, {:.1f} GB/s): use at least {} ports, or clip to the port",
-        dram.name, dram.bytes_per_cycle, dram.bytes_per_cycle * freq_hz / 1e9, freq_hz / 1e6, port.bytes_per_cycle(),
-        port.count, port.width_bytes, port.bytes_per_cycle() * freq_hz / 1e9, ports_needed()));
+        "({} x {} B, {:.1f} GB/s; the RTL's PortWords = {} words of 64 B): use at least {} ports, or clip to the port",
+        dram.name, dram.bytes_per_cycle, dram.bytes_per_cycle * freq_hz / 1e9, freq_hz / 1e6, port_bytes_per_cycle(),
+        port.count, pw, port_bytes_per_cycle() * freq_hz / 1e9, top.port_words, ports_needed()));
 }
 
 DramConfig HwConfig::effective_dram(bool* clipped) const {
   check();
   DramConfig d = dram;
-  const bool c = d.bytes_per_cycle > port.bytes_per_cycle();
-  if (c) d.bytes_per_cycle = port.bytes_per_cycle();
+  const bool c = d.bytes_per_cycle > port_bytes_per_cycle();
+  if (c) d.bytes_per_cycle = port_bytes_per_cycle();
   if (clipped) *clipped = c;
   return d;
 }
 
 int HwConfig::ports_needed() const {
-  const double per = std::max(1, port.width_bytes);
+  const double per = std::max(1, port_width());
   return std::max(1, static_cast<int>(std::ceil(dram.bytes_per_cycle / per - 1e-9)));
 }
+
+int HwConfig::port_width() const { return port.width_bytes > 0 ? port.width_bytes : WORD_BYTES * top.port_words; }
 
 Bounds& Bounds::operator+=(const Bounds& o) {
   compute_s += o.compute_s;
@@ -761,7 +787,7 @@ int64_t stream_end(int64_t n, const DramConfig& d, int max_out) {
   det.req_stall = det.rsp_gap = det.wr_stall = 0;
   Waits none(det, 0);
   BandwidthGate gate(det.bytes_per_cycle, WORD_BYTES);
-  return std::llround(stream_end_draw(n, det, max_out, gate, none));
+  return std::llround(stream_end_draw(Runs{1, 1, 1, n}, det, max_out, gate, none));
 }
 
 namespace {
@@ -792,15 +818,15 @@ LayerTiming layer_timing_one(const LayerShape& s, const BlockMix& mix, const HwC
   auto grp = [&](int64_t g) { return p.grp[static_cast<size_t>(g)]; };
   // Groups of equal size (and cut) have equal timing.
   auto key_of = [&](int64_t g) { return grp(g).rows * 2 + (grp(g).cut ? 1 : 0); };
-  const int64_t wtile = int64_t{kb} * c.pe_per_line;
+  const Runs wtile{kb, c.port_words, 1, c.pe_per_line};  // one tile's weight requests
   auto comp = [&](int64_t g, bool pf, Waits& w, double gate) {
     std::vector<std::vector<double>> b(static_cast<size_t>(grp(g).rows), lane_beats);
-    return comp_cycles(b, c, hw.dram, refresh, w, gate, pf ? wtile : 0);
+    return comp_cycles(b, c, hw.dram, refresh, w, gate, pf ? wtile : Runs{});
   };
   auto pre = [&](int64_t g, Waits& w, double gate) {
-    return pre_cycles(grp(g).rows * kb * wpb, mix.high, grp(g).cut, hw.dram, c.max_out, w, gate);
+    return pre_cycles(Runs{kb, c.port_words, wpb, grp(g).rows}, mix.high, grp(g).cut, hw.dram, c.max_out, w, gate);
   };
-  auto wl = [&](Waits& w, double gate) { return wload_cycles(int64_t{kb} * c.pe_per_line, hw.dram, c.max_out, w, gate); };
+  auto wl = [&](Waits& w, double gate) { return wload_cycles(wtile, hw.dram, c.max_out, w, gate); };
   LayerTiming total;
   // Groups of equal size have equal timing (key = rows of the group).
   evaluate(hw.dram, total, [&](Waits& w) { return sum_phases(p, hw.dram.stochastic(), w, key_of, pre, comp, wl); });
@@ -918,6 +944,7 @@ LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatC
       bc.cls.size() != static_cast<size_t>(r.rows) * r.k_blocks)
     throw std::invalid_argument("layer_timing: beat counts do not match the layer");
   const Plan p = plan_of(r, row_groups(r, c, bc));
+  const Runs wtile{static_cast<int>(p.kb), c.port_words, 1, c.pe_per_line};  // one tile's weight requests
   LayerTiming lt;
   auto rows_of = [&](int64_t g) {
     const RowGroup& q = p.grp[static_cast<size_t>(g)];
@@ -928,15 +955,16 @@ LayerTiming layer_timing(const top::LayerRegs& r, int64_t real_cols, const BeatC
     std::vector<std::vector<double>> b(static_cast<size_t>(gn), std::vector<double>(c.lanes));
     for (int64_t n = 0; n < gn; ++n)
       for (int l = 0; l < c.lanes; ++l) b[n][l] = static_cast<double>(bc.at(static_cast<int>(g0 + n), l));
-    return comp_cycles(b, c, hw.dram, r.refresh, w, gate, pf ? p.kb * c.pe_per_line : 0);
+    return comp_cycles(b, c, hw.dram, r.refresh, w, gate, pf ? wtile : Runs{});
   };
   auto pre = [&](int64_t g, Waits& w, double gate) {
     const auto [g0, gn] = rows_of(g);
     Admission adm{c.bb_depth, 2 * top::blocks_per_lane(r.k_blocks, c), p.grp[static_cast<size_t>(g)].cut};
-    return pre_exact(bc.cls.data() + g0 * p.kb, gn, static_cast<int>(p.kb), c.lanes, r.refresh, hw.dram, c.max_out, w, gate,
+    return pre_exact(bc.cls.data() + g0 * p.kb, gn, static_cast<int>(p.kb), c.lanes, c.port_words, r.refresh, hw.dram,
+                     c.max_out, w, gate,
                      r.condensed ? &adm : nullptr);
   };
-  auto wl = [&](Waits& w, double gate) { return wload_cycles(p.kb * c.pe_per_line, hw.dram, c.max_out, w, gate); };
+  auto wl = [&](Waits& w, double gate) { return wload_cycles(wtile, hw.dram, c.max_out, w, gate); };
   evaluate(hw.dram, lt, [&](Waits& w) {
     return sum_phases(p, hw.dram.stochastic(), w, [](int64_t g) { return g; }, pre, comp, wl);
   });

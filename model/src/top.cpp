@@ -17,6 +17,10 @@ void TopConfig::check() const {
       yf_depth < 1 || res_depth < 1)
     throw std::invalid_argument("top: every size must be >= 1 (pe_per_line <= 255)");
   if (max_k_parts < 1) throw std::invalid_argument(fmt::format("top: max_k_parts = {} must be >= 1 (host plan)", max_k_parts));
+  if (port_words < 1 || (port_words & (port_words - 1)) != 0 || port_words > lanes)
+    throw std::invalid_argument(fmt::format(
+        "top: port_words = {} must be a power of two and at most lanes = {} (a request's blocks go to distinct lanes)",
+        port_words, lanes));
 }
 
 pe::ArrayConfig TopConfig::array() const {

@@ -51,19 +51,20 @@ DramConfig dram_preset(const std::string& name, double freq_hz = 500e6);
 std::vector<std::string> dram_presets();
 
 // The memory's bandwidth limit, one rule for the model and the testbench
-// memory (tb/top_mem.hpp), with iv = max(1, 64 / B): a request is accepted in
-// cycle c only if c >= earliest() = ceil(next). Taking a word at c sets next
-// += iv if c < next + 1 (the word came as soon as allowed: the fraction is
-// kept, so back-to-back words get exactly one per iv cycles on average, word
-// i at 1 + ceil(i iv)), else next = c + iv (after a gap no word goes early).
-// B >= 64 bytes per cycle never blocks. Throws std::invalid_argument unless
-// B is a positive finite number.
+// memory (tb/top_mem.hpp), in bytes: a request of `words` 64-byte words has
+// the interval iv = max(1, 64 words / B). A request is accepted in cycle c
+// only if c >= earliest() = ceil(next). Taking one at c sets next += iv if
+// c < next + 1 (it came as soon as allowed: the fraction is kept, so
+// back-to-back one-word requests get exactly one per iv cycles on average,
+// request i at 1 + ceil(i iv)), else next = c + iv (after a gap none goes
+// early). B >= 64 x words bytes per cycle never blocks (at most one request
+// per cycle). Throws std::invalid_argument unless B is a positive finite number.
 class BandwidthGate {
  public:
   explicit BandwidthGate(double bytes_per_cycle, int word_bytes = 64);
   int64_t earliest() const;
   bool open(int64_t cycle) const { return cycle >= earliest(); }
-  void take(int64_t cycle);
+  void take(int64_t cycle, int words = 1);
   // The gate's state, for carrying it from one phase of the model to the
   // next (the testbench's gate runs on across phases): `next` and whether a
   // word was taken.
@@ -75,22 +76,23 @@ class BandwidthGate {
   }
 
  private:
-  double iv_ = 1.0;
+  double word_iv_ = 1.0;  // 64 / B: cycles of bandwidth one word takes
   double next_ = 0.0;
   bool started_ = false;
 };
 
 // The accelerator's memory port(s): `count` ports, each carrying one request
-// of `width_bytes` per cycle. rtl/specvla_top.v has one port of MEM_W = 512
-// bits (64 bytes: one block of 32 s16 values per word). A DRAM whose
+// of `width_bytes` per cycle. rtl/specvla_top.v has one port of PortWords
+// words of MEM_W = 512 bits (64 bytes: one block of 32 s16 values per word),
+// TopConfig::port_words; width_bytes = 0 (the default) means that port,
+// 64 x top.port_words bytes (HwConfig::port_bytes()). A DRAM whose
 // sustained bandwidth exceeds count x width_bytes per cycle cannot be carried:
 // HwConfig::check() rejects it unless `clip` is set, and then the model runs
 // at the port's bandwidth and effective_dram() says so (never silently).
 struct PortConfig {
-  int width_bytes = param::MEM_W / 8;
+  int width_bytes = 0;  // 0: the RTL's port, 64 x TopConfig::port_words
   int count = 1;
   bool clip = false;
-  double bytes_per_cycle() const { return static_cast<double>(width_bytes) * count; }
 };
 
 struct HwConfig {
@@ -106,8 +108,12 @@ struct HwConfig {
   // The DRAM as the model uses it: bytes_per_cycle = min(DRAM, port) when
   // clipped, else the DRAM's (after check()). `clipped` tells which.
   DramConfig effective_dram(bool* clipped = nullptr) const;
-  // Fewest ports of port.width_bytes that carry dram (>= 1).
+  // Fewest ports of port_width() bytes that carry dram (>= 1).
   int ports_needed() const;
+  // The port's width in bytes (port.width_bytes, or the RTL's 64 x
+  // top.port_words when 0) and what the ports carry per cycle.
+  int port_width() const;
+  double port_bytes_per_cycle() const { return static_cast<double>(port_width()) * port.count; }
 };
 
 // Real layer dimensions: rows (tokens) x k (input channels) -> m (outputs).

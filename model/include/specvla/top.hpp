@@ -31,6 +31,7 @@ struct TopConfig {
   int max_out = 64;                      // outstanding read requests (RTL MaxOut)
   int yf_depth = 8;                      // Y_{t-1} prefetch FIFO words
   int res_depth = 8;                     // PE line result FIFO rows
+  int port_words = 1;                    // PortWords: words per memory read request (power of two, <= lanes)
   // Host policy, not an RTL parameter: make_regs programs CTRL.CONDENSED
   // (groups sized by their beats) unless this is false (worst-case groups).
   bool condensed_groups = true;
@@ -43,7 +44,7 @@ struct TopConfig {
   // that fit the buffers). 1: always the fewest passes.
   int max_k_parts = 8;
   // Throws std::invalid_argument on a size the RTL does not support (lanes not
-  // a power of two, any size < 1).
+  // a power of two, any size < 1, port_words not a power of two <= lanes).
   void check() const;
   int words_per_tile() const { return (pe_per_line + SLOTS - 1) / SLOTS; }
   int max_k_blocks() const { return lanes * wb_depth; }
