@@ -3,14 +3,17 @@
 // long condensed streams with the paper's block mix (35.8 % zero, 59.3 % low,
 // 4.9 % high), 60 % and 90 % zero mixes and all-low / all-high, for the full
 // configuration (8 lines x 32 PEs x 32), with three feeds (§6 row markers or
-// ridden row ends; fixed or rotating lanes), a ResDepth sweep and OpenVLA-7B
-// layer shapes. Cycles come from specvla::pe::cycles(), which the RTL tests
+// ridden row ends; fixed or rotating lanes), a ResDepth sweep beside the
+// synthesized area of one PE line, row accumulators per PE (R = 1 / 2 / 4 / 8 /
+// 16: utilization and weight bits read per PE per cycle) and OpenVLA-7B layer
+// shapes. Cycles come from specvla::pe::cycles(), which the RTL tests
 // check to be cycle-exact against rtl/pe_array.v. Then the Verilator speed of
 // the RTL (median of --rtl-reps runs, CPU time). Prints figures, asserts nothing.
 #include <algorithm>
 #include <ctime>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -72,78 +75,101 @@ void header() {
              "cycles", "lower bnd", "cyc/LB", "util", "payload", "balance", "fill", "coupling", "wbits");
 }
 
-// One issue-12 line: utilization beside its bound and the target, the weight
-// bits read per PE per cycle beside the <= 128 target (ride + rotate feed);
-// for a mix that misses its target at this depth, the depth that meets it.
-std::string verdict(const Mix& m, int rows, int nb, const LayerShape& shape, const ArrayConfig& base) {
-  ArrayConfig c = base;
-  c.rotate = true;
-  const Streams st = mix_streams(m, rows, nb, c.lines, 1, RowEnd::Ride);
+// Area of one paper-size PE line (32 x pe_unit at G = 32 + the line's head),
+// from the synthesis flow: `python3 synth/flow.py --config
+// synth/config/pe_line_sweep.json --out BUILD/synth-sweep --no-power-sim`
+// (shipped library specvla_generic45, 45 nm, abc -fast, hierarchical; run on
+// 2026-12-20 at the RTL of this commit; Rows 1 at depths 8/24/32/48 at the
+// commit before row accumulators, whose Rows-1 netlist is the same: 684103
+// cells, 868840.9 um^2 at depth 16 in both). 0: not synthesized.
+struct LineArea {
+  int rows, depth;
+  double um2;
+};
+constexpr LineArea kLineArea[] = {{1, 8, 782846.8},   {1, 16, 868840.9},  {1, 24, 954714.2},  {1, 32, 1039950.4},
+                                  {1, 48, 1210596.6}, {2, 16, 891666.6},  {2, 32, 1062315.2}, {4, 16, 946633.9},
+                                  {4, 32, 1116972.0}, {8, 16, 1056389.7}, {8, 32, 1226282.6}, {8, 64, 1565769.4},
+                                  {16, 32, 1435773.8}, {16, 64, 1774324.3}};
+double line_area(int rows, int depth) {
+  for (const LineArea& a : kLineArea)
+    if (a.rows == rows && a.depth == depth) return a.um2;
+  return 0;
+}
+std::string area_str(int rows, int depth) {
+  const double a = line_area(rows, depth), ref = line_area(1, 16);
+  if (a <= 0) return "-";
+  return fmt::format("{:.3f} mm2 ({:+.1f} %)", a * 1e-6, 100 * (a / ref - 1));
+}
+
+// One issue-12 line for the array configuration `c` (ride + rotate feed,
+// grouped for c.row_accs > 1): utilization beside its bound and the target,
+// the weight bits read per PE per cycle beside the <= 128 target.
+std::string verdict(const Mix& m, const Streams& ridden, const LayerShape& shape, const ArrayConfig& c) {
+  const Streams st = c.row_accs > 1 ? group_rows(ridden, c.row_accs) : ridden;
   const CycleReport r = cycles(st, shape, c);
   const double u = r.utilization(c);
   const double bound = u * static_cast<double>(r.cycles) / static_cast<double>(r.lower_bound());
   const double wb = r.weight_bits_per_pe_cycle(c);
   constexpr double kWbitsTarget = 128;
-  std::string s = fmt::format("{:<20} utilization {:6.2f} % (bound {:6.2f} %; target >= {:.0f} %: {:.3f}x, {}); "
-                              "weight bits per PE per cycle {:.0f} (target <= {:.0f}: {:.2f}x, {})",
-                              m.name, 100 * u, 100 * bound, 100 * m.target, u / m.target,
-                              u >= m.target ? "met" : "NOT met", wb, kWbitsTarget, wb / kWbitsTarget,
-                              wb <= kWbitsTarget ? "met" : "NOT met");
-  if (u < m.target)
-    for (int d = 2 * c.res_depth; d <= 256; d *= 2) {
-      c.res_depth = d;
-      const double ud = cycles(st, shape, c).utilization(c);
-      if (ud >= m.target) {
-        s += fmt::format("; ResDepth {} would give {:.2f} %", d, 100 * ud);
-        break;
-      }
-    }
-  return s;
+  return fmt::format("{:<20} utilization {:6.2f} % (bound {:6.2f} %; target >= {:.0f} %: {:.3f}x, {}); "
+                     "weight bits per PE per cycle {:.0f} (target <= {:.0f}: {:.2f}x, {})",
+                     m.name, 100 * u, 100 * bound, 100 * m.target, u / m.target, u >= m.target ? "met" : "NOT met",
+                     wb, kWbitsTarget, wb / kWbitsTarget, wb <= kWbitsTarget ? "met" : "NOT met");
 }
 
-// Weight words a line would read per tile replay if each PE kept R row
-// accumulators and the feeder presented R rows block-major (the beats of one
-// block index of the R rows back to back, one read for all of them; also the
-// two beats of a high block): per lane and group of R rows, the distinct
-// block indices with payload. A design estimate (docs/arch.md "Weight
-// reads"): the stream order, cycles and utilization are taken as unchanged.
-int64_t grouped_reads(const Streams& st, int r_rows) {
-  int64_t reads = 0;
-  for (const auto& lane : st) {
-    std::vector<uint32_t> seen;
-    int row = 0;
-    for (const Beat& b : lane) {
-      if (b.label != 3) seen.push_back(b.bidx);
-      if (b.row_last && ++row % r_rows == 0) {
-        std::sort(seen.begin(), seen.end());
-        reads += std::unique(seen.begin(), seen.end()) - seen.begin();
-        seen.clear();
-      }
-    }
-    std::sort(seen.begin(), seen.end());
-    reads += std::unique(seen.begin(), seen.end()) - seen.begin();
+// ResDepth sweep (Rows 1, ride + rotate) beside the synthesized line area.
+void depth_table(const std::vector<Streams>& ridden, const LayerShape& shape, const ArrayConfig& base) {
+  fmt::print("\nResult storage sweep (Rows 1, ride + rotate): utilization per stream beside the area of one PE line "
+             "(synthesis, shipped 45 nm library; vs ResDepth 16) and the array's result registers:\n");
+  fmt::print("{:>8} {:>10} {:>22} {:>10} {:>10} {:>10}\n", "ResDepth", "storage", "PE line area", "paper", "60 % zero",
+             "90 % zero");
+  for (int d : {2, 4, 8, 16, 24, 32, 48, 64}) {
+    ArrayConfig c = base;
+    c.res_depth = d;
+    c.rotate = true;
+    fmt::print("{:>8} {:>6} KiB {:>22}", d, int64_t{c.lines} * c.pe_per_line * d * c.acc_w / 8192, area_str(1, d));
+    for (int i = 0; i < 3; ++i) fmt::print(" {:>9.2f}%", 100 * cycles(ridden[i], shape, c).utilization(c));
+    fmt::print("\n");
   }
-  return reads;
 }
 
-void weight_read_table(const Mix* mixes, int n_mixes, int rows, int nb, const LayerShape& shape, const ArrayConfig& base) {
-  ArrayConfig c = base;
-  c.rotate = true;
-  fmt::print("\nWeight bits read per PE per cycle with R row accumulators per PE and block-major row groups (design "
-             "estimate, cycles as today; target <= 128):\n");
-  fmt::print("{:<20} {:>8}", "stream", "today");
-  const int rs[] = {1, 2, 4, 6, 8, 16, 32};
-  for (int r : rs) fmt::print(" {:>7}", fmt::format("R={}", r));
+// The same sweep on the feed specvla_top gives the array today (numerics §6
+// markers, fixed lanes): what the top's own ResDepth buys with it.
+void depth_table_markers(const Mix* mixes, int rows, int nb, const LayerShape& shape, const ArrayConfig& base) {
+  fmt::print("\nThe same with §6 markers on fixed lanes (the feed of specvla_top today):\n");
+  fmt::print("{:>8} {:>10} {:>10} {:>10}\n", "ResDepth", "paper", "60 % zero", "90 % zero");
+  std::vector<Streams> marked;
+  for (int i = 0; i < 3; ++i) marked.push_back(mix_streams(mixes[i], rows, nb, base.lines, 1, RowEnd::Marker));
+  for (int d : {4, 8, 16, 32}) {
+    ArrayConfig c = base;
+    c.res_depth = d;
+    fmt::print("{:>8}", d);
+    for (int i = 0; i < 3; ++i) fmt::print(" {:>9.2f}%", 100 * cycles(marked[i], shape, c).utilization(c));
+    fmt::print("\n");
+  }
+}
+
+// Row accumulators per PE (RTL parameter Rows), grouped block-major feed (ride
+// + rotate): utilization and weight bits read per PE per cycle, exact model.
+void rows_table(const Mix* mixes, const std::vector<Streams>& ridden, const LayerShape& shape,
+                const ArrayConfig& base) {
+  fmt::print("\nRow accumulators per PE (Rows = R; rows grouped R at a time, block-major; ride + rotate): utilization "
+             "/ weight bits read per PE per cycle (target <= 128), exact cycle model:\n");
+  fmt::print("{:>3} {:>8} {:>22}", "R", "ResDepth", "PE line area");
+  for (int i = 0; i < 3; ++i) fmt::print(" {:>20}", mixes[i].name);
   fmt::print("\n");
-  for (int i = 0; i < n_mixes; ++i) {
-    const Streams st = mix_streams(mixes[i], rows, nb, c.lines, 1, RowEnd::Ride);
-    const CycleReport cr = cycles(st, shape, c);
-    int64_t payload = 0;
-    for (const auto& lane : st)
-      for (const Beat& b : lane) payload += b.label != 3;
-    const double now = cr.weight_bits_per_pe_cycle(c);
-    fmt::print("{:<20} {:>8.0f}", mixes[i].name, now);
-    for (int r : rs) fmt::print(" {:>7.0f}", now * static_cast<double>(grouped_reads(st, r)) / static_cast<double>(payload));
+  for (const auto& [r, d] : {std::pair{1, 16}, std::pair{1, 32}, std::pair{2, 16}, std::pair{2, 32},
+                             std::pair{4, 16}, std::pair{4, 32}, std::pair{8, 16}, std::pair{8, 32},
+                             std::pair{8, 64}, std::pair{16, 32}, std::pair{16, 64}}) {
+    ArrayConfig c = base;
+    c.row_accs = r;
+    c.res_depth = d;
+    c.rotate = true;
+    fmt::print("{:>3} {:>8} {:>22}", r, d, area_str(r, d));
+    for (int i = 0; i < 3; ++i) {
+      const CycleReport cr = cycles(r > 1 ? group_rows(ridden[i], r) : ridden[i], shape, c);
+      fmt::print(" {:>11.2f}% / {:>4.0f}", 100 * cr.utilization(c), cr.weight_bits_per_pe_cycle(c));
+    }
     fmt::print("\n");
   }
 }
@@ -211,38 +237,32 @@ int main(int argc, char** argv) {
   fmt::print("feeds: markers = numerics §6 row markers; ride = row_last on the last payload beat;\n"
              "       fixed = line l gets lane l; rotate = line l gets lane (l + tile) mod lines\n");
   header();
-  std::vector<std::string> verdicts;
   for (const Mix& m : mixes) {
     for (const Feed& f : kFeeds) {
       ArrayConfig c = full;
       c.rotate = f.rotate;
       row(fmt::format("{} | {}", m.name, f.name), mix_streams(m, rows, nb, full.lines, 1, f.re), shape, c);
     }
-    if (m.target > 0) verdicts.push_back(verdict(m, rows, nb, shape, full));
   }
-  fmt::print("\nissue-12 figures at the default ResDepth {} (ride + rotate, the feed the array reaches its bound with):\n"
-             "  bound = utilization if the cycles were the lower bound (busiest line's beats + P + 3)\n",
-             full.res_depth);
-  for (const auto& v : verdicts) fmt::print("  {}\n", v);
-
-  for (int mi : {0, 1, 2}) {
-    fmt::print("\nResult-FIFO depth (ResDepth) sweep, {}, ride + rotate (storage = P x ResDepth x {} bit per line):\n",
-               mixes[mi].name, full.acc_w);
-    header();
-    const Streams st = mix_streams(mixes[mi], rows, nb, full.lines, 1, RowEnd::Ride);
-    for (int d : {2, 4, 8, 16, 32, 64}) {
-      ArrayConfig c = full;
-      c.res_depth = d;
-      c.rotate = true;
-      row(fmt::format("depth {} ({} KiB array)", d, int64_t{c.lines} * c.pe_per_line * d * c.acc_w / 8192), st, shape,
-          c);
-    }
+  std::vector<Streams> ridden;  // paper, 60 % zero, 90 % zero; ride
+  for (int i = 0; i < 3; ++i) ridden.push_back(mix_streams(mixes[i], rows, nb, full.lines, 1, RowEnd::Ride));
+  ArrayConfig rot = full;
+  rot.rotate = true;
+  ArrayConfig grp = rot;  // the row-group configuration the issue-12 lines report beside the default
+  grp.row_accs = 8;
+  grp.res_depth = 32;
+  fmt::print("\nissue-12 figures (ride + rotate, the feed the array reaches its bound with):\n"
+             "  bound = utilization if the cycles were the lower bound (busiest line's beats + P + 3)\n");
+  for (const ArrayConfig& c : {rot, grp}) {
+    fmt::print("  Rows {}, ResDepth {}{}:\n", c.row_accs, c.res_depth, c.row_accs == 1 ? " (RTL default)" : "");
+    for (int i = 0; i < 3; ++i) fmt::print("    {}\n", verdict(mixes[i], ridden[i], shape, c));
   }
+  depth_table(ridden, shape, full);
+  depth_table_markers(mixes, rows, nb, shape, full);
+  rows_table(mixes, ridden, shape, full);
 
   fmt::print("\nLayer shapes, paper mix, ride + rotate (OpenVLA-7B: hidden 4096, MLP 11008):\n");
   header();
-  ArrayConfig rot = full;
-  rot.rotate = true;
   for (const auto& [kk, mm, nn] : {std::tuple{4096, 4096, 256}, std::tuple{4096, 11008, 256},
                                    std::tuple{11008, 4096, 256}, std::tuple{4096, 4096, 8},
                                    std::tuple{4096, 32, 256}}) {
@@ -250,8 +270,6 @@ int main(int argc, char** argv) {
     row(fmt::format("K{} M{} N{}", kk, mm, nn), mix_streams(mixes[0], nn, s.k_blocks, full.lines, 2, RowEnd::Ride),
         s, rot);
   }
-
-  weight_read_table(mixes, 3, rows, nb, shape, full);
 
   fmt::print("\n");
   ArrayConfig small;

@@ -116,8 +116,8 @@ PROOFS = {
         {"G": 2, "PePerLine": 3, "LpW": 2, "WW": 2, "AccW": 8, "LabelW": 2, "BidxW": 1, "TileW": 1, "ResDepth": 2},
         10,
         {
-            "admit_when_full": M("pe_line.v", "wire            room   = rows_q < ResDepth[CntW-1:0];",
-                                 "wire            room   = rows_q <= ResDepth[CntW-1:0];",
+            "admit_when_full": M("pe_line.v", "wire            room   = rows_q < RoomLim[CntW-1:0];",
+                                 "wire            room   = rows_q <= RoomLim[CntW-1:0];",
                                  "admits a row end while ResDepth rows are pending: result FIFO overflow"),
             "admit_and_pop": M("pe_line.v", "else if (pop && !admit) rows_q <= rows_q - 1'b1;",
                                "else if (pop) rows_q <= rows_q - 1'b1;",

@@ -15,6 +15,13 @@
 //               PE p of line l at index l*PePerLine + p
 //   out_*       one row result per handshake, column p at [p*AccW +: AccW];
 //               rows leave in the order the lines received them
+//
+// Rows > 1 (row groups, R row accumulators per PE; docs/arch.md "Weight
+// reads"): each line's in_bidx_i field is {row, bidx}, the beat's row within
+// its group (RowTagW = log2(Rows) bits) above the BidxW-bit block index, and
+// in_last_i ends a group (pe_line.v). The ports keep their names so that the
+// default (Rows = 1, RowTagW = 0) is today's interface bit for bit. Every
+// group yields Rows row results per tile, in row order.
 `include "specvla_params.vh"
 
 module pe_array #(
@@ -27,7 +34,9 @@ module pe_array #(
   parameter integer LabelW    = `SPECVLA_LABEL_W,
   parameter integer BidxW     = `SPECVLA_BIDX_W,
   parameter integer TileW     = 12,
-  parameter integer ResDepth  = 16  // rows per line in flight or finished (docs/arch.md)
+  parameter integer ResDepth  = 16, // rows per line in flight or finished (docs/arch.md)
+  parameter integer Rows      = 1,  // row accumulators per PE (rows per group); power of two
+  parameter integer RowTagW   = (Rows > 1) ? $clog2(Rows) : 0   // derived: row tag bits in in_bidx_i
 ) (
   input  wire                                   clk_i,
   input  wire                                   rst_ni,
@@ -36,7 +45,7 @@ module pe_array #(
   output wire [Lines-1:0]                       in_ready_o,
   input  wire [Lines*LabelW-1:0]                in_label_i,
   input  wire [Lines*G*LpW-1:0]                 in_code_i,
-  input  wire [Lines*BidxW-1:0]                 in_bidx_i,
+  input  wire [Lines*(RowTagW+BidxW)-1:0]       in_bidx_i,   // {row, bidx} per line
   input  wire [Lines*TileW-1:0]                 in_tile_i,
   input  wire [Lines-1:0]                       in_last_i,
   output wire [Lines*PePerLine-1:0]             w_req_o,
@@ -48,17 +57,28 @@ module pe_array #(
 );
   localparam integer AddrW = TileW + BidxW;
   localparam integer RowW  = PePerLine * AccW;
+  localparam integer InBW  = RowTagW + BidxW;
+  localparam integer TagW  = (Rows > 1) ? RowTagW : 1;  // pe_line's in_row_i width
 
   wire [Lines-1:0]      res_valid;
   wire [Lines*RowW-1:0] res_data;
   wire                  pop;
 
+  // Row tags: the bits of in_bidx_i above each line's block index.
+  wire [Lines*TagW-1:0] row_tag;
   genvar l;
   generate
+    for (l = 0; l < Lines; l = l + 1) begin : g_tag
+      if (Rows > 1) begin : g_rows
+        assign row_tag[l*TagW +: TagW] = in_bidx_i[l*InBW + BidxW +: TagW];
+      end else begin : g_row1
+        assign row_tag[l*TagW +: TagW] = 1'b0;
+      end
+    end
     for (l = 0; l < Lines; l = l + 1) begin : g_line
       pe_line #(
         .G(G), .PePerLine(PePerLine), .LpW(LpW), .WW(WW), .AccW(AccW), .LabelW(LabelW),
-        .BidxW(BidxW), .TileW(TileW), .ResDepth(ResDepth)
+        .BidxW(BidxW), .TileW(TileW), .ResDepth(ResDepth), .Rows(Rows), .RowW(TagW)
       ) u_line (
         .clk_i       (clk_i),
         .rst_ni      (rst_ni),
@@ -66,9 +86,10 @@ module pe_array #(
         .in_ready_o  (in_ready_o[l]),
         .in_label_i  (in_label_i[l*LabelW +: LabelW]),
         .in_code_i   (in_code_i[l*G*LpW +: G*LpW]),
-        .in_bidx_i   (in_bidx_i[l*BidxW +: BidxW]),
+        .in_bidx_i   (in_bidx_i[l*InBW +: BidxW]),
         .in_tile_i   (in_tile_i[l*TileW +: TileW]),
         .in_last_i   (in_last_i[l]),
+        .in_row_i    (row_tag[l*TagW +: TagW]),
         .w_req_o     (w_req_o[l*PePerLine +: PePerLine]),
         .w_addr_o    (w_addr_o[l*PePerLine*AddrW +: PePerLine*AddrW]),
         .w_data_i    (w_data_i[l*PePerLine*G*WW +: PePerLine*G*WW]),

@@ -20,6 +20,19 @@
 // row's last beat only while fewer than ResDepth rows are admitted and not yet
 // popped, so a push never meets a full FIFO (asserted under SPECVLA_ASSERT).
 //
+// Rows > 1 (row groups, docs/arch.md "Weight reads"): the PE keeps Rows
+// accumulators; a beat carries the row it belongs to within its group of Rows
+// rows (in_row_i) and adds to that row's accumulator; in_last_i ends the
+// group: all Rows sums are pushed as one FIFO entry (Rows x AccW bits, the
+// FIFO holds ResDepth / Rows groups) and every accumulator restarts at 0.
+// res_data_o is row res_row of the oldest group; each pop moves to its next
+// row and the group leaves the FIFO with its last row. in_reuse_i marks a
+// beat whose weight word is the one the previous payload beat read (same
+// {tile, bidx}): the PE does not request, the bank's registered output still
+// holds that word (the bank must keep w_data_i between reads, as
+// top_weight_buffer's rdata_q does). Rows = 1: one accumulator, in_row_i and
+// in_reuse_i are ignored (the line ties them to 0).
+//
 // ResDepth = 0 is a synthesis variant only (the paper-equivalent PE of
 // docs/synth.md: multipliers, adder tree and accumulator, no result FIFO): the
 // row sum is on res_data_o in the cycle res_valid_o pulses, res_pop_i is
@@ -36,7 +49,9 @@ module pe_unit #(
   parameter integer AccW     = `SPECVLA_ACC_W,     // accumulator width (signed)
   parameter integer LabelW   = `SPECVLA_LABEL_W,
   parameter integer AddrW    = `SPECVLA_BIDX_W + 12,  // weight address {tile, bidx}
-  parameter integer ResDepth = 16                  // result FIFO entries (rows); 0: none
+  parameter integer ResDepth = 16,                 // result FIFO capacity (rows); 0: none
+  parameter integer Rows     = 1,                  // row accumulators (rows per group)
+  parameter integer RowW     = (Rows > 1) ? $clog2(Rows) : 1
 ) (
   input  wire                clk_i,
   input  wire                rst_ni,
@@ -45,13 +60,17 @@ module pe_unit #(
   input  wire [LabelW-1:0]   in_label_i,
   input  wire [G*LpW-1:0]    in_code_i,
   input  wire [AddrW-1:0]    in_addr_i,     // {tile, bidx}
-  input  wire                in_last_i,
+  input  wire                in_last_i,     // row end (Rows > 1: group end)
+  input  wire [RowW-1:0]     in_row_i,      // row within the group (Rows > 1)
+  input  wire                in_reuse_i,    // weight word = the previous payload beat's
   // The beat held in the stage register, towards the next PE.
   output wire                out_valid_o,
   output wire [LabelW-1:0]   out_label_o,
   output wire [G*LpW-1:0]    out_code_o,
   output wire [AddrW-1:0]    out_addr_o,
   output wire                out_last_o,
+  output wire [RowW-1:0]     out_row_o,
+  output wire                out_reuse_o,
   // Weight bank port (1-cycle synchronous read).
   output wire                w_req_o,
   output wire [AddrW-1:0]    w_addr_o,
@@ -64,13 +83,14 @@ module pe_unit #(
   ,
   // State the line's proof (formal/formal.py "pe_line") needs: row results held.
   output wire                f_ps_last_o,   // a row end in stage 2 (pushed at the next edge)
-  output wire [$clog2(ResDepth + 1)-1:0] f_depth_o   // rows in the result FIFO
+  output wire [$clog2(ResDepth + 1)-1:0] f_depth_o   // entries in the result FIFO (Rows = 1: rows)
 `endif
 );
   localparam integer ProdW = WW + LpW + 1;              // s5 x s16 -> s21
   localparam integer LogG  = $clog2(G);
   localparam integer PsW   = ProdW + LogG;              // block partial sum
-  localparam integer CntW  = (ResDepth > 0) ? $clog2(ResDepth + 1) : 1;
+  localparam integer FDepth = (ResDepth > 0) ? ResDepth / Rows : 0;  // FIFO entries (groups)
+  localparam integer CntW  = (FDepth > 0) ? $clog2(FDepth + 1) : 1;
   localparam [LabelW-1:0] LabelHiLo = 1;
   localparam [LabelW-1:0] LabelHiHi = 2;
   localparam [LabelW-1:0] LabelMark = 3;
@@ -108,8 +128,45 @@ module pe_unit #(
   assign out_addr_o  = addr_q;
   assign out_last_o  = last_q;
 
-  // A row marker needs no weights.
-  assign w_req_o  = in_valid_i & (in_label_i != LabelMark);
+  // Row tag and reuse bit beside the stage register and (tag) the partial-sum
+  // register; Rows = 1 has neither (constant 0, no flip-flops).
+  wire [RowW-1:0] row_s1;   // row tag of the beat in stage 1
+  wire [RowW-1:0] row_s2;   // row tag of the partial sum in stage 2
+  wire            reuse_in;
+  if (Rows > 1) begin : g_tag
+    reg [RowW-1:0] row_q;
+    reg [RowW-1:0] ps_row_q;
+    reg            reuse_q;
+    always @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) begin
+        row_q    <= {RowW{1'b0}};
+        ps_row_q <= {RowW{1'b0}};
+        reuse_q  <= 1'b0;
+      end else begin
+        if (in_valid_i) begin
+          row_q   <= in_row_i;
+          reuse_q <= in_reuse_i;
+        end
+        ps_row_q <= row_q;
+      end
+    end
+    assign reuse_in    = in_reuse_i;
+    assign row_s1      = row_q;
+    assign row_s2      = ps_row_q;
+    assign out_reuse_o = reuse_q;
+  end else begin : g_no_tag
+    assign reuse_in    = 1'b0;
+    assign row_s1      = {RowW{1'b0}};
+    assign row_s2      = {RowW{1'b0}};
+    assign out_reuse_o = 1'b0;
+    /* verilator lint_off UNUSED */
+    wire unused_tag = ^{in_row_i, in_reuse_i, row_s2};   // one row per group, no reuse
+    /* verilator lint_on UNUSED */
+  end
+  assign out_row_o = row_s1;
+
+  // A row marker needs no weights, a reusing beat has them in the bank output.
+  assign w_req_o  = in_valid_i & (in_label_i != LabelMark) & ~reuse_in;
   assign w_addr_o = in_addr_i;
 
   // ---- Stage 1 datapath: G multipliers and the adder tree ------------------
@@ -143,10 +200,10 @@ module pe_unit #(
   wire ps_en = v_q & (label_q != LabelMark);
 
   // ---- Stage 2: partial-sum register ---------------------------------------
-  reg           ps_add_q;   // contributes (label 0, 1, 2)
-  reg           ps_hi_q;    // label 2: shift left by LpW
-  reg           ps_last_q;  // row ends here
-  reg [PsW-1:0] ps_q;
+  reg            ps_add_q;   // contributes (label 0, 1, 2)
+  reg            ps_hi_q;    // label 2: shift left by LpW
+  reg            ps_last_q;  // row (group) ends here
+  reg [PsW-1:0]  ps_q;
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -162,41 +219,62 @@ module pe_unit #(
     end
   end
 
-  // ---- Stage 3: accumulator and result FIFO --------------------------------
-  reg  [AccW-1:0] acc_q;
-  wire [AccW-1:0] ps_ext  = {{(AccW - PsW){ps_q[PsW-1]}}, ps_q};
-  wire [AccW-1:0] addend  = ps_hi_q ? (ps_ext << LpW) : ps_ext;
-  wire [AccW-1:0] acc_sum = acc_q + (ps_add_q ? addend : {AccW{1'b0}});
+  // ---- Stage 3: accumulators and result FIFO -------------------------------
+  wire [AccW-1:0] ps_ext = {{(AccW - PsW){ps_q[PsW-1]}}, ps_q};
+  wire [AccW-1:0] addend = ps_hi_q ? (ps_ext << LpW) : ps_ext;
+  wire push = ps_last_q;   // row (group) end: push the sums
+  wire [Rows*AccW-1:0] sums;   // every row's sum including this cycle's addend
 
-  always @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) acc_q <= {AccW{1'b0}};
-    else if (ps_last_q) acc_q <= {AccW{1'b0}};
-    else if (ps_add_q) acc_q <= acc_sum;
+  genvar r;
+  for (r = 0; r < Rows; r = r + 1) begin : g_acc
+    localparam [RowW-1:0] RIdx = r;
+    reg  [AccW-1:0] acc_q;
+    wire            hit     = ps_add_q & (Rows == 1 || row_s2 == RIdx);
+    wire [AccW-1:0] acc_sum = acc_q + (hit ? addend : {AccW{1'b0}});
+    always @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) acc_q <= {AccW{1'b0}};
+      else if (ps_last_q) acc_q <= {AccW{1'b0}};
+      else if (hit) acc_q <= acc_sum;
+    end
+    assign sums[r*AccW +: AccW] = acc_sum;
   end
-
-  wire push = ps_last_q;
 
   if (ResDepth == 0) begin : g_no_fifo
     assign res_valid_o = push;
-    assign res_data_o  = acc_sum;
+    assign res_data_o  = sums[AccW-1:0];
     wire unused_pop = res_pop_i;
   end else begin : g_fifo
-    wire           wready;
-    wire [CntW-1:0] depth;
+    wire                 wready;
+    wire [CntW-1:0]      depth;
+    wire [Rows*AccW-1:0] head;
+    wire                 last_row;   // the pop takes the oldest group's last row
     prim_fifo_sync #(
-      .Width (AccW),
-      .Depth (ResDepth)
+      .Width (Rows * AccW),
+      .Depth (FDepth)
     ) u_fifo (
       .clk_i    (clk_i),
       .rst_ni   (rst_ni),
       .wvalid_i (push),
       .wready_o (wready),
-      .wdata_i  (acc_sum),
+      .wdata_i  (sums),
       .rvalid_o (res_valid_o),
-      .rready_i (res_pop_i),
-      .rdata_o  (res_data_o),
+      .rready_i (res_pop_i & last_row),
+      .rdata_o  (head),
       .depth_o  (depth)
     );
+    if (Rows == 1) begin : g_row1
+      assign last_row   = 1'b1;
+      assign res_data_o = head;
+    end else begin : g_rows
+      // Row of the oldest group that the next pop takes.
+      reg [RowW-1:0] res_row_q;
+      assign last_row   = res_row_q == Rows[RowW-1:0] - 1'b1;
+      assign res_data_o = head[res_row_q*AccW +: AccW];
+      always @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) res_row_q <= {RowW{1'b0}};
+        else if (res_pop_i) res_row_q <= last_row ? {RowW{1'b0}} : res_row_q + 1'b1;
+      end
+    end
     // The line's row admission keeps a push from meeting a full FIFO; the line
     // pops only a finished row.
     `PRIM_ASSERT(ResNoOverflow_A, !(push && !wready))
@@ -206,7 +284,11 @@ module pe_unit #(
     wire unused_chk = ^{wready, depth};   // read by the assertions and proofs only
     /* verilator lint_on UNUSED */
 `ifdef SPECVLA_FORMAL
-    assign f_depth_o = depth;
+    if ($clog2(ResDepth + 1) > CntW) begin : g_f_ext
+      assign f_depth_o = {{($clog2(ResDepth + 1) - CntW){1'b0}}, depth};
+    end else begin : g_f_same
+      assign f_depth_o = depth;
+    end
 `endif
   end
 
@@ -221,6 +303,9 @@ module pe_unit #(
     if (G < 2 || (G & (G - 1)) != 0) $error("pe_unit: G must be a power of two >= 2");
     if (AccW < PsW + LpW) $error("pe_unit: AccW too small for one shifted partial sum");
     if (ResDepth < 0) $error("pe_unit: ResDepth must be >= 0");
+    if (Rows < 1 || (Rows & (Rows - 1)) != 0) $error("pe_unit: Rows must be a power of two >= 1");
+    if (Rows > 1 && (ResDepth < Rows || ResDepth % Rows != 0))
+      $error("pe_unit: with Rows > 1, ResDepth must be a multiple of Rows (ResDepth 0 needs Rows 1)");
   end
 `endif
 endmodule

@@ -3,8 +3,12 @@
 // streams (one replay per tile, tile index attached; with cfg.rotate line l
 // replays lane (l + tile) mod active lines), serves the weight bank
 // read ports (1-cycle synchronous read straight from W; garbage when a PE does
-// not request), applies random input bubbles and output backpressure, and
-// collects the row results.
+// not request, except with row accumulators (cfg.row_accs > 1), where a PE
+// reuses the word of its previous read and the bank's output holds it, as
+// top_weight_buffer's rdata_q does), applies random input bubbles and output
+// backpressure, and collects the row results (cfg.row_accs > 1: the beat's
+// row tag rides above bidx in in_bidx_i; rows past the layer's end in a last,
+// partial group are dropped and must be 0).
 #pragma once
 #include <algorithm>
 #include <cstdint>
@@ -37,6 +41,7 @@ struct RunResult {
   int64_t outputs = 0;   // row results received (more than expected is an error)
   int64_t cycles = 0;    // first cycle after reset .. last output handshake, inclusive
   int64_t weight_reads = 0;  // w_req_o asserted (PE-cycles), counted from the last reset
+  int64_t pad_nonzero = 0;   // padding row results (row_accs > 1) that were not 0
   bool timeout = false;
 };
 
@@ -82,6 +87,11 @@ class PeArrayTb {
     constexpr int B = param::BLOCK;
     const int L = cfg_.lines, P = cfg_.pe_per_line, nt = tiles(s, cfg_);
     const int addr_w = cfg_.tile_w + param::BIDX_W;
+    int tag_w = 0;  // row tag bits above bidx in in_bidx_i
+    while ((1 << tag_w) < cfg_.row_accs) ++tag_w;
+    const int in_bw = param::BIDX_W + tag_w;
+    const bool hold = cfg_.row_accs > 1;
+    const int64_t per_tile = int64_t{groups(s, cfg_)} * cfg_.row_accs;  // row results per tile
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const int act = active_lines(s, cfg_);
 
@@ -97,7 +107,7 @@ class PeArrayTb {
 
     RunResult r;
     r.out = OutMat::Zero(s.rows, s.cols);
-    const int64_t expect = int64_t{nt} * s.rows;
+    const int64_t expect = result_rows(s, cfg_);
     // Generous bound: a hang (lost row, dead handshake) shows up as a timeout.
     const int64_t limit =
         o.max_cycles ? o.max_cycles
@@ -136,7 +146,7 @@ class PeArrayTb {
         if (presenting[l]) {
           const Item& it = q[l].front();
           set_bits(m.in_label_i, l * 2, 2, it.beat->label);
-          set_bits(m.in_bidx_i, l * param::BIDX_W, param::BIDX_W, it.beat->bidx);
+          set_bits(m.in_bidx_i, l * in_bw, in_bw, it.beat->bidx | (uint64_t{it.beat->row} << param::BIDX_W));
           set_bits(m.in_tile_i, l * cfg_.tile_w, cfg_.tile_w, static_cast<uint64_t>(it.tile));
           set_bits(m.in_last_i, l, 1, it.beat->row_last);
           for (int wd = 0; wd < B / 8; ++wd) {  // 8 four-bit codes per bus word
@@ -161,10 +171,12 @@ class PeArrayTb {
       if (m.out_valid_o && ready) {
         const int64_t k = r.outputs++;
         if (k < expect) {
-          const int t = static_cast<int>(k / s.rows), n = static_cast<int>(k % s.rows);
+          const int t = static_cast<int>(k / per_tile), n = static_cast<int>(k % per_tile);
           for (int p = 0; p < P; ++p) {
             const int col = t * P + p;
-            if (col < s.cols) r.out(n, col) = wrap(static_cast<int64_t>(get_bits(m.out_data_o, p * cfg_.acc_w, cfg_.acc_w)), cfg_.acc_w);
+            const int64_t v = wrap(static_cast<int64_t>(get_bits(m.out_data_o, p * cfg_.acc_w, cfg_.acc_w)), cfg_.acc_w);
+            if (n >= s.rows) r.pad_nonzero += v != 0;
+            else if (col < s.cols) r.out(n, col) = v;
           }
         }
         r.cycles = cyc + 1;
@@ -181,6 +193,7 @@ class PeArrayTb {
       for (int i = 0; i < L * P; ++i) {
         uint32_t* dst = wbus + size_t(i) * WordsPerW;
         if (!req[i]) {
+          if (hold) continue;  // the bank's output register keeps the last word
           for (int j = 0; j < WordsPerW; ++j) {
             garbage ^= garbage << 13;
             garbage ^= garbage >> 7;

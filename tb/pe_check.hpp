@@ -62,15 +62,17 @@ CheckStats check_layer_streams(const std::string& name, const ArrayConfig& cfg, 
     cs.rtl_cycles = static_cast<int64_t>(tb.sim_cycles());
   }
   std::string err;
-  const int64_t expect = int64_t{tiles(ly.shape, cfg)} * ly.shape.rows;
+  const int64_t expect = result_rows(ly.shape, cfg);
   if (r.timeout) err = fmt::format("timeout after {} of {} row results", r.outputs, expect);
   if (err.empty() && r.outputs != expect) err = fmt::format("{} row results, expected {}", r.outputs, expect);
+  if (err.empty() && r.pad_nonzero) err = fmt::format("{} padding row results not 0", r.pad_nonzero);
   if (err.empty()) err = first_mismatch(model, r.out, "RTL vs model");
   if (err.empty() && within_bound(plain, cfg.acc_w)) err = first_mismatch(plain, r.out, "RTL vs plain int64");
   const CycleReport cr = cycles(st, ly.shape, cfg);
-  // Every payload beat reads one weight word in each PE of its line, a marker none.
-  if (err.empty() && r.weight_reads != cr.payload_beats * cfg.pe_per_line)
-    err = fmt::format("weight reads: model {} RTL {}", cr.payload_beats * cfg.pe_per_line, r.weight_reads);
+  // Every payload beat reads one weight word in each PE of its line, a marker
+  // none; with row accumulators a beat with its predecessor's bidx none.
+  if (err.empty() && r.weight_reads != cr.weight_reads * cfg.pe_per_line)
+    err = fmt::format("weight reads: model {} RTL {}", cr.weight_reads * cfg.pe_per_line, r.weight_reads);
   if (err.empty() && exact_cycles && cr.cycles != r.cycles)
     err = fmt::format("cycles: model {} RTL {}", cr.cycles, r.cycles);
   if (!err.empty()) {
@@ -82,10 +84,16 @@ CheckStats check_layer_streams(const std::string& name, const ArrayConfig& cfg, 
   return cs;
 }
 
+// The streams a configuration is fed: the row-major streams of `re`, grouped
+// block-major for row accumulators (cfg.row_accs > 1, specvla::pe::group_rows).
+inline Streams feed_streams(const Streams& row_major, const ArrayConfig& cfg) {
+  return cfg.row_accs > 1 ? group_rows(row_major, cfg.row_accs) : row_major;
+}
+
 template <class V>
 CheckStats check_layer(const std::string& name, const ArrayConfig& cfg, const Layer& ly, const RunOptions& o,
                        bool exact_cycles, RowEnd re = RowEnd::Marker) {
-  return check_layer_streams<V>(name, cfg, ly, streams_of(ly, cfg.lines, re), o, exact_cycles);
+  return check_layer_streams<V>(name, cfg, ly, feed_streams(streams_of(ly, cfg.lines, re), cfg), o, exact_cycles);
 }
 
 // The feed of a randomized test run, from its seed: both row-end forms, with

@@ -2,6 +2,9 @@
 //   Vpe_array_l2p4    2 lines x 4 PEs, ResDepth 16
 //   Vpe_array_l3p8    3 lines x 8 PEs, ResDepth 2 (frequent admission stalls)
 //   Vpe_array_l2p3a32 2 lines x 3 PEs, 32-bit accumulator (rows at / past the bound)
+//   Vpe_array_l3p8r4  3 lines x 8 PEs, 4 row accumulators per PE, ResDepth 8
+//                     (two groups: admission stalls), grouped block-major feed
+//   Vpe_array_l2p3r2  2 lines x 3 PEs, 2 row accumulators, ResDepth 2 (one group)
 // Each result is compared with the golden model and the plain int64 product.
 #include <random>
 
@@ -10,6 +13,8 @@
 #include "Vpe_array_l2p3a32.h"
 #include "Vpe_array_l2p4.h"
 #include "Vpe_array_l3p8.h"
+#include "Vpe_array_l2p3r2.h"
+#include "Vpe_array_l3p8r4.h"
 #include "pe_check.hpp"
 
 using namespace specvla::pe;
@@ -18,12 +23,13 @@ namespace stb = specvla::tb;
 
 namespace {
 
-ArrayConfig cfg_of(int lines, int pes, int depth, int acc_w = specvla::param::ACC_W) {
+ArrayConfig cfg_of(int lines, int pes, int depth, int acc_w = specvla::param::ACC_W, int row_accs = 1) {
   ArrayConfig c;
   c.lines = lines;
   c.pe_per_line = pes;
   c.res_depth = depth;
   c.acc_w = acc_w;
+  c.row_accs = row_accs;
   return c;
 }
 
@@ -45,9 +51,21 @@ struct Cfg<Vpe_array_l2p3a32> {
   static constexpr const char* name = "pe_l2p3a32";
 };
 
+template <>
+struct Cfg<Vpe_array_l3p8r4> {
+  static ArrayConfig get() { return cfg_of(3, 8, 8, specvla::param::ACC_W, 4); }
+  static constexpr const char* name = "pe_l3p8r4";
+};
+template <>
+struct Cfg<Vpe_array_l2p3r2> {
+  static ArrayConfig get() { return cfg_of(2, 3, 2, specvla::param::ACC_W, 2); }
+  static constexpr const char* name = "pe_l2p3r2";
+};
+
 template <class V>
 class PeArray : public ::testing::Test {};
-using Configs = ::testing::Types<Vpe_array_l2p4, Vpe_array_l3p8, Vpe_array_l2p3a32>;
+using Configs = ::testing::Types<Vpe_array_l2p4, Vpe_array_l3p8, Vpe_array_l2p3a32, Vpe_array_l3p8r4,
+                                 Vpe_array_l2p3r2>;
 TYPED_TEST_SUITE(PeArray, Configs);
 
 // Random shapes and mixes. Without noise: output bit-exact and the cycle count
@@ -80,7 +98,7 @@ TYPED_TEST(PeArray, ResetMidLayer) {
     const RowEnd re = feed_of(seed, &cfg);
     std::mt19937_64 rng(seed);
     const Layer ly = random_layer(rng, random_gen(rng, cfg, 8));
-    const int64_t full = cycles(streams_of(ly, cfg.lines, re), ly.shape, cfg).cycles;
+    const int64_t full = cycles(feed_streams(streams_of(ly, cfg.lines, re), cfg), ly.shape, cfg).cycles;
     RunOptions o;
     o.seed = seed;
     o.reset_after = std::uniform_int_distribution<int64_t>(1, std::max<int64_t>(1, full - 1))(rng);
@@ -157,8 +175,9 @@ TYPED_TEST(PeArray, StreamsFromPreprocModel) {
     o.bubble = 0.1;
     o.backpressure = 0.2;
     check_layer_streams<TypeParam>(fmt::format("{}_preproc_{}", Cfg<TypeParam>::name, seed), cfg, ly,
-                                   ride ? ride_row_ends(specvla::condense(qr, cfg.lines))
-                                        : specvla::condense(qr, cfg.lines),
+                                   feed_streams(ride ? ride_row_ends(specvla::condense(qr, cfg.lines))
+                                                     : specvla::condense(qr, cfg.lines),
+                                                cfg),
                                    o, false);
   }
 }

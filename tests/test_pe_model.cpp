@@ -27,6 +27,18 @@ ArrayConfig small_cfg(int lines, int pes, int depth = 8) {
   return c;
 }
 
+// A small layer of random shape (up to max_rows rows, 20 blocks, max_cols
+// columns) and random block mix.
+LayerGen varied_gen(std::mt19937_64& rng, int max_rows, int max_cols) {
+  LayerGen g;
+  g.rows = 1 + static_cast<int>(rng() % max_rows);
+  g.k_blocks = 1 + static_cast<int>(rng() % 20);
+  g.cols = 1 + static_cast<int>(rng() % max_cols);
+  g.zero = (rng() % 100) / 100.0;
+  g.low = (1 - g.zero) * ((rng() % 100) / 100.0);
+  return g;
+}
+
 TEST(PeModel, BeatTermFollowsLabels) {
   WeightMat w = WeightMat::Zero(param::BLOCK, 1);
   w(0, 0) = 3;
@@ -97,13 +109,7 @@ TEST(PeModel, MatchesPlainProductOnCondenseStreams) {
 TEST(PeModel, RiddenRowEndsAndRotation) {
   for (uint64_t seed : specvla::tb::seeds(700, 100)) {
     std::mt19937_64 rng(seed);
-    LayerGen g;
-    g.rows = 1 + static_cast<int>(rng() % 9);
-    g.k_blocks = 1 + static_cast<int>(rng() % 20);
-    g.cols = 1 + static_cast<int>(rng() % 30);
-    g.zero = (rng() % 100) / 100.0;
-    g.low = (1 - g.zero) * ((rng() % 100) / 100.0);
-    const Layer ly = random_layer(rng, g);
+    const Layer ly = random_layer(rng, varied_gen(rng, 9, 30));
     ArrayConfig cfg = small_cfg(1 + static_cast<int>(seed % 8), 1 + static_cast<int>(seed % 9));
     const Streams marked = streams_of(ly, cfg.lines), ridden = streams_of(ly, cfg.lines, RowEnd::Ride);
     ASSERT_EQ(ride_row_ends(marked), ridden) << "seed " << seed;
@@ -149,6 +155,60 @@ TEST(PeModel, RiddenRowEndsAndRotation) {
   LayerShape two = ly.shape;
   two.k_blocks = 2;  // two active lines: rotation among them only
   EXPECT_EQ(lane_of(1, 3, two, cfg), 0);
+}
+
+// Row groups (row_accs = R > 1): the grouped stream computes the plain
+// product, each group is block-major with one row_last, the weight reads are
+// the distinct (run of equal) bidx values, and R = 1 leaves the stream and
+// every figure unchanged.
+TEST(PeModel, RowGroups) {
+  for (uint64_t seed : specvla::tb::seeds(900, 100)) {
+    std::mt19937_64 rng(seed);
+    const Layer ly = random_layer(rng, varied_gen(rng, 19, 20));
+    ArrayConfig cfg = small_cfg(1 + static_cast<int>(seed % 8), 1 + static_cast<int>(seed % 9), 16);
+    cfg.rotate = (seed >> 3) & 1;
+    const Streams rowm = streams_of(ly, cfg.lines, (seed & 1) ? RowEnd::Ride : RowEnd::Marker);
+    ASSERT_EQ(group_rows(rowm, 1), ride_row_ends(rowm)) << "seed " << seed;
+    const CycleReport r1 = cycles(rowm, ly.shape, cfg);
+    EXPECT_EQ(r1.weight_reads, r1.payload_beats) << "seed " << seed;
+    const OutMat want = plain_product(ly);
+    for (int r : {2, 4, 8, 16}) {
+      ArrayConfig c = cfg;
+      c.row_accs = r;
+      const Streams st = group_rows(rowm, r);
+      EXPECT_TRUE(layer_output(st, ly.w, ly.shape, c) == want) << "seed " << seed << " R " << r;
+      for (const auto& lane : st) {
+        int ends = 0;
+        for (size_t j = 0; j < lane.size(); ++j) {
+          ends += lane[j].row_last;
+          ASSERT_LT(lane[j].row, r);
+          if (j > 0 && !lane[j - 1].row_last && lane[j].label != LABEL_MARKER) {  // block-major in a group
+            ASSERT_LE(lane[j - 1].bidx, lane[j].bidx) << "seed " << seed;
+          }
+        }
+        if (!lane.empty()) {
+          EXPECT_EQ(ends, groups(ly.shape, c)) << "seed " << seed;
+        }
+      }
+      const CycleReport rr = cycles(st, ly.shape, c);
+      EXPECT_EQ(rr.payload_beats, r1.payload_beats) << "seed " << seed;
+      EXPECT_LE(rr.weight_reads, r1.weight_reads) << "seed " << seed;
+      EXPECT_EQ(rr.rows_out, result_rows(ly.shape, c));
+      EXPECT_GE(rr.cycles, rr.lower_bound()) << "seed " << seed;
+    }
+  }
+  // Four rows of one lane, every block low: R = 4 reads each block once.
+  std::mt19937_64 rng(6);
+  LayerGen g;
+  g.rows = 4; g.k_blocks = 3; g.cols = 2; g.zero = 0; g.low = 1; g.zero_row = 0; g.high_row = 0;
+  const Layer ly = random_layer(rng, g);
+  ArrayConfig c = small_cfg(1, 2, 4);
+  c.row_accs = 4;
+  const CycleReport r = cycles(group_rows(streams_of(ly, 1), 4), ly.shape, c);
+  EXPECT_EQ(r.payload_beats, 12);
+  EXPECT_EQ(r.weight_reads, 3);
+  c.res_depth = 6;  // not a multiple of row_accs
+  EXPECT_THROW(c.check(), std::invalid_argument);
 }
 
 TEST(PeModel, RejectsMalformedStreams) {

@@ -7,6 +7,7 @@ specvla_gtest(test_pe_model LABELS quick model pe)
 
 add_executable(test_pe_array ${CMAKE_CURRENT_SOURCE_DIR}/test_pe_array.cpp)
 target_link_libraries(test_pe_array PRIVATE vpe_array_l2p4 vpe_array_l3p8 vpe_array_l2p3a32
+  vpe_array_l3p8r4 vpe_array_l2p3r2
   specvla_tb_common GTest::gtest_main)
 specvla_gtest(test_pe_array LABELS quick rtl pe DISCOVERY_TIMEOUT 60)
 

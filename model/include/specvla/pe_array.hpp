@@ -40,7 +40,15 @@ struct ArrayConfig {
   // Outputs are identical (the cross-line sum is order-free mod 2^ACC_W); the
   // busiest line's load averages over the lanes.
   bool rotate = false;
-  // Throws std::invalid_argument unless g == BLOCK, sizes >= 1, acc_w in [31, 63].
+  // RTL parameter Rows: row accumulators per PE. 1 (default, what specvla_top
+  // builds): the streams are row-major, row_last ends a row. > 1: the streams
+  // are grouped (group_rows() below): row_last ends a group of row_accs rows,
+  // Beat::row says which row of the group a beat adds to, each group yields
+  // row_accs row results per tile, and a payload beat with the same bidx as the
+  // line's previous payload beat reads no weight word (docs/arch.md "Weight reads").
+  int row_accs = 1;
+  // Throws std::invalid_argument unless g == BLOCK, sizes >= 1, acc_w in [31, 63],
+  // row_accs a power of two in [1, 128] and res_depth a multiple of row_accs.
   void check() const;
   int64_t multipliers() const { return int64_t{lines} * pe_per_line * g; }
 };
@@ -71,6 +79,22 @@ int64_t wrap(int64_t v, int bits);
 std::vector<Beat> ride_row_ends(const std::vector<Beat>& lane);
 Streams ride_row_ends(const Streams& streams);
 
+// Rows > 1 feed (docs/arch.md "Weight reads"): one lane's row-major stream
+// (either row-end form) regrouped into groups of `r` consecutive rows, each
+// presented block-major: the payload beats of the group's rows ordered by
+// bidx, then by row (the two beats of a high block stay together, low part
+// first), each tagged with its row in the group (Beat::row); the group's last
+// beat carries row_last, and a group without payload in this lane is one row
+// marker. The last group of a layer may have fewer than r rows. Throws
+// std::invalid_argument on a label-3 beat without row_last or beats after the
+// last row_last.
+std::vector<Beat> group_rows(const std::vector<Beat>& lane, int r);
+Streams group_rows(const Streams& streams, int r);
+// Groups per tile: ceil(rows / row_accs). Row results the RTL delivers: tiles x
+// groups x row_accs (rows past the layer's end in a last, partial group are 0).
+int groups(const LayerShape& s, const ArrayConfig& c);
+int64_t result_rows(const LayerShape& s, const ArrayConfig& c);
+
 // Value one beat adds to the accumulator of column m (numerics §7, before the
 // ACC_W wrap): label 0 sext codes, 1 zext, 2 sext << LP_W, 3 nothing.
 int64_t beat_term(const Beat& b, const WeightMat& w, int m);
@@ -85,6 +109,10 @@ int64_t beat_term(const Beat& b, const WeightMat& w, int m);
 OutMat layer_output(const Streams& streams, const WeightMat& w, const LayerShape& s,
                     const ArrayConfig& c);
 
+// With c.row_accs > 1 the streams are grouped (group_rows()), a beat adds to
+// row (group index x row_accs + Beat::row) and the checks above count groups
+// (ceil(rows / row_accs) per line) instead of rows.
+//
 // Cycle count of the RTL (exact, not an estimate) when every line's input is
 // valid whenever it has a beat left and the output is always ready; line l
 // replays lane lane_of(l, t)'s stream in tile t. Cycle 0 is
@@ -94,6 +122,10 @@ OutMat layer_output(const Streams& streams, const WeightMat& w, const LayerShape
 //                   (over all tiles) additionally >= pop(r - res_depth) + 1;
 //   pop(r) = max(pop(r-1) + 1, max over active lines of a_l(last of r) + P + 2);
 //   cycles = pop(last row) + 2.
+// With row_accs = R > 1, "row" in the accept rule is the group (its last
+// beat), whose admission needs pop(R (g + 1) - res_depth - 1) + 1; the group's
+// first row pops at max(pop(prev) + 1, max over lines of a_l + P + 2), its
+// other R - 1 rows one per cycle after it.
 struct CycleReport {
   int64_t cycles = 0;
   int64_t rows_out = 0;       // row results (tiles x rows)
@@ -101,14 +133,17 @@ struct CycleReport {
   int64_t beats_total = 0;    // beats of all lines over all tiles
   int64_t payload_beats = 0;  // of which labels 0, 1, 2 (markers excluded)
   int64_t useful_macs = 0;    // payload beats x g x columns of their tile that exist
+  int64_t weight_reads = 0;   // weight words read per PE, summed over the lines (all tiles):
+                              // payload beats, less those reusing the word (row_accs > 1)
   int64_t latency = 0;        // fill + drain of one beat: P + 3 cycles
   // Lower bound of any schedule of this design: busiest line one beat per
   // cycle, plus fill/drain.
   int64_t lower_bound() const { return beats_max + latency; }
   // useful MACs / (multipliers x cycles)
   double utilization(const ArrayConfig& c) const;
-  // Weight bank bits read per PE per cycle: every payload beat reads one
-  // g x W_W-bit word in each PE of its line (a marker reads nothing).
+  // Weight bank bits read per PE per cycle, mean over the lines: every payload
+  // beat that does not reuse the previous word reads one g x W_W-bit word in
+  // each PE of its line (a marker reads nothing).
   double weight_bits_per_pe_cycle(const ArrayConfig& c) const;
 };
 CycleReport cycles(const Streams& streams, const LayerShape& s, const ArrayConfig& c);

@@ -67,8 +67,11 @@ struct Beat {
   uint8_t label = 0;
   uint32_t bidx = 0;
   bool row_last = false;
+  // Row within a group of rows (PE array with row accumulators, pe::group_rows()
+  // and docs/arch.md "Weight reads"); 0 in the numerics §6 stream.
+  uint8_t row = 0;
   bool operator==(const Beat& o) const {
-    return code == o.code && label == o.label && bidx == o.bidx && row_last == o.row_last;
+    return code == o.code && label == o.label && bidx == o.bidx && row_last == o.row_last && row == o.row;
   }
   bool operator!=(const Beat& o) const { return !(*this == o); }
 };
