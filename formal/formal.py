@@ -125,6 +125,18 @@ PROOFS = {
             "push_from_stage1": M("pe_unit.v", "wire push = ps_last_q;", "wire push = last_q;",
                                   "the row sum is pushed a cycle early, before its last partial sum"),
         }),
+    "pe_line_rows": P(
+        "pe_line", ["pe_line.v", "pe_unit.v", "prim_fifo_sync.v"],
+        {"G": 2, "PePerLine": 3, "LpW": 2, "WW": 2, "AccW": 8, "LabelW": 2, "BidxW": 1, "TileW": 1, "ResDepth": 4,
+         "Rows": 2},
+        10,
+        {
+            "admit_group_without_room": M("pe_line.v", "localparam integer RoomLim = ResDepth - Rows + 1;",
+                                          "localparam integer RoomLim = ResDepth;",
+                                          "admits a group end while fewer than Rows rows are free: overflow"),
+            "pop_group_early": M("pe_unit.v", ".rready_i (res_pop_i & last_row),", ".rready_i (res_pop_i),",
+                                 "the group leaves the FIFO with its first row"),
+        }),
     "top_out_acc": P(
         "top_out_acc", ["top_out_acc.v", "prim_fifo_sync.v"],
         {"PePerLine": 6, "AccW": 4, "MemW": 32, "YW": 6, "SlotW": 8, "FDepth": 3},

@@ -115,7 +115,8 @@ module pe_line #(
   wire [PePerLine-1:0]            res_v;
 `ifdef SPECVLA_FORMAL
   wire [PePerLine-1:0]            f_ps_last;   // per PE: row end in stage 2
-  wire [PePerLine*CntW-1:0]       f_depth;     // per PE: rows in its result FIFO
+  wire [PePerLine*CntW-1:0]       f_depth;     // per PE: entries in its result FIFO
+  wire [PePerLine*RowW-1:0]       f_row;       // per PE: rows popped from its oldest entry
 `endif
 
   assign ch_v[0]                = accept;
@@ -158,7 +159,8 @@ module pe_line #(
 `ifdef SPECVLA_FORMAL
         ,
         .f_ps_last_o (f_ps_last[p]),
-        .f_depth_o   (f_depth[p*CntW +: CntW])
+        .f_depth_o   (f_depth[p*CntW +: CntW]),
+        .f_row_o     (f_row[p*RowW +: RowW])
 `endif
       );
     end
@@ -192,26 +194,27 @@ module pe_line #(
   `PRIM_COVER(TileSwitch_C, accept && in_tile_i != cov_tile_q)
 `endif
 `ifdef SPECVLA_FORMAL
-  // (Rows = 1 only: with row groups a PE's FIFO holds groups, not rows.)
+  // Row admission accounts for every row: for each PE p, the rows admitted and
+  // not popped (rows_q) are Rows x (the entries in p's result FIFO, p's stage-2
+  // row end and the row ends in the stage registers of PEs 0..p) less the rows
+  // already popped from p's oldest entry (Rows = 1: none). With rows_q <=
+  // ResDepth this proves that no PE's FIFO overflows (pe_unit's
+  // ResNoOverflow_A) and that every PE's FIFO holds the row when the last one
+  // does.
+  localparam integer TagB = $clog2(Rows);   // Rows is a power of two
+  localparam integer SumW = CntW + $clog2(PePerLine + 2) + 1 + TagB;
+  wire [(PePerLine+1)*SumW-1:0] f_ends;   // [p]: row ends in the stage registers of PEs 0..p-1
+  assign f_ends[0 +: SumW] = {SumW{1'b0}};
   genvar fp;
-  if (Rows == 1) begin : g_f_rows1
-    // Row admission accounts for every row: for each PE p, the rows admitted and
-    // not popped (rows_q) are those in p's result FIFO, p's stage-2 row end and
-    // the row ends in the stage registers of PEs 0..p. With rows_q <= ResDepth
-    // this proves that no PE's FIFO overflows (pe_unit's ResNoOverflow_A) and
-    // that every PE's FIFO holds the row when the last one does.
-    localparam integer SumW = CntW + $clog2(PePerLine + 2) + 1;
-    wire [(PePerLine+1)*SumW-1:0] f_ends;   // [p]: row ends in the stage registers of PEs 0..p-1
-    assign f_ends[0 +: SumW] = {SumW{1'b0}};
-    for (fp = 0; fp < PePerLine; fp = fp + 1) begin : g_f_rows
-      assign f_ends[(fp+1)*SumW +: SumW] = f_ends[fp*SumW +: SumW] + {{(SumW-1){1'b0}}, ch_last[fp+1]};
-      wire [SumW-1:0] held = {{(SumW-CntW){1'b0}}, f_depth[fp*CntW +: CntW]} + {{(SumW-1){1'b0}}, f_ps_last[fp]}
+  for (fp = 0; fp < PePerLine; fp = fp + 1) begin : g_f_rows
+    assign f_ends[(fp+1)*SumW +: SumW] = f_ends[fp*SumW +: SumW] + {{(SumW-1){1'b0}}, ch_last[fp+1]};
+    wire [SumW-1:0] held_e = {{(SumW-CntW){1'b0}}, f_depth[fp*CntW +: CntW]} + {{(SumW-1){1'b0}}, f_ps_last[fp]}
                              + f_ends[(fp+1)*SumW +: SumW];
-      `PRIM_ASSERT(RowsAccounted_A, {{(SumW-CntW){1'b0}}, rows_q} == held)
-      if (fp + 1 < PePerLine) begin : g_next
-        // PE p's stage-2 row end and PE p+1's stage-1 row end are the same beat's
-        `PRIM_ASSERT(RowEndMoves_A, f_ps_last[fp] == ch_last[fp+2])
-      end
+    wire [SumW-1:0] held = (held_e << TagB) - {{(SumW-RowW){1'b0}}, f_row[fp*RowW +: RowW]};
+    `PRIM_ASSERT(RowsAccounted_A, {{(SumW-CntW){1'b0}}, rows_q} == held)
+    if (fp + 1 < PePerLine) begin : g_next
+      // PE p's stage-2 row end and PE p+1's stage-1 row end are the same beat's
+      `PRIM_ASSERT(RowEndMoves_A, f_ps_last[fp] == ch_last[fp+2])
     end
   end
 `endif

@@ -83,7 +83,8 @@ module pe_unit #(
   ,
   // State the line's proof (formal/formal.py "pe_line") needs: row results held.
   output wire                f_ps_last_o,   // a row end in stage 2 (pushed at the next edge)
-  output wire [$clog2(ResDepth + 1)-1:0] f_depth_o   // entries in the result FIFO (Rows = 1: rows)
+  output wire [$clog2(ResDepth + 1)-1:0] f_depth_o,  // entries in the result FIFO (Rows = 1: rows)
+  output wire [RowW-1:0]     f_row_o        // row of the oldest entry the next pop takes (Rows = 1: 0)
 `endif
 );
   localparam integer ProdW = WW + LpW + 1;              // s5 x s16 -> s21
@@ -265,6 +266,9 @@ module pe_unit #(
     if (Rows == 1) begin : g_row1
       assign last_row   = 1'b1;
       assign res_data_o = head;
+`ifdef SPECVLA_FORMAL
+      assign f_row_o = 1'b0;
+`endif
     end else begin : g_rows
       // Row of the oldest group that the next pop takes.
       reg [RowW-1:0] res_row_q;
@@ -274,6 +278,11 @@ module pe_unit #(
         if (!rst_ni) res_row_q <= {RowW{1'b0}};
         else if (res_pop_i) res_row_q <= last_row ? {RowW{1'b0}} : res_row_q + 1'b1;
       end
+      // A group leaves with its last row, so an empty FIFO starts at row 0.
+      `PRIM_ASSERT(RowIdleAtZero_A, res_valid_o || res_row_q == {RowW{1'b0}})
+`ifdef SPECVLA_FORMAL
+      assign f_row_o = res_row_q;
+`endif
     end
     // The line's row admission keeps a push from meeting a full FIFO; the line
     // pops only a finished row.
