@@ -79,8 +79,8 @@ void header() {
 // from the synthesis flow: `python3 synth/flow.py --config
 // synth/config/pe_line_sweep.json --out BUILD/synth-sweep --no-power-sim`
 // (shipped library specvla_generic45, 45 nm, abc -fast, hierarchical; run on
-// 2026-12-20 at the RTL of this commit; Rows 1 at depths 8/24/32/48 at the
-// commit before row accumulators, whose Rows-1 netlist is the same: 684103
+// 2026-12-20 at the RTL with row accumulators; Rows 1 at depths 8/24/32/48 at
+// the commit before them, whose Rows-1 line maps to the same cells: 684103
 // cells, 868840.9 um^2 at depth 16 in both). 0: not synthesized.
 struct LineArea {
   int rows, depth;
