@@ -55,7 +55,11 @@
 `define SPECVLA_MEM_W       512  // memory port word: one block of X (32 x s16) or of W (32 x s16)
 `define SPECVLA_Y_W         48   // output Y_t register: signed, saturating (numerics §10)
 `define SPECVLA_Y_SLOT_W    64   // Y_t slot in memory: Y_W sign-extended, 8 slots per word
-`define SPECVLA_BB_DEPTH    56   // block buffer entries per lane (8 lanes x 56 x 147 bit = 8.04 KB)
-`define SPECVLA_WB_DEPTH    43   // weight buffer entries per PE (43 x 8 lanes = 344 blocks = K 11008)
+// The paper's ~680 KB on-chip budget split between the two buffers by the
+// --budget-kb sweep (docs/arch.md "Parameters and buffer sizing"): 352 KiB of
+// weights + 319 KB of condensed beats = 680 KB (was 43 + 56: 688 KiB + 8 KB).
+`define SPECVLA_BB_DEPTH    2173 // block buffer entries per lane (8 lanes x 2173 x 147 bit = 319.4 KB)
+`define SPECVLA_WB_DEPTH    22   // weight buffer entries per PE (22 x 8 lanes = 176 blocks = K 5632 per pass)
+`define SPECVLA_YF_DEPTH    64   // Y_{t-1} prefetch FIFO words (4 KB; 8 is latency bound at hbm2e / lpddr5)
 
 `endif  // SPECVLA_PARAMS_VH

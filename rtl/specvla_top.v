@@ -45,7 +45,7 @@ module specvla_top #(
   parameter integer BbDepth   = `SPECVLA_BB_DEPTH,
   parameter integer WbDepth   = `SPECVLA_WB_DEPTH,
   parameter integer MaxOut    = 64,                   // outstanding read requests (>= latency x rate)
-  parameter integer YfDepth   = 8,                    // Y_{t-1} prefetch FIFO words
+  parameter integer YfDepth   = `SPECVLA_YF_DEPTH,    // Y_{t-1} prefetch FIFO words
   parameter integer ResDepth  = 8,
   parameter integer TileW     = 12,
   parameter integer AddrW     = 32,

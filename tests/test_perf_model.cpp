@@ -168,7 +168,7 @@ TEST(PerfModel, KSlices) {
   EXPECT_EQ(v[1].k_blocks, 5);
   EXPECT_EQ(top::k_slices(256, c).size(), 1u);
   EXPECT_EQ(top::k_slices(257, c).size(), 2u);
-  const top::TopConfig paper;  // OpenVLA down_proj: 344 blocks, 224 fit -> 172 + 172
+  const top::TopConfig paper;  // OpenVLA down_proj: 344 blocks, 176 fit (8 x 22) -> 172 + 172
   v = top::k_slices(11008, paper);
   ASSERT_EQ(v.size(), 2u);
   EXPECT_EQ(v[0].k_blocks, 172);

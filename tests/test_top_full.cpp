@@ -1,6 +1,7 @@
-// Long regression: the paper's configuration of the accelerator top (8 lanes x
-// 32 PEs x 32 multipliers, 56-entry block buffer lanes = 8 KB, 43-entry weight
-// banks = 688 KiB): random layers bit-exact vs the golden model and cycles vs
+// Long regression: the paper-size configuration of the accelerator top (8
+// lanes x 32 PEs x 32 multipliers; the ~680 KB on-chip budget split as
+// rtl/specvla_params.vh says: 2173-entry block buffer lanes = 319 KB, 22-entry
+// weight banks = 352 KiB, 64-word Y_{t-1} FIFO): random layers bit-exact vs the golden model and cycles vs
 // the performance model under three memories (latency 30; a DDR4-3200-like
 // bandwidth limit; random wait states), and a down_proj-shaped layer
 // (K = 11008) that the host must split in K. Built only with -DSPECVLA_LONG=ON
@@ -51,8 +52,11 @@ void random_layers(uint64_t base, int count, Mem kind) {
 // A one-layer workload (JSON) through the paper-size RTL, memory latency 30,
 // every frame bit-exact against the golden model (run_sequence; checked
 // here, with one step per frame); w gets the parsed workload.
-wl::SequenceReport run_full(const char* json, const std::string& name, uint64_t net_seed, wl::Workload& w) {
+// max_k_parts: the host plan's limit on K passes (TopConfig::max_k_parts).
+wl::SequenceReport run_full(const char* json, const std::string& name, uint64_t net_seed, wl::Workload& w,
+                            int max_k_parts = 8) {
   w = wl::parse_workload(json, name);
+  w.hw.top.max_k_parts = max_k_parts;
   MemTiming mt;
   mt.latency = 30;
   w.hw = hw_of(w.hw.top, mt);
@@ -73,8 +77,8 @@ TEST(TopFull, RandomLayersDdr4Bandwidth) { random_layers(9100, 4, Mem::Ddr4); }
 TEST(TopFull, RandomLayersNoisyMemory) { random_layers(9200, 3, Mem::Noisy); }
 
 // OpenVLA's down_proj shape in K (11008 = 344 blocks) on 2 tokens -> 64
-// outputs: one row needs more than the 8 KB block buffer holds in the worst
-// case (8 x 28 = 224 blocks), so the host runs two K slices of 172 blocks.
+// outputs: one row needs more than the weight banks hold (8 x 22 = 176
+// blocks), so the host runs at least two K slices (the plan's count).
 // Three frames (a refresh, then two steady ones), every pass bit-exact, the
 // summed cycles equal to the model's.
 TEST(TopFull, DownProjKSplit) {
@@ -85,7 +89,7 @@ TEST(TopFull, DownProjKSplit) {
           "hw": {"dram": "ideal"}})",
       "top_full_ksplit", 5, w);
   for (const auto& s : rep.steps) {
-    EXPECT_GE(s.k_parts, 2);  // the host plan: at least the fewest passes (344 blocks, 224 per row)
+    EXPECT_GE(s.k_parts, 2);  // the host plan: at least the fewest passes (344 blocks, 176 per row)
     const double err = (static_cast<double>(s.timing.cycles) - s.rtl_cycles) / s.rtl_cycles;
     fmt::print("[perf] down_proj K split frame {}{}: rtl {} model {} err {:+.2f}%; blocks zero {} low {} high {}\n",
                s.frame, s.refresh ? " (refresh)" : "", s.rtl_cycles, s.timing.cycles, 100 * err, s.zero, s.low, s.high);
@@ -94,22 +98,25 @@ TEST(TopFull, DownProjKSplit) {
 }
 
 // A paper-size layer with several row groups and several tiles (issue 12):
-// 32 tokens x K 2048 -> 96 outputs (3 tiles) through the 8 KB block buffer
-// with condensed groups (a worst-case group would be 3 rows; the condensed
-// ones hold more). Three frames, every Y_t bit-exact, cycles equal to the
-// model's; the groups and tiles the run used are printed and checked.
+// 256 tokens x K 5632 (22 blocks per lane, what the banks hold) -> 96 outputs
+// (3 tiles) through the 2173-entry block buffer with condensed groups (a
+// worst-case group would be 49 rows; the condensed ones hold more), run in
+// one pass (max_k_parts 1: a further split would make the groups larger).
+// Three frames, every Y_t bit-exact, cycles equal to the model's; the groups
+// and tiles the run used are printed and checked.
 TEST(TopFull, GroupsAndTiles) {
   wl::Workload w;
   const wl::SequenceReport rep = run_full(
-      R"({"name": "groups_tiles", "tokens": 32, "layers": [{"name": "fc", "k": 2048, "m": 96}],
+      R"({"name": "groups_tiles", "tokens": 256, "layers": [{"name": "fc", "k": 5632, "m": 96}],
           "frames": {"generator": {"count": 3, "seed": 7, "drift": 0.01, "sparse": 0.3, "jump": 0.1}},
           "hw": {"dram": "ideal"}})",
-      "top_full_groups_tiles", 7, w);
+      "top_full_groups_tiles", 7, w, 1);
   for (const auto& s : rep.steps) {
     fmt::print("[perf] groups_tiles frame {}{}: {} groups of <= {} rows (worst case {}), {} tiles, {}: rtl {} model {}\n",
                s.frame, s.refresh ? " (refresh)" : "", s.timing.groups, s.timing.grp_rows,
-               max_group_rows(64, w.hw.top), s.timing.tiles, s.timing.tile_outer ? "tile outer" : "group outer",
+               max_group_rows(176, w.hw.top), s.timing.tiles, s.timing.tile_outer ? "tile outer" : "group outer",
                s.rtl_cycles, s.timing.cycles);
+    EXPECT_EQ(s.k_parts, 1) << "frame " << s.frame;
     EXPECT_GE(s.timing.groups, 2) << "frame " << s.frame;
     EXPECT_GE(s.timing.tiles, 2) << "frame " << s.frame;
     EXPECT_EQ(s.timing.cycles, static_cast<int64_t>(s.rtl_cycles)) << "frame " << s.frame;

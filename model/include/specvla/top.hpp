@@ -29,7 +29,7 @@ struct TopConfig {
   int bb_depth = param::BB_DEPTH;        // block buffer entries per lane
   int wb_depth = param::WB_DEPTH;        // weight buffer entries per PE
   int max_out = 64;                      // outstanding read requests (RTL MaxOut)
-  int yf_depth = 8;                      // Y_{t-1} prefetch FIFO words
+  int yf_depth = param::YF_DEPTH;        // Y_{t-1} prefetch FIFO words
   int res_depth = 8;                     // PE line result FIFO rows
   int port_words = 1;                    // PortWords: words per memory read request (power of two, <= lanes)
   // Host policy, not an RTL parameter: make_regs programs CTRL.CONDENSED
