@@ -487,7 +487,7 @@ int run(int argc, char** argv) {
   CLI::App app{"Run a named SpecVLA workload through the golden model, the performance model and (--rtl) the RTL"};
   std::string name, dir = SPECVLA_WORKLOAD_DIR, dram, ports;
   bool rtl = false, perf_only = false, clip = false;
-  int frames = 0, port_bytes = 0, bb_depth = 0, wb_depth = 0, yf_depth = 0, pe_per_line = 0, lanes = 0;
+  int frames = 0, port_bytes = 0, bb_depth = 0, wb_depth = 0, yf_depth = 0, pe_per_line = 0, lanes = 0, port_words = 0;
   double max_macs = 2e9;
   DseOpts dse;
   double budget_kb = 0;
@@ -505,6 +505,8 @@ int run(int argc, char** argv) {
   app.add_option("--bb-depth", bb_depth, "override hw.bb_depth (block buffer entries per lane)")->check(CLI::Range(1, 1 << 20));
   app.add_option("--wb-depth", wb_depth, "override hw.wb_depth (weight buffer entries per PE)")->check(CLI::Range(1, 1 << 20));
   app.add_option("--yf-depth", yf_depth, "override hw.yf_depth (Y_(t-1) prefetch words)")->check(CLI::Range(1, 1 << 20));
+  app.add_option("--port-words", port_words, "override hw.port_words (RTL PortWords: words per read request, a power of two <= lanes)")
+      ->check(CLI::Range(1, 1 << 20));
   app.add_flag("--dse", dse.on, "also print the design-space table for a target latency");
   app.add_option("--target-ms", dse.target_ms, "--dse target latency in ms (default: the paper's ~27.3 ms per sVLA call)")
       ->check(CLI::PositiveNumber);
@@ -524,6 +526,7 @@ int run(int argc, char** argv) {
   if (bb_depth) w.hw.top.bb_depth = bb_depth;
   if (wb_depth) w.hw.top.wb_depth = wb_depth;
   if (yf_depth) w.hw.top.yf_depth = yf_depth;
+  if (port_words) w.hw.top.port_words = port_words;
   if (port_bytes) w.hw.port.width_bytes = port_bytes;
   if (ports == "auto") {
     w.hw.port.count = w.hw.ports_needed();
