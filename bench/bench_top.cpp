@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
   app.add_option("--layers", layers, "random layers per repetition")->check(CLI::Range(1, 1000));
   CLI11_PARSE(app, argc, argv);
   TopConfig small;  // the quick test configuration of tests/test_top.cpp
-  small.lanes = 2; small.pe_per_line = 4; small.bb_depth = 16; small.wb_depth = 4; small.max_out = 8;
+  small.lanes = 2; small.pe_per_line = 4; small.bb_depth = 16; small.wb_depth = 4; small.max_out = 8; small.port_words = 1;
   small.yf_depth = 4;
   speed<Vtop_l2p4>("2x4", small, 8 * layers, 6, reps, 0, false);  // no target for the quick configuration
 #ifdef SPECVLA_BENCH_TOP_FULL

@@ -49,7 +49,7 @@ module specvla_top #(
   parameter integer ResDepth  = 8,
   parameter integer TileW     = 12,
   parameter integer AddrW     = 32,
-  parameter integer PortWords = 1,                    // words per read request: power of two, <= Lanes
+  parameter integer PortWords = `SPECVLA_PORT_WORDS,  // words per read request: power of two, <= Lanes
   // derived: do not override
   parameter integer LenW      = $clog2(PortWords + 1)
 ) (

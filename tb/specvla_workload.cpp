@@ -342,7 +342,7 @@ void print_memory(const perf::HwConfig& hw) {
                                    e.bytes_per_cycle * hw.freq_hz / 1e9, hw.ports_needed())
                      : "");
   if (hw.port_bytes_per_cycle() > rtl_bytes)
-    fmt::print("  note: the RTL (rtl/specvla_top.v) issues at most one request of {} words ({} B) per cycle; more port "
+    fmt::print("  note: the RTL (rtl/specvla_top.v) issues at most one request of {} x 64 B words ({} B) per cycle; more port "
                "bandwidth only lifts the bound here, not the modelled time\n", hw.top.port_words, rtl_bytes);
 }
 
@@ -497,16 +497,18 @@ int run(int argc, char** argv) {
   app.add_flag("--perf-only", perf_only, "skip the golden model (block mix from the generator)");
   app.add_option("--frames", frames, "override the number of generated frames")->check(CLI::Range(1, 10000));
   app.add_option("--dram", dram, "DRAM preset: ideal, ddr4-3200, lpddr4-4266, lpddr5-6400, hbm2e");
-  app.add_option("--ports", ports, "memory ports (a number, or 'auto': the fewest that carry the DRAM)");
-  app.add_option("--port-bytes", port_bytes, "bytes per port and cycle (a multiple of 64)")->check(CLI::Range(1, 1 << 20));
+  app.add_option("--port-words", port_words, "override hw.port_words: the RTL's PortWords, 64-byte words per read request "
+                 "(power of two, <= lanes; default 4 = 256 B/cycle)")->check(CLI::Range(1, 1 << 20));
+  app.add_option("--ports", ports, "memory ports of --port-bytes each, for the bounds and the clip (a number, or 'auto': the "
+                 "fewest that carry the DRAM); the modelled time stays that of the RTL's one port");
+  app.add_option("--port-bytes", port_bytes, "bytes per port and cycle (a multiple of 64; default PortWords x 64)")
+      ->check(CLI::Range(1, 1 << 20));
   app.add_flag("--clip", clip, "run a DRAM faster than the port at the port's bandwidth (shown as CLIPPED)");
   app.add_option("--lanes", lanes, "override hw.lanes")->check(CLI::Range(1, 1 << 20));
   app.add_option("--pe-per-line", pe_per_line, "override hw.pe_per_line")->check(CLI::Range(1, 1 << 20));
   app.add_option("--bb-depth", bb_depth, "override hw.bb_depth (block buffer entries per lane)")->check(CLI::Range(1, 1 << 20));
   app.add_option("--wb-depth", wb_depth, "override hw.wb_depth (weight buffer entries per PE)")->check(CLI::Range(1, 1 << 20));
   app.add_option("--yf-depth", yf_depth, "override hw.yf_depth (Y_(t-1) prefetch words)")->check(CLI::Range(1, 1 << 20));
-  app.add_option("--port-words", port_words, "override hw.port_words (RTL PortWords: words per read request, a power of two <= lanes)")
-      ->check(CLI::Range(1, 1 << 20));
   app.add_flag("--dse", dse.on, "also print the design-space table for a target latency");
   app.add_option("--target-ms", dse.target_ms, "--dse target latency in ms (default: the paper's ~27.3 ms per sVLA call)")
       ->check(CLI::PositiveNumber);

@@ -15,6 +15,7 @@ inline TopConfig l2p4_config() {
   c.wb_depth = 4;
   c.max_out = 8;
   c.yf_depth = 4;
+  c.port_words = 1;
   return c;
 }
 
@@ -35,6 +36,7 @@ inline TopConfig l2p10_config() {
   c.max_out = 4;
   c.yf_depth = 3;
   c.res_depth = 2;
+  c.port_words = 1;
   return c;
 }
 

@@ -21,7 +21,7 @@ namespace {
 
 top::TopConfig small() {
   top::TopConfig c;
-  c.lanes = 2; c.pe_per_line = 4; c.bb_depth = 16; c.wb_depth = 4; c.max_out = 8; c.yf_depth = 4;
+  c.lanes = 2; c.pe_per_line = 4; c.bb_depth = 16; c.wb_depth = 4; c.max_out = 8; c.yf_depth = 4; c.port_words = 1;
   return c;
 }
 
@@ -337,23 +337,27 @@ TEST(PerfModel, BadInput) {
 
 // The memory port: a DRAM faster than count x width is an error naming both
 // bandwidths and the ports needed, or, with clip, runs at the port's rate.
+// The default port is the RTL's: PortWords = 4 words of 64 B = 256 B/cycle.
 TEST(PerfModel, PortCarriesTheDram) {
   HwConfig hw;
+  ASSERT_EQ(hw.top.port_words, 4);
+  EXPECT_EQ(hw.port_width(), 256);
   hw.dram = dram_preset("hbm2e");
   EXPECT_NEAR(hw.dram.bytes_per_cycle * 500e6, 1935e9 * 0.70, 1e6);  // A100 80GB PCIe x 0.70
-  EXPECT_EQ(hw.ports_needed(), 43);
+  EXPECT_EQ(hw.ports_needed(), 11);  // 2709 / 256
   try {
     hw.check();
-    ADD_FAILURE() << "hbm2e on one 64-byte port accepted";
+    ADD_FAILURE() << "hbm2e on one 256-byte port accepted";
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("2709.0 B/cycle"), std::string::npos) << m;
-    EXPECT_NE(m.find("64 B/cycle"), std::string::npos) << m;
-    EXPECT_NE(m.find("43 ports"), std::string::npos) << m;
+    EXPECT_NE(m.find("256 B/cycle"), std::string::npos) << m;
+    EXPECT_NE(m.find("PortWords = 4"), std::string::npos) << m;
+    EXPECT_NE(m.find("11 ports"), std::string::npos) << m;
   }
   EXPECT_THROW(layer_timing({4, 64, 64}, BlockMix{}, hw), std::invalid_argument);
   EXPECT_THROW(layer_bounds({4, 64, 64}, BlockMix{}, hw), std::invalid_argument);
-  hw.port.count = 43;
+  hw.port.count = 11;
   EXPECT_NO_THROW(hw.check());
   bool clipped = true;
   EXPECT_DOUBLE_EQ(hw.effective_dram(&clipped).bytes_per_cycle, hw.dram.bytes_per_cycle);
@@ -361,16 +365,25 @@ TEST(PerfModel, PortCarriesTheDram) {
   HwConfig c = hw;
   c.port.count = 1;
   c.port.clip = true;
-  EXPECT_DOUBLE_EQ(c.effective_dram(&clipped).bytes_per_cycle, 64.0);
+  EXPECT_DOUBLE_EQ(c.effective_dram(&clipped).bytes_per_cycle, 256.0);
   EXPECT_TRUE(clipped);
-  // Clipped to 64 B/cycle the model equals the ideal port's.
-  HwConfig ideal;
-  ideal.dram.latency = c.dram.latency;
+  // Clipped to 256 B/cycle the model equals a DRAM of exactly 256 B/cycle.
+  HwConfig d256;
+  d256.dram.latency = c.dram.latency;
+  d256.dram.bytes_per_cycle = 256.0;
   EXPECT_EQ(layer_timing({8, 256, 64}, BlockMix{0.3, 0.6, 0.1}, c).cycles,
-            layer_timing({8, 256, 64}, BlockMix{0.3, 0.6, 0.1}, ideal).cycles);
+            layer_timing({8, 256, 64}, BlockMix{0.3, 0.6, 0.1}, d256).cycles);
+  // A one-word port (PortWords = 1) carries 64 B/cycle: hbm2e needs 43 of them.
+  HwConfig one = hw;
+  one.top.port_words = 1;
+  one.port.count = 1;
+  EXPECT_EQ(one.ports_needed(), 43);
+  EXPECT_THROW(one.check(), std::invalid_argument);
   EXPECT_NEAR(dram_preset("lpddr5-6400").bytes_per_cycle, 143.36, 0.01);
   HwConfig l5;
   l5.dram = dram_preset("lpddr5-6400");
+  EXPECT_NO_THROW(l5.check());  // 143.4 B/cycle fits the 256-byte port
+  l5.top.port_words = 1;
   EXPECT_THROW(l5.check(), std::invalid_argument);
   l5.port.count = 3;
   EXPECT_NO_THROW(l5.check());
@@ -379,6 +392,17 @@ TEST(PerfModel, PortCarriesTheDram) {
   l5.port.width_bytes = 64;
   l5.port.count = 0;
   EXPECT_THROW(l5.check(), std::invalid_argument);
+  // PortWords the RTL cannot have: not a power of two, more than the lanes.
+  for (int pw : {0, 3, 16}) {
+    HwConfig b;
+    b.top.port_words = pw;
+    try {
+      b.check();
+      ADD_FAILURE() << "port_words " << pw << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("power of two and at most lanes = 8"), std::string::npos) << e.what();
+    }
+  }
 }
 
 // The physical limits of the OpenVLA-7B prefill (docs/perf_model.md,

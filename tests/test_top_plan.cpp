@@ -19,7 +19,7 @@ namespace {
 // The Verilated l2p4 top's sizes (tb/top_configs.hpp).
 top::TopConfig small() {
   top::TopConfig c;
-  c.lanes = 2; c.pe_per_line = 4; c.bb_depth = 16; c.wb_depth = 4; c.max_out = 8; c.yf_depth = 4;
+  c.lanes = 2; c.pe_per_line = 4; c.bb_depth = 16; c.wb_depth = 4; c.max_out = 8; c.yf_depth = 4; c.port_words = 1;
   return c;
 }
 

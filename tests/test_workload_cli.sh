@@ -24,9 +24,11 @@ expect_out() {
 }
 
 # A DRAM the port cannot carry: the message names both bandwidths and the ports needed.
-expect_fail "hbm2e' sustains 2709.0 B/cycle .* port carries 64 B/cycle .* at least 43 ports" openvla7b --dram hbm2e
-expect_fail "lpddr5-6400' sustains 143.4 B/cycle .* at least 3 ports" openvla7b --dram lpddr5-6400
-expect_fail "memory port 0 x 64 bytes" openvla7b --ports 0
+expect_fail "hbm2e' sustains 2709.0 B/cycle .* port carries 256 B/cycle .*PortWords = 4.* at least 11 ports" openvla7b --dram hbm2e
+expect_fail "lpddr5-6400' sustains 143.4 B/cycle .* at least 3 ports" openvla7b --dram lpddr5-6400 --port-words 1
+expect_fail "port_words = 3 must be a power of two" openvla7b --port-words 3
+expect_fail "port_words = 4 must be a power of two and at most lanes = 2" openvla7b --lanes 2
+expect_fail "memory port 0 x 256 bytes" openvla7b --ports 0
 expect_fail "must be a number or 'auto'" openvla7b --ports many
 expect_fail "memory port 1 x 100 bytes: the width must be a multiple of 64" openvla7b --port-bytes 100
 # Buffers that cannot hold one row; K beyond the accumulator bound; bad sizes.
@@ -37,9 +39,11 @@ expect_fail "wb-depth" openvla7b --wb-depth 0
 expect_fail "unknown DRAM preset 'ddr9'" openvla7b --dram ddr9
 
 # Shown as clipped, never silently; bounds beside every total.
-expect_out "CLIPPED to the port's 32.0 GB/s" openvla7b --dram lpddr5-6400 --clip
+expect_out "CLIPPED to the port's 128.0 GB/s" openvla7b --dram hbm2e --clip
+expect_out "CLIPPED to the port's 32.0 GB/s" openvla7b --dram lpddr5-6400 --clip --port-words 1
+expect_out "port 1 x 256 B = 128.0 GB/s \(RTL PortWords = 4" openvla7b --dram lpddr5-6400
 expect_out "TOTAL .*time / max\(bounds\)|time / max\(bounds\) = [0-9.]+" openvla7b --dram hbm2e --ports auto
-expect_out "compute bound 279.7 ms, DRAM bound .* \(hbm2e\)" openvla7b --dram hbm2e --ports 43
+expect_out "compute bound 279.7 ms, DRAM bound .* \(hbm2e\)" openvla7b --dram hbm2e --ports 11
 expect_out "compute 1.146e\+12 passes / \(8192 multipliers x 500 MHz\) = 0.2797 s" openvla7b
 expect_out "7 steps per frame" openvla7b_decode
 expect_out "smallest configuration that reaches 27.33 ms" openvla7b --dse

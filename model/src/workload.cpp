@@ -154,8 +154,8 @@ Workload parse_workload(const std::string& text, const std::string& origin) {
   w.hw.dram = perf::dram_preset("ddr4-3200");
   if (j.contains("hw")) {
     const json& h = j["hw"];
-    check_keys(h, {"lanes", "pe_per_line", "bb_depth", "wb_depth", "max_out", "yf_depth", "dram", "freq_mhz", "ports",
-                   "port_bytes", "clip"}, origin, "hw");
+    check_keys(h, {"lanes", "pe_per_line", "bb_depth", "wb_depth", "max_out", "yf_depth", "port_words", "dram", "freq_mhz",
+                   "ports", "port_bytes", "clip"}, origin, "hw");
     w.hw.top.lanes = get<int>(h, "lanes", w.hw.top.lanes, origin);
     w.hw.top.pe_per_line = get<int>(h, "pe_per_line", w.hw.top.pe_per_line, origin);
     w.hw.top.bb_depth = get<int>(h, "bb_depth", w.hw.top.bb_depth, origin);
@@ -163,6 +163,7 @@ Workload parse_workload(const std::string& text, const std::string& origin) {
     w.hw.top.max_out = get<int>(h, "max_out", w.hw.top.max_out, origin);
     w.hw.top.yf_depth = get<int>(h, "yf_depth", w.hw.top.yf_depth, origin);
     w.hw.freq_hz = finite_pos(get<double>(h, "freq_mhz", 500.0, origin), origin, "freq_mhz", false) * 1e6;
+    w.hw.top.port_words = get<int>(h, "port_words", w.hw.top.port_words, origin);
     w.hw.port.count = get<int>(h, "ports", w.hw.port.count, origin);
     w.hw.port.width_bytes = get<int>(h, "port_bytes", w.hw.port.width_bytes, origin);
     w.hw.port.clip = get<bool>(h, "clip", false, origin);

@@ -31,7 +31,7 @@ struct TopConfig {
   int max_out = 64;                      // outstanding read requests (RTL MaxOut)
   int yf_depth = param::YF_DEPTH;        // Y_{t-1} prefetch FIFO words
   int res_depth = 8;                     // PE line result FIFO rows
-  int port_words = 1;                    // PortWords: words per memory read request (power of two, <= lanes)
+  int port_words = param::PORT_WORDS;    // PortWords: words per memory read request (power of two, <= lanes)
   // Host policy, not an RTL parameter: make_regs programs CTRL.CONDENSED
   // (groups sized by their beats) unless this is false (worst-case groups).
   bool condensed_groups = true;
