@@ -53,7 +53,7 @@
 
 // ---- Accelerator top (numerics.md §10, arch.md "Accelerator top") -----------
 `define SPECVLA_MEM_W       512  // memory port word: one block of X (32 x s16) or of W (32 x s16)
-`define SPECVLA_PORT_WORDS  4    // words per read request (arch.md "Memory port"): 256 B/cycle = 128 GB/s at 500 MHz
+`define SPECVLA_PORT_WORDS  8    // words per read request (arch.md "Memory port"): 512 B/cycle = 256 GB/s at 500 MHz
 `define SPECVLA_Y_W         48   // output Y_t register: signed, saturating (numerics §10)
 `define SPECVLA_Y_SLOT_W    64   // Y_t slot in memory: Y_W sign-extended, 8 slots per word
 // The paper's ~680 KB on-chip budget split between the two buffers by the

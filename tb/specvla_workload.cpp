@@ -102,9 +102,14 @@ std::vector<Row> fold(const std::vector<Row>& rows) {
 
 std::string bound_line(const perf::Bounds& b, double seconds, const perf::HwConfig& hw, double bytes) {
   const double mx = b.bound_s();
+  bool clipped = false;
+  const perf::DramConfig e = hw.effective_dram(&clipped);
+  const std::string mem = clipped ? fmt::format("{} CLIPPED to the {:.1f} GB/s port", hw.dram.name,
+                                                e.bytes_per_cycle * hw.freq_hz / 1e9)
+                                  : hw.dram.name;
   return fmt::format("compute bound {:.4g} ms, DRAM bound {:.4g} ms ({}), time / max(bounds) = {:.2f}; DRAM {:.4g} GB = "
                      "{:.2f} x the once-traffic {:.4g} GB (weights + features + Y once)",
-                     b.compute_s * 1e3, b.dram_s * 1e3, hw.dram.name, seconds / mx, bytes / 1e9, bytes / b.once_bytes(),
+                     b.compute_s * 1e3, b.dram_s * 1e3, mem, seconds / mx, bytes / 1e9, bytes / b.once_bytes(),
                      b.once_bytes() / 1e9);
 }
 
@@ -338,7 +343,7 @@ void print_memory(const perf::HwConfig& hw) {
              hw.dram.name, hw.dram.bytes_per_cycle, hw.dram.bytes_per_cycle * hw.freq_hz / 1e9, hw.dram.latency,
              hw.dram.source, hw.port.count, hw.port_width(), hw.port_bytes_per_cycle() * hw.freq_hz / 1e9,
              hw.top.port_words, rtl_bytes,
-             clipped ? fmt::format(": CLIPPED to the port's {:.1f} GB/s (--clip; {} ports would carry it)",
+             clipped ? fmt::format(": CLIPPED to the port's {:.1f} GB/s (the default; --no-clip refuses it; {} ports would carry it)",
                                    e.bytes_per_cycle * hw.freq_hz / 1e9, hw.ports_needed())
                      : "");
   if (hw.port_bytes_per_cycle() > rtl_bytes)
@@ -486,7 +491,7 @@ int run_golden(const wl::Workload& w, bool rtl) {
 int run(int argc, char** argv) {
   CLI::App app{"Run a named SpecVLA workload through the golden model, the performance model and (--rtl) the RTL"};
   std::string name, dir = SPECVLA_WORKLOAD_DIR, dram, ports;
-  bool rtl = false, perf_only = false, clip = false;
+  bool rtl = false, perf_only = false, clip = false, no_clip = false;
   int frames = 0, port_bytes = 0, bb_depth = 0, wb_depth = 0, yf_depth = 0, pe_per_line = 0, lanes = 0, port_words = 0;
   double max_macs = 2e9;
   DseOpts dse;
@@ -498,12 +503,13 @@ int run(int argc, char** argv) {
   app.add_option("--frames", frames, "override the number of generated frames")->check(CLI::Range(1, 10000));
   app.add_option("--dram", dram, "DRAM preset: ideal, ddr4-3200, lpddr4-4266, lpddr5-6400, hbm2e");
   app.add_option("--port-words", port_words, "override hw.port_words: the RTL's PortWords, 64-byte words per read request "
-                 "(power of two, <= lanes; default 4 = 256 B/cycle)")->check(CLI::Range(1, 1 << 20));
+                 "(power of two, <= lanes; default 8 = 512 B/cycle)")->check(CLI::Range(1, 1 << 20));
   app.add_option("--ports", ports, "memory ports of --port-bytes each, for the bounds and the clip (a number, or 'auto': the "
                  "fewest that carry the DRAM); the modelled time stays that of the RTL's one port");
   app.add_option("--port-bytes", port_bytes, "bytes per port and cycle (a multiple of 64; default PortWords x 64)")
       ->check(CLI::Range(1, 1 << 20));
-  app.add_flag("--clip", clip, "run a DRAM faster than the port at the port's bandwidth (shown as CLIPPED)");
+  app.add_flag("--clip", clip, "run a DRAM faster than the port at the port's bandwidth, shown as CLIPPED (the default)");
+  app.add_flag("--no-clip", no_clip, "refuse a DRAM faster than the port (exit 2, naming both bandwidths)")->excludes("--clip");
   app.add_option("--lanes", lanes, "override hw.lanes")->check(CLI::Range(1, 1 << 20));
   app.add_option("--pe-per-line", pe_per_line, "override hw.pe_per_line")->check(CLI::Range(1, 1 << 20));
   app.add_option("--bb-depth", bb_depth, "override hw.bb_depth (block buffer entries per lane)")->check(CLI::Range(1, 1 << 20));
@@ -541,7 +547,7 @@ int run(int argc, char** argv) {
       throw std::invalid_argument(fmt::format("--ports '{}' must be a number or 'auto'", ports));
     }
   }
-  if (clip) w.hw.port.clip = true;
+  w.hw.port.clip = !no_clip;  // a DRAM faster than the port runs at the port and says CLIPPED
   w.hw.check();  // a DRAM the port cannot carry, bad sizes: the message names the limit
   double macs = 0;
   for (const auto& l : w.layers) macs += static_cast<double>(w.tokens) * l.k * l.m;

@@ -337,27 +337,27 @@ TEST(PerfModel, BadInput) {
 
 // The memory port: a DRAM faster than count x width is an error naming both
 // bandwidths and the ports needed, or, with clip, runs at the port's rate.
-// The default port is the RTL's: PortWords = 4 words of 64 B = 256 B/cycle.
+// The default port is the RTL's: PortWords = 8 words of 64 B = 512 B/cycle.
 TEST(PerfModel, PortCarriesTheDram) {
   HwConfig hw;
-  ASSERT_EQ(hw.top.port_words, 4);
-  EXPECT_EQ(hw.port_width(), 256);
+  ASSERT_EQ(hw.top.port_words, 8);
+  EXPECT_EQ(hw.port_width(), 512);
   hw.dram = dram_preset("hbm2e");
   EXPECT_NEAR(hw.dram.bytes_per_cycle * 500e6, 1935e9 * 0.70, 1e6);  // A100 80GB PCIe x 0.70
-  EXPECT_EQ(hw.ports_needed(), 11);  // 2709 / 256
+  EXPECT_EQ(hw.ports_needed(), 6);  // 2709 / 512
   try {
     hw.check();
-    ADD_FAILURE() << "hbm2e on one 256-byte port accepted";
+    ADD_FAILURE() << "hbm2e on one 512-byte port accepted";
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("2709.0 B/cycle"), std::string::npos) << m;
-    EXPECT_NE(m.find("256 B/cycle"), std::string::npos) << m;
-    EXPECT_NE(m.find("PortWords = 4"), std::string::npos) << m;
-    EXPECT_NE(m.find("11 ports"), std::string::npos) << m;
+    EXPECT_NE(m.find("512 B/cycle"), std::string::npos) << m;
+    EXPECT_NE(m.find("PortWords = 8"), std::string::npos) << m;
+    EXPECT_NE(m.find("6 ports"), std::string::npos) << m;
   }
   EXPECT_THROW(layer_timing({4, 64, 64}, BlockMix{}, hw), std::invalid_argument);
   EXPECT_THROW(layer_bounds({4, 64, 64}, BlockMix{}, hw), std::invalid_argument);
-  hw.port.count = 11;
+  hw.port.count = 6;
   EXPECT_NO_THROW(hw.check());
   bool clipped = true;
   EXPECT_DOUBLE_EQ(hw.effective_dram(&clipped).bytes_per_cycle, hw.dram.bytes_per_cycle);
@@ -365,14 +365,14 @@ TEST(PerfModel, PortCarriesTheDram) {
   HwConfig c = hw;
   c.port.count = 1;
   c.port.clip = true;
-  EXPECT_DOUBLE_EQ(c.effective_dram(&clipped).bytes_per_cycle, 256.0);
+  EXPECT_DOUBLE_EQ(c.effective_dram(&clipped).bytes_per_cycle, 512.0);
   EXPECT_TRUE(clipped);
-  // Clipped to 256 B/cycle the model equals a DRAM of exactly 256 B/cycle.
-  HwConfig d256;
-  d256.dram.latency = c.dram.latency;
-  d256.dram.bytes_per_cycle = 256.0;
+  // Clipped to 512 B/cycle the model equals a DRAM of exactly 512 B/cycle.
+  HwConfig d512;
+  d512.dram.latency = c.dram.latency;
+  d512.dram.bytes_per_cycle = 512.0;
   EXPECT_EQ(layer_timing({8, 256, 64}, BlockMix{0.3, 0.6, 0.1}, c).cycles,
-            layer_timing({8, 256, 64}, BlockMix{0.3, 0.6, 0.1}, d256).cycles);
+            layer_timing({8, 256, 64}, BlockMix{0.3, 0.6, 0.1}, d512).cycles);
   // A one-word port (PortWords = 1) carries 64 B/cycle: hbm2e needs 43 of them.
   HwConfig one = hw;
   one.top.port_words = 1;

@@ -24,11 +24,11 @@ expect_out() {
 }
 
 # A DRAM the port cannot carry: the message names both bandwidths and the ports needed.
-expect_fail "hbm2e' sustains 2709.0 B/cycle .* port carries 256 B/cycle .*PortWords = 4.* at least 11 ports" openvla7b --dram hbm2e
-expect_fail "lpddr5-6400' sustains 143.4 B/cycle .* at least 3 ports" openvla7b --dram lpddr5-6400 --port-words 1
+expect_fail "hbm2e' sustains 2709.0 B/cycle .* port carries 512 B/cycle .*PortWords = 8.* at least 6 ports" openvla7b --dram hbm2e --no-clip
+expect_fail "lpddr5-6400' sustains 143.4 B/cycle .* at least 3 ports" openvla7b --dram lpddr5-6400 --port-words 1 --no-clip
 expect_fail "port_words = 3 must be a power of two" openvla7b --port-words 3
-expect_fail "port_words = 4 must be a power of two and at most lanes = 2" openvla7b --lanes 2
-expect_fail "memory port 0 x 256 bytes" openvla7b --ports 0
+expect_fail "port_words = 8 must be a power of two and at most lanes = 4" openvla7b --lanes 4
+expect_fail "memory port 0 x 512 bytes" openvla7b --ports 0
 expect_fail "must be a number or 'auto'" openvla7b --ports many
 expect_fail "memory port 1 x 100 bytes: the width must be a multiple of 64" openvla7b --port-bytes 100
 # Buffers that cannot hold one row; K beyond the accumulator bound; bad sizes.
@@ -39,11 +39,16 @@ expect_fail "wb-depth" openvla7b --wb-depth 0
 expect_fail "unknown DRAM preset 'ddr9'" openvla7b --dram ddr9
 
 # Shown as clipped, never silently; bounds beside every total.
-expect_out "CLIPPED to the port's 128.0 GB/s" openvla7b --dram hbm2e --clip
+expect_out "CLIPPED to the port's 256.0 GB/s" openvla7b --dram hbm2e
+# The headline (issue 12): the paper-mix prefill at hbm2e within 1.15x the compute bound, the bounds on the
+# same line; the analytic model is deterministic, so the figure is exact (docs/perf_model.md).
+expect_out "time at 500 MHz: 311.6 ms per frame; compute bound 279.7 ms, DRAM bound 66.03 ms \\(hbm2e CLIPPED to the 256.0 GB/s port\\), time / max\\(bounds\\) = 1.11" openvla7b --dram hbm2e
+expect_out "DRAM bound .* \\(hbm2e CLIPPED to the 256.0 GB/s port\\)" openvla7b --dram hbm2e --clip
+expect_fail "excludes" openvla7b --dram hbm2e --clip --no-clip
 expect_out "CLIPPED to the port's 32.0 GB/s" openvla7b --dram lpddr5-6400 --clip --port-words 1
-expect_out "port 1 x 256 B = 128.0 GB/s \(RTL PortWords = 4" openvla7b --dram lpddr5-6400
+expect_out "port 1 x 512 B = 256.0 GB/s \(RTL PortWords = 8" openvla7b --dram lpddr5-6400
 expect_out "TOTAL .*time / max\(bounds\)|time / max\(bounds\) = [0-9.]+" openvla7b --dram hbm2e --ports auto
-expect_out "compute bound 279.7 ms, DRAM bound .* \(hbm2e\)" openvla7b --dram hbm2e --ports 11
+expect_out "compute bound 279.7 ms, DRAM bound .* \(hbm2e\)" openvla7b --dram hbm2e --ports 6
 expect_out "compute 1.146e\+12 passes / \(8192 multipliers x 500 MHz\) = 0.2797 s" openvla7b
 expect_out "7 steps per frame" openvla7b_decode
 expect_out "smallest configuration that reaches 27.33 ms" openvla7b --dse
