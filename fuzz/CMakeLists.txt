@@ -45,13 +45,13 @@ if(SPECVLA_FUZZ)
   # The Clang sanitizer tree: the libFuzzer binaries. specvla_fuzz_code holds the model
   # and host-software sources the three targets reach (found with nm on the libraries;
   # a new dependency shows up as an undefined reference at link time), compiled with
-  # coverage instrumentation, so the default suite builds 16 files, not 27.
+  # coverage instrumentation, so the default suite builds 17 files, not 28.
   set(_m "${PROJECT_SOURCE_DIR}/model/src")
   set(_s "${PROJECT_SOURCE_DIR}/sw/src")
   # Built only on request (fuzz/fuzz_build.sh names the targets), not by `make sanitize-build`.
   add_library(specvla_fuzz_code STATIC EXCLUDE_FROM_ALL
     ${_m}/fixed.cpp ${_m}/preproc.cpp ${_m}/pe_array.cpp ${_m}/perf_model.cpp ${_m}/top.cpp
-    ${_m}/workload.cpp ${_m}/state_predictor.cpp
+    ${_m}/top_plan.cpp ${_m}/workload.cpp ${_m}/state_predictor.cpp
     ${_s}/trace.cpp ${_s}/config.cpp ${_s}/cli.cpp ${_s}/controller.cpp ${_s}/dataflow.cpp
     ${_s}/env.cpp ${_s}/features.cpp ${_s}/gpu_model.cpp ${_s}/tasks.cpp)
   target_include_directories(specvla_fuzz_code PUBLIC
