@@ -186,6 +186,50 @@ TEST(PerfModel, KSlices) {
   EXPECT_EQ(v[2].k0 + v[2].k, 11008);
 }
 
+// A K-split layer is the sum of its passes, each an ordinary one-pass layer of
+// its slice (pass 0 a refresh if the frame is): the model times equal slices
+// once, and this recomputes every pass on its own, field by field.
+TEST(PerfModel, KSplitIsTheSumOfItsSlices) {
+  struct Case {
+    HwConfig hw;
+    LayerShape s;
+    BlockMix mix;
+  };
+  HwConfig sm;
+  sm.top = small();
+  sm.dram = dram_preset("ddr4-3200", sm.freq_hz);
+  const HwConfig paper;  // the paper-size top on the default memory
+  const std::vector<Case> cases = {{sm, {5, 300, 9}, {0.3, 0.6, 0.1}},
+                                   {sm, {7, 520, 5}, {0.0, 0.2, 0.8}},
+                                   {paper, {32, 11008, 4096}, {0.358, 0.593, 0.049}},
+                                   {paper, {16, 4096, 300}, {0.5, 0.5, 0.0}}};
+  int passes = 0;
+  for (const Case& c : cases)
+    for (bool refresh : {false, true})
+      for (const top::LayerPlan& pl : top::plan_candidates(c.s.rows, c.s.k, c.s.m, c.hw.top)) {
+        if (pl.k_parts < 2) continue;
+        const LayerTiming t = layer_timing(c.s, c.mix, c.hw, refresh, pl);
+        LayerTiming sum;
+        const auto sl = top::k_slices(c.s.k, pl.k_parts, c.hw.top);
+        for (size_t i = 0; i < sl.size(); ++i) {
+          const top::LayerPlan one{1, pl.tile_outer, pl.overlap, pl.condensed};
+          add_pass(sum, layer_timing({c.s.rows, sl[i].k, c.s.m}, c.mix, c.hw, refresh && i == 0, one), i == 0);
+          ++passes;
+        }
+        SCOPED_TRACE(fmt::format("{} x {} -> {}, {}, refresh {}", c.s.rows, c.s.k, c.s.m, top::plan_text(pl), refresh));
+        EXPECT_EQ(t.k_parts, static_cast<int64_t>(sl.size()));
+        EXPECT_EQ(t.cycles, sum.cycles);
+        EXPECT_EQ(t.pre_cycles, sum.pre_cycles);
+        EXPECT_EQ(t.wload_cycles, sum.wload_cycles);
+        EXPECT_EQ(t.comp_cycles, sum.comp_cycles);
+        EXPECT_EQ(t.dram_read_bytes, sum.dram_read_bytes);
+        EXPECT_EQ(t.dram_write_bytes, sum.dram_write_bytes);
+        EXPECT_EQ(t.pe_beats, sum.pe_beats);
+        EXPECT_EQ(t.useful_macs, sum.useful_macs);
+      }
+  EXPECT_GT(passes, 20);  // the cases reach multi-pass candidates
+}
+
 TEST(PerfModel, TrafficIsTheRtlAddressStreams) {
   const top::TopConfig c = small();
   // 5 rows, 6 blocks (3 per lane: 2 rows per group -> 3 groups), 9 columns (3 tiles).

@@ -30,6 +30,27 @@ TEST(PerfModelHwTiming, SumsTheLayerModel) {
              1e3 * t.svla_seconds(layers, st), 1e3 * a.svla_seconds(layers, st));
 }
 
+// The per-(shape, mix) cache returns what the model computes: a fresh
+// instance (empty cache) and the per-layer sum agree with repeated calls.
+TEST(PerfModelHwTiming, CachedCallsAreTheModel) {
+  PerfHwParams p;
+  const PerfModelHwTiming t(p);
+  const std::vector<LinearShape> layers = {{32, 4096, 4096}, {32, 4096, 11008}, {32, 4096, 4096}};
+  const std::vector<BlockStats> mixes = {{0.358, 0.593, 0.049}, {0.1, 0.8, 0.1}, {0.358, 0.593, 0.049}};
+  for (const BlockStats& st : mixes) {
+    const double a = t.svla_seconds(layers, st);
+    EXPECT_EQ(a, t.svla_seconds(layers, st));
+    EXPECT_EQ(a, PerfModelHwTiming(p).svla_seconds(layers, st));
+    double sum = p.host_link_us * 1e-6;
+    for (const auto& l : layers) sum += t.layer(l, st).seconds + p.regs_per_layer * p.reg_write_ns * 1e-9;
+    EXPECT_DOUBLE_EQ(a, sum);
+  }
+  // 2 distinct mixes x 2 distinct shapes timed once each; every other lookup a hit.
+  const auto [hits, misses] = t.cache_stats();
+  EXPECT_EQ(misses, 4);
+  EXPECT_EQ(hits, 3 * 2 * 2 - 4);
+}
+
 TEST(PerfModelHwTiming, BadPreset) {
   PerfHwParams p;
   p.dram = "sdram-133";

@@ -858,8 +858,12 @@ LayerTiming layer_timing(const LayerShape& s, const BlockMix& mix, const HwConfi
   if (sl.size() == 1) return layer_timing_one(s, mix, hw, refresh, plan);
   LayerTiming t;
   double var = 0;
+  LayerTiming p;
   for (size_t i = 0; i < sl.size(); ++i) {
-    const LayerTiming p = layer_timing_one({s.rows, sl[i].k, s.m}, mix, hw, refresh && i == 0, plan);
+    // A pass is a pure function of its slice width and refresh flag: the
+    // host's equal slices are timed once (k_slices differ by at most a block).
+    const bool same = i > 0 && sl[i].k == sl[i - 1].k && !(refresh && i == 1);
+    if (!same) p = layer_timing_one({s.rows, sl[i].k, s.m}, mix, hw, refresh && i == 0, plan);
     add_pass(t, p, i == 0);
     var += p.cycles_sd * p.cycles_sd;
   }

@@ -20,6 +20,27 @@ perf::LayerTiming PerfModelHwTiming::layer(const LinearShape& s, const BlockStat
   return perf::layer_timing({s.n, s.k, s.m}, perf::BlockMix{st.zero, st.low, st.high}, p_.hw);
 }
 
+double PerfModelHwTiming::cached_seconds(const LinearShape& s, const BlockStats& st) const {
+  const Key k{s.n, s.k, s.m, st.zero, st.low, st.high};
+  {
+    std::lock_guard<std::mutex> lock(cache_->mu);
+    if (auto it = cache_->seconds.find(k); it != cache_->seconds.end()) {
+      ++cache_->hits;
+      return it->second;
+    }
+  }
+  const double t = layer(s, st).seconds;  // outside the lock: the model takes milliseconds
+  std::lock_guard<std::mutex> lock(cache_->mu);
+  ++cache_->misses;
+  cache_->seconds.emplace(k, t);
+  return t;
+}
+
+std::pair<int64_t, int64_t> PerfModelHwTiming::cache_stats() const {
+  std::lock_guard<std::mutex> lock(cache_->mu);
+  return {cache_->hits, cache_->misses};
+}
+
 double PerfModelHwTiming::svla_seconds(const std::vector<LinearShape>& layers, const BlockStats& stats) const {
   return svla_seconds(layers, std::vector<BlockStats>(layers.size(), stats));
 }
@@ -42,7 +63,7 @@ double PerfModelHwTiming::svla_seconds(const std::vector<LinearShape>& layers,
       return x.s.n == s.n && x.s.k == s.k && x.s.m == s.m && x.st.zero == st.zero && x.st.low == st.low &&
              x.st.high == st.high;
     });
-    if (it == seen.end()) it = seen.insert(seen.end(), Seen{s, st, layer(s, st).seconds});
+    if (it == seen.end()) it = seen.insert(seen.end(), Seen{s, st, cached_seconds(s, st)});
     t += it->seconds + p_.regs_per_layer * p_.reg_write_ns * 1e-9;
   }
   return t;
@@ -71,7 +92,7 @@ BlockStats paper_block_mix() { return {0.358, 0.593, 0.049}; }
 std::vector<HwScenario> hw_scenarios(const std::vector<LinearShape>& layers, double target_s) {
   const std::string dram = best_dram_preset();
   auto call_s = [&](const PerfHwParams& p) { return PerfModelHwTiming(p).svla_seconds(layers, paper_block_mix()); };
-  auto carry = [](PerfHwParams& p) {  // enough 64-byte memory ports for the DRAM (perf::PortConfig)
+  auto carry = [](PerfHwParams& p) {  // enough memory ports of the RTL's width for the DRAM (perf::PortConfig)
     perf::HwConfig h = p.hw;
     h.dram = perf::dram_preset(p.dram, h.freq_hz);
     p.hw.port.count = h.ports_needed();
@@ -83,8 +104,8 @@ std::vector<HwScenario> hw_scenarios(const std::vector<LinearShape>& layers, dou
   carry(a.params);
   a.svla_call_s = call_s(a.params);
   a.multipliers = int64_t(a.params.hw.top.lanes) * a.params.hw.top.pe_per_line * 32;
-  a.label = fmt::format("paper array ({} lanes x {} PEs, 500 MHz) + {} on {} 64-byte ports", a.params.hw.top.lanes,
-                        a.params.hw.top.pe_per_line, dram, a.params.hw.port.count);
+  a.label = fmt::format("paper array ({} lanes x {} PEs, 500 MHz) + {} on {} {}-byte ports", a.params.hw.top.lanes,
+                        a.params.hw.top.pe_per_line, dram, a.params.hw.port.count, a.params.hw.port_width());
   a.source = "array: paper (8192 4-bit multipliers, 500 MHz) = rtl/specvla_params.vh; memory: the fastest "
              "perf::dram_presets() entry with the ports it needs";
   out.push_back(a);
@@ -109,10 +130,10 @@ std::vector<HwScenario> hw_scenarios(const std::vector<LinearShape>& layers, dou
   carry(d.params);
   d.svla_call_s = call_s(d.params);
   d.multipliers = mult;
-  d.label = fmt::format("{} {} multipliers ({} lanes x {} PEs, 500 MHz) + {} on {} ports (design-space bound {:.1f} ms)",
+  d.label = fmt::format("{} {} multipliers ({} lanes x {} PEs, 500 MHz) + {} on {} {}-byte ports (design-space bound {:.1f} ms)",
                         best ? "smallest design-space point meeting" : "largest design-space point (target missed):",
                         mult, lanes, d.params.hw.top.pe_per_line, d.params.dram, d.params.hw.port.count,
-                        best ? 1e3 * best->seconds : 0.0);
+                        d.params.hw.port_width(), best ? 1e3 * best->seconds : 0.0);
   d.source = fmt::format("perf::dse_smallest (model/, docs/perf_model.md \"Design space\") at 256 tokens, the paper's "
                          "mix, 16-bit weights, target {:.1f} ms = perf::PAPER_SVLA_CALL_S; timed here with "
                          "perf::layer_timing (the RTL's dataflow, not the bound)",

@@ -4,7 +4,11 @@
 // predictor's pipeline (docs/arch.md "State predictor": one beat per cycle,
 // 3 cycles latency). Drop-in replacement for AnalyticHwTiming.
 #pragma once
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "specvla/perf_model.hpp"
@@ -35,8 +39,21 @@ class PerfModelHwTiming final : public HwTiming {
   double busy_power_w() const override { return p_.busy_power_w; }
   double idle_power_w() const override { return p_.idle_power_w; }
 
+  // Layer timings looked up so far: (hits, misses). An sVLA call repeats a few
+  // layer shapes, and an episode's frames repeat block mixes, so every
+  // distinct (shape, mix) is timed once; the model is a pure function of them.
+  std::pair<int64_t, int64_t> cache_stats() const;
+
  private:
+  using Key = std::tuple<int, int, int, double, double, double>;
+  struct Cache {
+    std::mutex mu;
+    std::map<Key, double> seconds;
+    int64_t hits = 0, misses = 0;
+  };
+  double cached_seconds(const LinearShape& s, const BlockStats& st) const;
   PerfHwParams p_;
+  std::shared_ptr<Cache> cache_ = std::make_shared<Cache>();  // copies share it (same parameters)
 };
 
 // A named hardware configuration of the evaluation's tables (docs/sw.md
