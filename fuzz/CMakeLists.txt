@@ -42,16 +42,16 @@ add_executable(fuzz_make_trace_seeds "${CMAKE_CURRENT_SOURCE_DIR}/make_trace_see
 target_link_libraries(fuzz_make_trace_seeds PRIVATE specvla_sw)
 
 if(SPECVLA_FUZZ)
-  # The Clang sanitizer tree: the libFuzzer binaries. specvla_fuzz_code holds the model
-  # and host-software sources the three targets reach (found with nm on the libraries;
-  # a new dependency shows up as an undefined reference at link time), compiled with
-  # coverage instrumentation, so the default suite builds 17 files, not 28.
-  set(_m "${PROJECT_SOURCE_DIR}/model/src")
+  # The Clang sanitizer tree: the libFuzzer binaries. specvla_fuzz_code holds the sources
+  # the three targets reach, compiled with coverage instrumentation: every model source
+  # (the same glob as specvla_model, so a new model file cannot be missed: 0c439e4 fixed
+  # a link failure of exactly that kind) and the 9 of sw/'s 18 that the targets reach
+  # (found with nm on the libraries; a new dependency shows up as an undefined reference
+  # at link time), so the default suite builds 17 files, not all 26 of model/ and sw/.
+  file(GLOB _fuzz_model_src CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/model/src/*.cpp")
   set(_s "${PROJECT_SOURCE_DIR}/sw/src")
   # Built only on request (fuzz/fuzz_build.sh names the targets), not by `make sanitize-build`.
-  add_library(specvla_fuzz_code STATIC EXCLUDE_FROM_ALL
-    ${_m}/fixed.cpp ${_m}/preproc.cpp ${_m}/pe_array.cpp ${_m}/perf_model.cpp ${_m}/top.cpp
-    ${_m}/top_plan.cpp ${_m}/workload.cpp ${_m}/state_predictor.cpp
+  add_library(specvla_fuzz_code STATIC EXCLUDE_FROM_ALL ${_fuzz_model_src}
     ${_s}/trace.cpp ${_s}/config.cpp ${_s}/cli.cpp ${_s}/controller.cpp ${_s}/dataflow.cpp
     ${_s}/env.cpp ${_s}/features.cpp ${_s}/gpu_model.cpp ${_s}/tasks.cpp)
   target_include_directories(specvla_fuzz_code PUBLIC
