@@ -89,6 +89,17 @@ std::string best_dram_preset(double freq_hz) {
 
 BlockStats paper_block_mix() { return {0.358, 0.593, 0.049}; }
 
+namespace {
+// "<dram>, timed on the RTL's one <w>-byte port (<n> would carry the DRAM" (the
+// caller closes the parenthesis): perf::layer_timing times the RTL's one
+// request stream (at most one request of PortWords words per cycle);
+// port.count only keeps the DRAM from being clipped.
+std::string memory_text(const PerfHwParams& p) {
+  return fmt::format("{}, timed on the RTL's one {}-byte port ({} would carry the DRAM", p.dram, p.hw.port_width(),
+                     p.hw.port.count);
+}
+}  // namespace
+
 std::vector<HwScenario> hw_scenarios(const std::vector<LinearShape>& layers, double target_s) {
   const std::string dram = best_dram_preset();
   auto call_s = [&](const PerfHwParams& p) { return PerfModelHwTiming(p).svla_seconds(layers, paper_block_mix()); };
@@ -104,12 +115,8 @@ std::vector<HwScenario> hw_scenarios(const std::vector<LinearShape>& layers, dou
   carry(a.params);
   a.svla_call_s = call_s(a.params);
   a.multipliers = int64_t(a.params.hw.top.lanes) * a.params.hw.top.pe_per_line * 32;
-  // perf::layer_timing times the RTL's one request stream (at most one request of
-  // PortWords words per cycle); port.count only keeps the DRAM from being clipped.
-  a.label = fmt::format(
-      "paper array ({} lanes x {} PEs, 500 MHz) + {}, timed on the RTL's one {}-byte port ({} would carry "
-      "the DRAM)",
-      a.params.hw.top.lanes, a.params.hw.top.pe_per_line, dram, a.params.hw.port_width(), a.params.hw.port.count);
+  a.label = fmt::format("paper array ({} lanes x {} PEs, 500 MHz) + {})", a.params.hw.top.lanes,
+                        a.params.hw.top.pe_per_line, memory_text(a.params));
   a.source = "array: paper (8192 4-bit multipliers, 500 MHz) = rtl/specvla_params.vh; memory: the fastest "
              "perf::dram_presets() entry with the ports it needs";
   out.push_back(a);
@@ -134,12 +141,10 @@ std::vector<HwScenario> hw_scenarios(const std::vector<LinearShape>& layers, dou
   carry(d.params);
   d.svla_call_s = call_s(d.params);
   d.multipliers = mult;
-  d.label = fmt::format(
-      "{} {} multipliers ({} lanes x {} PEs, 500 MHz) + {}, timed on the RTL's one {}-byte port ({} would "
-      "carry the DRAM; design-space bound {:.1f} ms)",
-      best ? "smallest design-space point meeting" : "largest design-space point (target missed):", mult, lanes,
-      d.params.hw.top.pe_per_line, d.params.dram, d.params.hw.port_width(), d.params.hw.port.count,
-      best ? 1e3 * best->seconds : 0.0);
+  d.label =
+      fmt::format("{} {} multipliers ({} lanes x {} PEs, 500 MHz) + {}; design-space bound {:.1f} ms)",
+                  best ? "smallest design-space point meeting" : "largest design-space point (target missed):", mult,
+                  lanes, d.params.hw.top.pe_per_line, memory_text(d.params), best ? 1e3 * best->seconds : 0.0);
   d.source = fmt::format("perf::dse_smallest (model/, docs/perf_model.md \"Design space\") at 256 tokens, the paper's "
                          "mix, 16-bit weights, target {:.1f} ms = perf::PAPER_SVLA_CALL_S; timed here with "
                          "perf::layer_timing (the RTL's dataflow, not the bound)",
