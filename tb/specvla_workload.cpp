@@ -108,7 +108,7 @@ std::string bound_line(const perf::Bounds& b, double seconds, const perf::HwConf
                                                 e.bytes_per_cycle * hw.freq_hz / 1e9)
                                   : hw.dram.name;
   return fmt::format("compute bound {:.4g} ms, DRAM bound {:.4g} ms ({}), time / max(bounds) = {:.2f}; DRAM {:.4g} GB = "
-                     "{:.2f} x the once-traffic {:.4g} GB (weights + features + Y once)",
+                     "{:.2f} x the once-traffic {:.4g} GB (weights + features + Y once, Y in the RTL's 64-bit slots)",
                      b.compute_s * 1e3, b.dram_s * 1e3, mem, seconds / mx, bytes / 1e9, bytes / b.once_bytes(),
                      b.once_bytes() / 1e9);
 }
