@@ -15,6 +15,7 @@ Writes into OUT_DIR:
                     latencies and the designs that reach them marked
 The paper's figures are drawn as references where it states them, never fitted.
 """
+import math
 import csv
 import json
 import os
@@ -24,6 +25,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 
 
 def save(fig, path):
@@ -266,15 +268,26 @@ def plot_svla_sweep(res, out):
                 ax.plot(xs, [ref / r["v5_ms"] for r in rows], "o-", color=color, label="%s / v5" % mode)
         ax.axhline(1.0, color="k", lw=0.8)
         ax.axhline(1.9, color="tab:red", lw=0.8, ls=":", label="1.9x (paper vs Dadu-Corki)")
-        for k, b in enumerate(b for b in s.get("break_even", []) if b.get("reachable")):
+        reach = sorted((b for b in s.get("break_even", []) if b.get("reachable")), key=lambda b: b["svla_ms"])
+        for k, b in enumerate(reach):
             x = b["svla_ms"]
             ax.axvline(x, color="tab:green", lw=0.8, ls="--")
             d = b.get("design")
-            lab = b["name"] + ("\n%d mult, %s\nRTL %.0f ms%s" % (d["multipliers"], d["dram"], d["rtl_ms"],
-                                                                 "" if d["met"] else " (misses)") if d else "")
-            # alternate sides so that two close break-even lines keep readable labels
+            lab = b["name"] + ("\n%d mult, %s x%d\nRTL %.0f ms (bound %.0f)%s"
+                               % (d["multipliers"], d["dram"], d.get("channels", 1), d["rtl_ms"], d["bound_ms"],
+                                  "" if d["met"] else " (misses)") if d else "")
+            # left of the leftmost line, right of the next: two close lines keep readable labels
             ax.text(x, ax.get_ylim()[1] * 0.97, lab, fontsize=7, rotation=90, va="top",
                     ha="right" if k % 2 == 0 else "left", color="tab:green")
+            # The design point: where its RTL-timed call puts v5 on the reference's curve.
+            mode = {"v5 = v4": "v4"}.get(b["name"], "corki")
+            ref = s.get("refs", {}).get(mode, {}).get("per_action_ms")
+            if d and ref and len(xs) > 1:
+                lx = [math.log(v) for v in xs]
+                ys = [ref / r["v5_ms"] for r in rows]
+                ax.plot([d["rtl_ms"]], [float(np.interp(math.log(d["rtl_ms"]), lx, ys))], "*", ms=12,
+                        color="tab:green", markeredgecolor="k",
+                        label="design point (RTL-timed call)" if k == 0 else None)
         ax.set_xscale("log")
         ax.set_xlabel("sVLA call latency, ms (what-if: every v5 call)")
         ax.set_ylabel("speedup of v5 (reference / v5 per-action latency)")

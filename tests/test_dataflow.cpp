@@ -152,60 +152,104 @@ TEST(Dataflow, CompensatingMotionRestoresThePose) {
 // Corki-ADAP's gripper rule (the Corki release's keyframes): a change inside a
 // chunk ends the segment before it; a chunk that starts with the change executes it.
 TEST(Dataflow, CorkiLeavesAnInChunkGripperChangeToTheNextChunk) {
-  Rig r;
-  r.vla.toggle_at = 3;              // the gripper command flips at index 3 of every chunk
-  r.env.target = {1.0, 0.0, 0.1};  // far away: straight motion for the whole episode
-  r.env.cap = 40;
-  int closes = 0;
-  const StepHook hook = [&](const StepEvent& e) { closes += e.executed.v[6] >= 0; };
-  r.env.reset(4);
-  const auto st = run_episode(Mode::Corki, r.env, r.vla, r.svla, r.sp(5, 0.2), r.pf, r.dp, nullptr, hook);
-  // The first chunk [o, o, o, C, ...] has keyframes 2 and 3: a 2-action segment.
-  // Each next chunk streams from the frame before the segment's last action and
-  // drops that action: [o, o, C, ...], keyframes 1 and 2, a 1-action segment.
-  // This fake policy always puts the close 3 steps ahead, so it is never executed
-  // (a real policy's close reaches index 0 when the gripper arrives).
-  ASSERT_LT(r.tv(), r.dp.period_s);
-  EXPECT_EQ(st.committed, 40);
-  EXPECT_EQ(closes, 0);
-  // Calls: the first chunk and one streamed per segment (2 + 38 x 1 = 40 actions),
-  // the last one discarded when the cap ends the episode during it.
-  EXPECT_EQ(st.vla_calls, 1 + 38);
-  EXPECT_NEAR(st.wasted[GPU1], r.tv(), 1e-12);
-  // V < P: each inference hides behind its segment's last action.
-  EXPECT_NEAR(st.wall_s, r.tv() + 40 * r.dp.period_s, 1e-9);
+  for (bool stream : {false, true}) {
+    SCOPED_TRACE(fmt::format("corki_stream {}", stream));
+    Rig r;
+    r.dp.corki_stream = stream;
+    r.vla.toggle_at = 3;              // the gripper command flips at index 3 of every chunk
+    r.env.target = {1.0, 0.0, 0.1};  // far away: straight motion for the whole episode
+    r.env.cap = 40;
+    int closes = 0;
+    const StepHook hook = [&](const StepEvent& e) { closes += e.executed.v[6] >= 0; };
+    r.env.reset(4);
+    const auto st = run_episode(Mode::Corki, r.env, r.vla, r.svla, r.sp(5, 0.2), r.pf, r.dp, nullptr, hook);
+    // Every chunk [o, o, o, C, ...] has keyframes 2 and 3: a 2-action segment. This
+    // fake policy always puts the close 3 steps ahead, so it is never executed (a
+    // real policy's close reaches index 0 when the gripper arrives).
+    ASSERT_LT(r.tv(), r.dp.period_s);
+    EXPECT_EQ(st.committed, 40);
+    EXPECT_EQ(closes, 0);
+    if (!stream) {
+      // The release's rollout: each chunk inferred on the frame after the segment,
+      // the robot idle meanwhile: 20 segments of 2.
+      EXPECT_EQ(st.vla_calls, 20);
+      EXPECT_EQ(st.streamed, 0);
+      EXPECT_EQ(st.wasted[GPU1], 0.0);
+      EXPECT_NEAR(st.wall_s, 20 * r.tv() + 40 * r.dp.period_s, 1e-9);
+    } else {
+      // Each next chunk streams from the frame before the segment's last action and
+      // drops that action: [o, o, C, ...], keyframes 1 and 2, a 1-action segment.
+      // Calls: the first chunk and one streamed per segment (2 + 38 x 1 = 40
+      // actions), the last one discarded when the cap ends the episode during it.
+      EXPECT_EQ(st.vla_calls, 1 + 38);
+      EXPECT_NEAR(st.wasted[GPU1], r.tv(), 1e-12);
+      // V < P: each inference hides behind its segment's last action.
+      EXPECT_NEAR(st.wall_s, r.tv() + 40 * r.dp.period_s, 1e-9);
+    }
 
-  // Every chunk closes from its first action on: the change is executed.
-  Rig c;
-  c.vla.toggle_at = 0;
-  c.env.target = {1.0, 0.0, 0.1};
-  c.env.cap = 20;
-  std::vector<int> grip;
-  const StepHook h2 = [&](const StepEvent& e) { grip.push_back(e.executed.v[6] >= 0 ? 1 : -1); };
-  c.env.reset(4);
-  const auto st2 = run_episode(Mode::Corki, c.env, c.vla, c.svla, c.sp(5, 0.2), c.pf, c.dp, nullptr, h2);
-  EXPECT_EQ(st2.committed, 20);
-  ASSERT_FALSE(grip.empty());
-  EXPECT_EQ(grip.front(), 1);
+    // Every chunk closes from its first action on: the change is executed.
+    Rig c;
+    c.dp.corki_stream = stream;
+    c.vla.toggle_at = 0;
+    c.env.target = {1.0, 0.0, 0.1};
+    c.env.cap = 20;
+    std::vector<int> grip;
+    const StepHook h2 = [&](const StepEvent& e) { grip.push_back(e.executed.v[6] >= 0 ? 1 : -1); };
+    c.env.reset(4);
+    const auto st2 = run_episode(Mode::Corki, c.env, c.vla, c.svla, c.sp(5, 0.2), c.pf, c.dp, nullptr, h2);
+    EXPECT_EQ(st2.committed, 20);
+    ASSERT_FALSE(grip.empty());
+    EXPECT_EQ(grip.front(), 1);
+  }
 }
 
-// On Dadu-Corki's pipeline corki streams as v4 / v5 do: the frame before the
-// segment's last action, the chunk aligned by that action, the robot waiting for
-// the rest of a long inference. Straight motion: segments 7 (the last action is a
-// keyframe), then 6 of each aligned 7-action chunk, 7 + 6 + 6 + 6 + 5 = 30 (the cap).
-TEST(Dataflow, CorkiStreamsTheLastActionsFrameAndWaitsForTheRest) {
-  Rig r;
-  r.pf.vla_chunk = openvla_7b(8, ChunkDecoding::Autoregressive);  // many periods
-  r.env.target = {1.0, 0.0, 0.1};
-  r.env.cap = 30;
-  const double v = r.tv(), p = r.dp.period_s;
-  ASSERT_GT(v, p);
-  const auto st = r.run(Mode::Corki, 4);
-  EXPECT_EQ(st.committed, 30);
-  EXPECT_EQ(st.vla_calls, 5);  // the first chunk and 4 streamed; the 5th segment is cut by the cap
-  // Segment k >= 2 starts when the inference streamed P before the end of segment
-  // k - 1 returns: V, then + 6P + V, then 3 x (+ 5P + V), then 5 actions.
-  EXPECT_NEAR(st.wall_s, 5 * v + 26 * p, 1e-9);
+// Straight motion, a long inference (many periods), cap 30. The release's rollout:
+// the segment, then the next inference on the frame after it, the robot waiting for
+// all of it: segments of 7 (the last action of each chunk is a keyframe), 4 x 7 + 2.
+// With corki_stream, as v4 / v5 stream: the frame before the segment's last action,
+// the chunk aligned by that action, the robot waiting for the rest of the inference:
+// segments 7, then 6 of each aligned 7-action chunk, 7 + 6 + 6 + 6 + 5; segment
+// k >= 2 starts when the inference streamed P before the end of segment k - 1
+// returns: V, then + 6P + V, then 3 x (+ 5P + V), then 5 actions.
+TEST(Dataflow, CorkiInfersAfterTheSegmentOrStreamsTheLastActionsFrame) {
+  for (bool stream : {false, true}) {
+    SCOPED_TRACE(fmt::format("corki_stream {}", stream));
+    Rig r;
+    r.dp.corki_stream = stream;
+    r.pf.vla_chunk = openvla_7b(8, ChunkDecoding::Autoregressive);
+    r.env.target = {1.0, 0.0, 0.1};
+    r.env.cap = 30;
+    const double v = r.tv(), p = r.dp.period_s;
+    ASSERT_GT(v, p);
+    const auto st = r.run(Mode::Corki, 4);
+    EXPECT_EQ(st.committed, 30);
+    EXPECT_EQ(st.vla_calls, 5);  // streamed: the first chunk and 4 streamed; the 5th segment is cut by the cap
+    EXPECT_EQ(st.streamed, stream ? 4 : 0);
+    EXPECT_NEAR(st.wall_s, 5 * v + (stream ? 26 : 30) * p, 1e-9);
+  }
+}
+
+// The stall behind corki_stream's failures (docs/sw.md "Dataflow"): the fake plan
+// moves to the object, then closes without moving, and its moves fall 20 % short.
+// A chunk streamed from a frame less than a step from the object, aligned by that
+// step, is [C, C, ...] with no motion left (its entry 0 was the last move), so the
+// robot stays short of the object to the cap; a chunk inferred on the frame after
+// the segment starts with that move.
+TEST(Dataflow, CorkiStreamedChunksStallOneStepShortOfTheGoal) {
+  for (uint64_t seed : testing::test_seeds(1, 8)) {
+    SCOPED_TRACE(fmt::format("seed {} (replay: SPECVLA_SEED={})", seed, seed));
+    Rig r;
+    r.env.cap = 120;
+    r.vla.gain = 0.8;
+    const auto rel = r.run(Mode::Corki, seed);
+    EXPECT_TRUE(rel.success);
+    r.dp.corki_stream = true;
+    const auto str = r.run(Mode::Corki, seed);
+    EXPECT_FALSE(str.success);
+    EXPECT_EQ(str.committed, r.env.cap);
+    EXPECT_GT(r.env.dist(), 1e-3);          // short of the object ...
+    EXPECT_LT(r.env.dist(), r.env.vmax);    // ... by less than one step
+  }
 }
 
 // v4 / v5 on Dadu-Corki's pipeline: the next chunk's inference runs during the

@@ -114,6 +114,7 @@ class FakeVla final : public Vla {
  public:
   int calls = 0;
   int toggle_at = -1;
+  double gain = 1.0;  // < 1: every predicted move falls short by this factor (the plan believes it moved fully)
   std::vector<Action> predict_chunk(const TaskEnv& env, int L) override {
     ++calls;
     const auto& fe = dynamic_cast<const FakeEnv&>(env);
@@ -124,6 +125,7 @@ class FakeVla final : public Vla {
       Action a = fe.expert_from(g, o);
       for (int k = 0; k < 3; ++k) g[k] += a.v[k];
       if (toggle_at >= 0 && i >= toggle_at) a.v[6] = -a.v[6];
+      for (int k = 0; k < 3; ++k) a.v[k] *= gain;
       out.push_back(a);
     }
     return out;

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "specvla/sw/dataflow.hpp"
 #include "specvla/sw/hw_perf_model.hpp"
 
 using namespace specvla;
@@ -127,4 +128,27 @@ TEST(BreakEven, AreaPowerOnlyFromTheSynthesisReport) {
   std::ofstream(path) << "{not json";
   EXPECT_THROW(read_synth_designs(path), std::runtime_error);
   std::remove(path.c_str());
+}
+
+// The break-even design's call is timed on the configuration dse_smallest timed
+// (dse_array's depths and dse_channels' memory channels): before, it kept one
+// channel and the default depths and printed 205.7 ms = 2.94x the bound for a
+// design the search had found meeting 109 ms.
+TEST(BreakEven, DesignCallIsTimedOnTheSearchedDesign) {
+  const auto layers = openvla_svla_layers();
+  const HwScenario d = design_for_target(layers, 0.109);
+  ASSERT_TRUE(d.met);
+  const perf::DramConfig dram = perf::dram_preset(d.params.dram, d.params.hw.freq_hz);
+  EXPECT_EQ(d.params.hw.top.channels, perf::dse_channels(dram, d.params.hw.top));
+  EXPECT_GT(d.params.hw.top.channels, 1);
+  EXPECT_EQ(d.params.hw.top.lanes, perf::dse_array(d.multipliers).lanes);
+  EXPECT_EQ(d.params.hw.top.pe_per_line, perf::dse_array(d.multipliers).pe_per_line);
+  // The call adds only the register writes and the host link to the search's figure.
+  const PerfHwParams p;
+  const double overhead = double(layers.size()) * p.regs_per_layer * p.reg_write_ns * 1e-9 + p.host_link_us * 1e-6;
+  fmt::print("design {} x {}, {} channels: dse RTL-timed {:.3f} ms, call {:.3f} ms, overhead {:.3f} ms\n",
+             d.params.hw.top.lanes, d.params.hw.top.pe_per_line, d.params.hw.top.channels, 1e3 * d.dse_rtl_s,
+             1e3 * d.svla_call_s, 1e3 * overhead);
+  EXPECT_LE(d.svla_call_s, d.target_s);
+  EXPECT_NEAR(d.svla_call_s, d.dse_rtl_s + overhead, 1e-6);
 }

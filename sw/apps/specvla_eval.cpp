@@ -135,6 +135,7 @@ EvalSettings settings_for(const EvalConfig& cfg, const std::string& suite, const
   s.dp.L = cfg.L;
   s.dp.period_s = cfg.period_s;
   s.dp.corki_tol_m = cfg.corki_tol_m;
+  s.dp.corki_stream = cfg.corki_stream;
   s.gpu = &gpu;
   s.hw = &hw;
   s.workload = workload_for(cfg, suite);

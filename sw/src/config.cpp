@@ -105,6 +105,7 @@ void parse_config_text(const std::string& text, const std::string& path, EvalCon
     else if (k == "sigma_floor") cfg.sigma_floor = get<double>(v, k, path);
     else if (k == "sigma_episodes") cfg.sigma_episodes = get<int>(v, k, path);
     else if (k == "corki_tol_m") cfg.corki_tol_m = get<double>(v, k, path);
+    else if (k == "corki_stream") cfg.corki_stream = get<bool>(v, k, path);
     else if (k == "noise") cfg.noise = get<std::string>(v, k, path);
     else if (k == "perturb") cfg.perturb = get<int>(v, k, path);
     else if (k == "step_cap") cfg.step_cap = get<int>(v, k, path);

@@ -451,21 +451,22 @@ class Speculative final : public Verifying {
 // bounded error (waypoint_segment, as the Corki release extracts it: a tolerance
 // tube, and a gripper change inside the chunk ends the segment before it, so the
 // change is the first action of the next chunk); the robot executes the segment.
-// The next inference is streamed on Dadu-Corki's pipeline exactly as v4 / v5
-// stream theirs: from the frame before the segment's last action, its chunk
-// aligned by that one action; the robot waits for the rest of the inference. Not
-// when that frame would precede a gripper change (a 1-action segment that
-// changes it): the next chunk is then inferred from the frame after it.
-// (Streaming ceil(V / P) actions ahead to hide the whole inference, as before,
-// made every executed action at least 4 steps stale on maniskill_pickcube and
-// failed 45 % of its episodes: docs/sw.md "Remaining gaps".)
+// The next chunk is inferred on the frame after the segment, as the release's
+// rollout does. With dp.corki_stream it is streamed instead, as v4 / v5 stream
+// theirs: from the frame before the segment's last action, its chunk aligned by
+// that one action (not when that frame would precede a gripper change, a 1-action
+// segment that changes it). The aligned chunk never starts with the policy's
+// entry 0 for the frame it was inferred on; a step before the end of a sub-task
+// that entry is the only one still moving (the plan holds after it), so the robot
+// stalls there: 75 % on libero_spatial and 15 % on plugcharger against 95 / 70 %
+// with the release's rollout (docs/sw.md "Dataflow").
 class Corki final : public Configuration {
  public:
   bool step(Sim& s) const override {
     const std::vector<Action> seg(s.chunk.begin() + static_cast<long>(s.idx), s.chunk.end());
     const int n = waypoint_segment(seg, s.dp.corki_tol_m);
     const bool changes = !seg.empty() && (seg[0].v[6] >= 0) != (s.env.observe().gripper_state >= 0);
-    const int lead = s.dp.L > 1 && !(n == 1 && changes) ? 1 : 0;
+    const int lead = s.dp.corki_stream && s.dp.L > 1 && !(n == 1 && changes) ? 1 : 0;
     double t_start = -1;
     size_t since = 0;  // actions executed after the streamed frame
     std::vector<Action> next;

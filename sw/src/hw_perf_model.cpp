@@ -91,11 +91,14 @@ BlockStats paper_block_mix() { return {0.358, 0.593, 0.049}; }
 
 namespace {
 // "<dram>, timed on the RTL's one <w>-byte port (<n> would carry the DRAM" (the
-// caller closes the parenthesis): perf::layer_timing times the RTL's one
-// request stream (at most one request of PortWords words per cycle);
-// port.count only keeps the DRAM from being clipped.
+// caller closes the parenthesis), or "<c> <w>-byte channels" on a design with
+// memory channels: perf::layer_timing times the RTL's request streams (at most
+// one request of PortWords words per cycle and channel); port.count only keeps
+// the DRAM from being clipped.
 std::string memory_text(const PerfHwParams& p) {
-  return fmt::format("{}, timed on the RTL's one {}-byte port ({} would carry the DRAM", p.dram, p.hw.port_width(),
+  const int ch = p.hw.top.channels;
+  return fmt::format("{}, timed on the RTL's {} {}-byte {} ({} would carry the DRAM", p.dram,
+                     ch == 1 ? std::string("one") : std::to_string(ch), p.hw.port_width(), ch == 1 ? "port" : "channels",
                      p.hw.port.count);
 }
 }  // namespace
@@ -149,8 +152,9 @@ HwScenario design_for_target(const std::vector<LinearShape>& layers, double targ
   d.dse_rtl_s = pt.seconds;
   d.multipliers = pt.multipliers;
   d.params.dram = pt.dram;
-  d.params.hw.top.lanes = pt.lanes;
-  d.params.hw.top.pe_per_line = pt.pe_per_line;
+  // The configuration dse_smallest timed (dse_array's depths and dse_channels'
+  // memory channels), so the call below is timed on the same design.
+  d.params.hw.top = pt.hw.top;
   carry(d.params);
   d.svla_call_s = call_s(d.params, layers);
   d.label = fmt::format("{} {} multipliers ({} lanes x {} PEs, 500 MHz) + {}; design-space bound {:.1f} ms, RTL-timed "

@@ -264,7 +264,7 @@ json results_json(const EvalConfig& cfg, const std::vector<CalibrationPoint>& ca
                  {"tz", cfg.tz}, {"th", cfg.th}, {"period_s", cfg.period_s}, {"decoding", cfg.decoding},
                  {"rdt_steps", cfg.rdt_steps}, {"svla_hidden", cfg.svla_hidden}, {"svla_timing", cfg.svla_timing}, {"hw_dram_gbps", cfg.hw_dram_gbps}, {"hw_model", cfg.hw_model},
                  {"sigma_floor", cfg.sigma_floor}, {"sigma_episodes", cfg.sigma_episodes},
-                 {"corki_tol_m", cfg.corki_tol_m}, {"noise", cfg.noise}, {"perturb", cfg.perturb},
+                 {"corki_tol_m", cfg.corki_tol_m}, {"corki_stream", cfg.corki_stream}, {"noise", cfg.noise}, {"perturb", cfg.perturb},
                  {"step_cap", cfg.step_cap}, {"env", cfg.env}, {"vla_model", cfg.vla_model}, {"policy", cfg.policy},
                  {"host_term", cfg.host_term}, {"hw_scenarios", cfg.hw_scenarios}};
   json c = json::array();

@@ -44,6 +44,7 @@ struct EvalConfig {
   double sigma_floor = 0.05;       // assumption (verification weights)
   int sigma_episodes = 4;          // expert episodes used to measure sigma
   double corki_tol_m = 0.005;      // assumption (Corki-ADAP waypoint tolerance, DataflowParams)
+  bool corki_stream = false;       // corki streams its next inference (DataflowParams; not the release's rollout)
   std::string noise = "none";      // sensor noise: none | low_light | fog (the paper evaluates under noise; see docs/sw.md)
   int perturb = 2;                 // assumption: object nudges per episode (makes open-loop chunks stale)
   int step_cap = 0;                // 0: the suite's default

@@ -7,8 +7,9 @@
 //          the next chunk's inference streamed during the chunk's last action)
 //   v5     speculative dataflow on GPU + robotic-specific hardware module
 //   corki  Dadu-Corki-ADAP: the chunk is executed up to its first waypoint within a
-//          bounded error; the next inference is streamed during the motion and its
-//          chunk aligned by the actions executed since its frame
+//          bounded error; the next inference runs on the frame after the segment,
+//          as the Corki release's rollout does (DataflowParams::corki_stream: streamed
+//          during the motion instead, aligned by the actions executed since its frame)
 #pragma once
 #include <array>
 #include <functional>
@@ -98,6 +99,13 @@ struct DataflowParams {
   // (assumption: 5 mm, the order of the position error budget of waypoint
   // extraction in AWE, Shi et al. 2023; Dadu-Corki's own is not in our sources).
   double corki_tol_m = 0.005;
+  // false (default): corki infers each chunk on the frame after the segment, as the
+  // Corki release's rollout does (robot_flamingo/eval/eval_utils.py, rollout: a new
+  // inference when planned_actions is empty). true: the next inference is streamed
+  // from the frame before the segment's last action and aligned by that action
+  // (our model of Dadu-Corki's pipeline); it stalls the learned policy one step from
+  // the end of a sub-task (docs/sw.md "Dataflow"), so it is no baseline.
+  bool corki_stream = false;
   // > 0: the episode also ends after this many committed actions (rollbacks not
   // counted); the environment's own step cap (which counts every robot step)
   // should then be larger. EpisodeStats::success_past_cap says whether the success
