@@ -38,6 +38,7 @@ import gls  # noqa: E402
 import power_sim  # noqa: E402
 import steps as steps_mod  # noqa: E402
 import energy  # noqa: E402
+import const_simplify  # noqa: E402
 from scripts import arith  # noqa: E402
 
 SYNTH_DIR = os.path.dirname(os.path.abspath(__file__))
@@ -459,7 +460,23 @@ def synth_unit(unit, args, libinfo, use_fa, steps):
         # scaling check) are compared before buffering anyway
         if not os.path.exists(prefix + ".unbuffered.v"):
             os.replace(prefix + ".v", prefix + ".unbuffered.v")
-        run([sys.executable, os.path.join(SYNTH_DIR, "buffer_fanout.py"), prefix + ".unbuffered.v", prefix + ".v",
+        # Cells with a constant input simplified first (synth/const_simplify.py: OpenSTA 2.0's
+        # activity search crashes on them, docs/synth.md "Timing"); the area follows.
+        t0, c0 = time.time(), time.process_time()
+        with open(prefix + ".unbuffered.v") as f:
+            text, cstats = const_simplify.simplify(f.read(), libinfo["cells"], libinfo["ties"])
+        with open(prefix + ".simplified.v", "w") as f:
+            f.write(text)
+        if steps is not None:
+            steps.add("constants", time.time() - t0, time.process_time() - c0)
+        res["const_simplify"] = cstats
+        res["area_um2"] += cstats["area_delta_um2"]
+        for sign, key in ((-1, "removed"), (1, "added")):
+            for typ, n in cstats[key].items():
+                res["cells"] += sign * n
+                res["cells_by_type"][typ] = res["cells_by_type"].get(typ, 0) + sign * n
+        res["cells_by_type"] = {t: n for t, n in res["cells_by_type"].items() if n}
+        run([sys.executable, os.path.join(SYNTH_DIR, "buffer_fanout.py"), prefix + ".simplified.v", prefix + ".v",
              "--liberty", lib, "--max-fanout", str(args.max_fanout), "--buffer", picks["buffer"]],
             prefix + ".buffer.log", args.timeout, steps, "fanout buffers")
         with open(prefix + ".buffer.log") as f:
@@ -608,6 +625,7 @@ def main(argv=None):
                    "wire_load": wl, "sram_access_ns": round(models.sram_access_ns(node, vdd), 4),
                    "params": read_params_vh(),
                    "arith": arith.arith_script(summary["cells"], summary["excluded_cells"], args.out),
+                   "cells": const_simplify.Cells(summary, picks, summary["excluded_cells"]),
                    "data": {"liberty": lib, "liberty_files": lib_files,
                             "liberty_is_default": os.path.samefile(lib, DEFAULT_LIB)}}
         print(f"synth: library {summary['name']} ({node} nm, {vdd} V): buffer {picks['buffer']}, "

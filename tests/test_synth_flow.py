@@ -48,6 +48,9 @@ checks (tests/cmake/synth.cmake registers each as a ctest):
                 and synth/cacti.py: its input lines, the output parser, the 28 nm
                 interpolation, the power-of-two row rule, the energy per frame,
                 bad inputs
+  const_simplify  synth/const_simplify.py on the netlist that crashed OpenSTA 2.0 (the
+                shipped FA_X1 pair): no cell with a constant input left, the same
+                outputs, report_power runs
   energy        synth/energy.py on hand-made inputs: the energy per frame of every
                 component and clock-gating case equals the hand arithmetic; the
                 trained layer's weights read from sw/data/policy.bin (hash checked);
@@ -103,6 +106,83 @@ def t_run_flow(work):
                  "--out", os.path.join(work, cfg), "--reuse"] + (["--only"] + quick_small if cfg == "small" else []))
         print(p.stdout + p.stderr)
         check(p.returncode == 0, f"flow on the {cfg} configuration exits 0")
+
+
+def netlist_outputs(text, cells, inputs):
+    """The output ports of a flat netlist for one input assignment (combinational cells only;
+    a small evaluator for the constant-cleanup checks)."""
+    import const_simplify
+    nl = const_simplify.Netlist(text)
+    val = dict(inputs)
+    for ln in nl.lines + nl.assigns:
+        m = __import__("re").match(r"^\s*assign\s+(\S+)\s*=\s*1'h([01]);", ln)
+        if m:
+            val[m.group(1)] = int(m.group(2))
+    for _ in range(len(nl.insts) + 1):
+        for inst in nl.insts:
+            c, ins, outs = cells.io(inst[0])
+            conn = dict(inst[2])
+            env = {}
+            for p in ins:
+                n = conn.get(p)
+                lit = const_simplify.LITERAL.match(n or "")
+                env[p] = int(lit.group(1)) if lit else val.get(n)
+            if any(v is None for v in env.values()):
+                continue
+            for o in outs:
+                if o in conn and cells.func(inst[0], o) is not None:
+                    val[conn[o]] = eval(cells.func(inst[0], o), {}, env)
+    return {n: val.get(n) for n in sorted(nl.outputs)}
+
+
+def sta_power(work, lib, netlist, top):
+    """OpenSTA 2.0's first report_power (propagated activity, as synth/scripts/sta.tcl) on a netlist."""
+    tcl = os.path.join(work, top + ".power.tcl")
+    with open(tcl, "w") as f:
+        f.write(f"read_liberty {{{lib}}}\nread_verilog {{{netlist}}}\nlink_design {top}\n"
+                "create_clock -name clk -period 2.0\nset_power_activity -input -activity 0.1 -duty 0.5\n"
+                "report_power -digits 8\n")
+    return run(["sta", "-no_init", "-no_splash", "-exit", tcl])
+
+
+def const_case(work, fixture, lib, summary, top, n_bad):
+    """synth/const_simplify.py on a netlist OpenSTA 2.0 crashes on: the cells with a constant
+    input are gone, the outputs are unchanged for every input, and report_power runs."""
+    import const_simplify
+    import liberty
+    picks = liberty.find_cells(summary)
+    cells = const_simplify.Cells(summary, picks)
+    with open(os.path.join(SYNTH, "tests", fixture)) as f:
+        raw = f.read()
+    bad = const_simplify.violations(raw, cells)
+    check(len(bad) == n_bad, f"{fixture}: {len(bad)} combinational cells with a constant input ({n_bad} expected)")
+    ties = None
+    if "tie_high" in picks and "tie_low" in picks:
+        ties = {fn: (picks[fn], next(p for p, d in summary["cells"][picks[fn]]["pins"].items()
+                                     if d["direction"] == "output"))
+                for fn in ("tie_high", "tie_low")}
+    out, stats = const_simplify.simplify(raw, cells, ties)
+    print(f"  const_simplify {stats}")
+    check(const_simplify.violations(out, cells) == [], f"{fixture}: none left after the cleanup")
+    rows = [(netlist_outputs(raw, cells, {"a_i": a, "b_i": b}), netlist_outputs(out, cells, {"a_i": a, "b_i": b}))
+            for a in (0, 1) for b in (0, 1)]
+    known = all(v in (0, 1) for r, _ in rows for v in r.values())
+    check(known and all(r == o for r, o in rows), f"{fixture}: the outputs are unchanged for every input ({rows})")
+    path = os.path.join(work, "simplified_" + fixture)
+    with open(path, "w") as f:
+        f.write(out)
+    before = sta_power(work, lib, os.path.join(SYNTH, "tests", fixture), top)
+    print(f"  (as synthesized, OpenSTA's report_power exits {before.returncode}; -11 / 139: the crash)")
+    after = sta_power(work, lib, path, top)
+    check(after.returncode == 0 and "Total" in after.stdout,
+          f"{fixture}: OpenSTA's report_power runs after the cleanup (exit {after.returncode})")
+
+
+def t_const_simplify(work):
+    """The shipped library's FA_X1 pair (synth/tests/sta_const_fa45.v) through synth/const_simplify.py."""
+    import liberty
+    lib = os.path.join(SYNTH, "lib", "specvla_generic45.lib")
+    const_case(work, "sta_const_fa45.v", lib, liberty.summarize(lib), "sta_const_fa45_gl", 2)
 
 
 def t_hand_count(work):
@@ -625,6 +705,27 @@ def t_asap7(work):
     g = gls(work, "out", "synth_tiny_counter", ["--cycles", "400"], {"SPECVLA_SEEDS": "2"})
     check(g.returncode == 0 and "GLS PASS" in g.stdout and "merged.v" in g.stdout,
           "netlist == RTL over ASAP7's own Verilog models (merged.v)")
+    # The six cells delta debugging left of the paper-size pe_unit that crashed OpenSTA 2.0
+    # (docs/synth.md "Timing"), through the constant cleanup the flow runs before buffering.
+    const_case(work, "sta_const_fa_asap7.v", data["liberty"], summ, "sta_const_fa_gl", 3)
+    # In the flow: the PE's full adders with a constant input are replaced before STA, the
+    # result equals its RTL over ASAP7's models, and OpenSTA times and powers it.
+    import const_simplify
+    cells7 = const_simplify.Cells(summ, liberty.find_cells(summ))
+    pe = next(x for x in data["units"] if x["name"] == "pe_unit_g2")
+    cs = pe.get("const_simplify", {})
+    with open(os.path.join(work, "out", "pe_unit_g2.unbuffered.v")) as f:
+        before = const_simplify.violations(f.read(), cells7)
+    with open(os.path.join(work, "out", "pe_unit_g2.v")) as f:
+        after = const_simplify.violations(f.read(), cells7)
+    check(len(before) > 0 and after == [] and cs.get("cells_replaced", 0) > 0 and not cs.get("kept"),
+          f"pe_unit_g2: {len(before)} cells with a constant input as Yosys wrote it, {len(after)} timed ({cs})")
+    check(pe["sta"]["fmax_mhz"] > 0 and pe["power"]["total_w"] > 0,
+          f"pe_unit_g2 timed and powered by OpenSTA: {pe['sta']['fmax_mhz']} MHz, {pe['power']['total_w']:.3e} W")
+    area = sum(n * summ["cells"][c]["area"] for c, n in pe["cells_by_type"].items())
+    check(abs(area - pe["area_um2"]) <= 1e-6 * area, f"pe_unit_g2 area {pe['area_um2']} um^2 = its cells' after the cleanup")
+    g = gls(work, "out", "pe_unit_g2", ["--cycles", "200"], {"SPECVLA_SEEDS": "2"})
+    check(g.returncode == 0 and "GLS PASS" in g.stdout, "pe_unit_g2 netlist (after the cleanup) == RTL over ASAP7's models")
     # Files of different libraries (other units) are not merged.
     a = os.path.join(work, "unit_a.lib")
     b = os.path.join(work, "unit_b.lib")
@@ -948,7 +1049,7 @@ CHECKS = {"run_flow": t_run_flow, "hand_count": t_hand_count, "gls_tiny": t_gls_
           "gls_real_long": t_gls_real_long,
           "liberty_sync": t_liberty_sync, "models": t_models, "report": t_report, "scaling": t_scaling,
           "full": t_full, "liberty_reader": t_liberty_reader, "sky130": t_sky130, "osu018": t_osu018,
-          "power_sim": t_power_sim, "reuse": t_reuse, "cacti": t_cacti, "asap7": t_asap7, "range": t_range,
+          "power_sim": t_power_sim, "const_simplify": t_const_simplify, "reuse": t_reuse, "cacti": t_cacti, "asap7": t_asap7, "range": t_range,
           "energy": t_energy}
 
 

@@ -21,6 +21,9 @@ add_test(NAME synth_gls_real_long COMMAND ${_synth_py} gls_real_long ${_synth_wo
 set_tests_properties(synth_gls_real_long PROPERTIES LABELS "long;synth" FIXTURES_REQUIRED synth_results TIMEOUT 3600)
 add_test(NAME synth_reuse COMMAND ${_synth_py} reuse ${PROJECT_BINARY_DIR}/synth-test-reuse)
 set_tests_properties(synth_reuse PROPERTIES LABELS "quick;synth" TIMEOUT 120)
+# OpenSTA 2.0's report_power crash on cells with a constant input, and the cleanup before STA.
+add_test(NAME synth_const_simplify COMMAND ${_synth_py} const_simplify ${PROJECT_BINARY_DIR}/synth-test-const)
+set_tests_properties(synth_const_simplify PROPERTIES LABELS "quick;synth" TIMEOUT 60)
 add_test(NAME synth_models COMMAND ${_synth_py} models ${_synth_work})
 set_tests_properties(synth_models PROPERTIES LABELS "quick;synth" TIMEOUT 60)
 add_test(NAME synth_full_table COMMAND ${_synth_py} full ${PROJECT_BINARY_DIR}/synth-long)
