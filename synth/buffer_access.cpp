@@ -19,8 +19,10 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <vector>
 #include <string>
 
 #include "specvla/params.hpp"
@@ -73,11 +75,36 @@ nlohmann::json buffer(const char* name, int banks, int rows, int bits, double re
           {"writes_per_frame", writes}};
 }
 
+// The smallest design the RTL reaches target_ms at the workload's operating point: what
+// `specvla_workload <workload> --dse` prints as "smallest design the RTL reaches ... at the
+// operating point" (tb/specvla_workload.cpp print_dse_rtl: perf::dse_smallest, kRtl, the
+// workload's buffers, tokens, block mix and steps, 16-bit weights; docs/synth.md "Design points").
+perf::DsePoint dse_answer(const wl::Workload& w, double target_ms) {
+  std::vector<perf::LayerShape> layers;
+  for (const auto& l : w.layers) layers.push_back({w.tokens, l.k, l.m});
+  perf::DseAxes ax;
+  ax.freq_hz = w.hw.freq_hz;
+  ax.steps = w.steps;
+  ax.base = w.mix;
+  ax.timing = perf::DseTiming::kRtl;
+  ax.top = w.hw.top;
+  ax.tokens = {w.tokens};
+  ax.zero = {ax.base.zero};
+  ax.weight_bits = {16};
+  const auto at = perf::dse_smallest(layers, target_ms * 1e-3, ax);
+  if (!at)
+    throw std::invalid_argument(
+        fmt::format("--dse: no design of the sweep reaches {} ms on the RTL (workload '{}')", target_ms, w.name));
+  return *at;
+}
+
 // Fills `out`; returns -1, or the exit status of a --help or usage error.
 int run(int argc, char** argv, nlohmann::json& out) {
   CLI::App app{"on-chip buffer reads and writes per frame from the performance model (JSON on stdout)"};
   std::string name, dir = "workloads", dram;
-  int lanes = 0, pe_per_line = 0, bb_depth = 0, wb_depth = 0, yf_depth = 0, port_words = 0;
+  int lanes = 0, pe_per_line = 0, bb_depth = 0, wb_depth = 0, yf_depth = 0, port_words = 0, channels = 0;
+  bool dse = false;
+  double dse_ms = perf::PAPER_SVLA_CALL_S * 1e3;
   app.add_option("workload", name, "workload name (workloads/<name>.json) or a .json path")->required();
   app.add_option("--dir", dir, "workload directory");
   app.add_option("--dram", dram, "DRAM preset (default: the workload's)");
@@ -87,6 +114,11 @@ int run(int argc, char** argv, nlohmann::json& out) {
   app.add_option("--wb-depth", wb_depth, "override hw.wb_depth")->check(CLI::Range(1, 1 << 20));
   app.add_option("--yf-depth", yf_depth, "override hw.yf_depth")->check(CLI::Range(1, 1 << 20));
   app.add_option("--port-words", port_words, "override hw.port_words")->check(CLI::Range(1, 1 << 20));
+  app.add_option("--channels", channels, "override hw.channels (memory channels)")->check(CLI::Range(1, 1 << 20));
+  app.add_flag("--dse", dse,
+               "count at the smallest design the RTL reaches --target-ms at the workload's operating point "
+               "(specvla_workload --dse's answer); the other overrides apply after it");
+  app.add_option("--target-ms", dse_ms, "--dse target latency in ms (default: the paper's sVLA call, 0.24 s / 8.78)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -96,6 +128,18 @@ int run(int argc, char** argv, nlohmann::json& out) {
   if (!w.has_mix)
     throw std::invalid_argument(fmt::format("workload '{}' has no fixed block mix (perf-only workloads only)", w.name));
   if (!dram.empty()) w.hw.dram = perf::dram_preset(dram, w.hw.freq_hz);
+  nlohmann::json answer;
+  if (dse) {
+    if (!(std::isfinite(dse_ms) && dse_ms > 0))
+      throw std::invalid_argument(fmt::format("--target-ms {} must be a positive latency in ms", dse_ms));
+    const perf::DsePoint at = dse_answer(w, dse_ms);
+    w.hw = at.hw;  // its array, buffers, channels, DRAM and ports
+    answer = {{"target_ms", dse_ms},        {"multipliers", at.multipliers}, {"lanes", at.lanes},
+              {"pe_per_line", at.pe_per_line}, {"channels", at.hw.top.channels}, {"port_words", at.hw.top.port_words},
+              {"dram", at.dram},            {"rtl_ms", at.seconds * 1e3},   {"bound_ms", at.bound_s * 1e3},
+              {"source", "perf::dse_smallest (DseTiming::kRtl) at the workload's operating point, as "
+                         "specvla_workload --dse"}};
+  }
   top::TopConfig& tc = w.hw.top;
   if (lanes) tc.lanes = lanes;
   if (pe_per_line) tc.pe_per_line = pe_per_line;
@@ -103,6 +147,7 @@ int run(int argc, char** argv, nlohmann::json& out) {
   if (wb_depth) tc.wb_depth = wb_depth;
   if (yf_depth) tc.yf_depth = yf_depth;
   if (port_words) tc.port_words = port_words;
+  if (channels) tc.channels = channels;
   w.hw.port.clip = true;  // as specvla_workload's default
   w.hw.check();
   const wl::NamedMix& mix = w.mixes.front();  // the headline mix
@@ -123,7 +168,8 @@ int run(int argc, char** argv, nlohmann::json& out) {
            {"wb_depth", tc.wb_depth},
            {"bb_depth", tc.bb_depth},
            {"yf_depth", tc.yf_depth},
-           {"port_words", tc.port_words}}},
+           {"port_words", tc.port_words},
+           {"channels", tc.channels}}},
          {"pe",
           {{"pes", tc.lanes * tc.pe_per_line},
            {"g", param::PE_G},
@@ -144,6 +190,7 @@ int run(int argc, char** argv, nlohmann::json& out) {
                   c.wb_writes, "1r1w"),
            buffer("block_buffer", tc.lanes, tc.bb_depth, bb_bits, c.bb_reads, c.bb_writes, "1r1w"),
            buffer("y_fifo", 1, tc.yf_depth, param::MEM_W, c.yf_reads, c.yf_writes, "1r1w")}}};
+  if (dse) out["dse_answer"] = answer;
   return -1;
 }
 

@@ -352,9 +352,12 @@ def design_point(label, lanes, ppl, units, dse_units, params, sf, cacti):
     else:
         parts.append(_part("State predictor", 0, 0, sf, 1, "not synthesized", "not synthesized"))
     if ok(glue) and dens is not None:
+        chans = (cacti["access"]["hw"].get("channels") or 1) if cacti else 1
         how = ("unit top_glue at the defaults" if default else
                "unit top_glue at the defaults' size, NOT re-synthesized at this design's lanes and columns "
-               "(its Y FIFO, pair register and accumulator grow with them): a lower bound")
+               "(its Y FIFO, pair register and accumulator grow with them)"
+               + (f" nor at its {chans} memory channels (one weight address generator and buffer write path per "
+                  "channel; synthesized with 1)" if chans > 1 else "") + ": a lower bound")
         parts.append(_part("Top glue", glue["area_um2"], dens * glue["area_um2"], sf, 1,
                            f"{how}; power: pe_unit's density x area (no STA of the glue)"))
     else:
@@ -367,6 +370,8 @@ def design_point(label, lanes, ppl, units, dse_units, params, sf, cacti):
     hw = cacti["access"]["hw"] if cacti else {}
     return {"label": label, "lanes": lanes, "pe_per_line": ppl, "pes": n_pe, "multipliers": n_pe * params["PE_G"],
             "wb_depth": hw.get("wb_depth"), "bb_depth": hw.get("bb_depth"), "port_words": hw.get("port_words"),
+            "channels": hw.get("channels", 1), "yf_depth": hw.get("yf_depth"),
+            "dse_answer": cacti["access"].get("dse_answer") if cacti else None,
             "frame_ms": cacti["access"]["frame_seconds"] * 1e3 if cacti else None,
             "cacti": cacti["path"] if cacti else None, "components": parts, "total": total,
             "power_note": "logic power at the simulated stream's activity (a PE beat nearly every cycle), not at "
@@ -387,8 +392,13 @@ def design_point_lines(points, lib):
     L = ["", f"Designs at 28 nm ({lib['name']}; logic from the synthesized units, buffers CACTI 7):"]
     for d in points:
         L.append(f"  {d['label']}: {d['lanes']} lanes x {d['pe_per_line']} PEs = {d['multipliers']} multipliers"
-                 + (f", WbDepth {d['wb_depth']}, BbDepth {d['bb_depth']}, PortWords {d['port_words']}, frame "
-                    f"{d['frame_ms']:.1f} ms" if d["frame_ms"] else ""))
+                 + (f", WbDepth {d['wb_depth']}, BbDepth {d['bb_depth']}, PortWords {d['port_words']}, "
+                    f"{d.get('channels') or 1} memory channel(s), frame {d['frame_ms']:.1f} ms" if d["frame_ms"] else ""))
+        if d.get("dse_answer"):
+            a = d["dse_answer"]
+            L.append(f"    (the RTL-timed sweep's smallest design for {a['target_ms']:.2f} ms: {a['multipliers']} "
+                     f"multipliers on {a['dram']}, RTL-timed {a['rtl_ms']:.2f} ms, bound {a['bound_ms']:.2f} ms; "
+                     "specvla_buffer_access --dse = specvla_workload --dse)")
         for x in d["components"]:
             if x["status"] != "ok":
                 L.append(f"    {x['name']:<22} {x['status'].upper()}: {x['method']}")
@@ -763,8 +773,8 @@ def point_ranges(a, b):
                           "area28_mm2": rng(xa, xb, "area28_mm2"), "power28_mw": rng(xa, xb, "power28_mw")})
         ta = None if da["total"]["incomplete"] else da["total"]
         tb = None if db["total"]["incomplete"] else db["total"]
-        out.append({k: da[k] for k in ("label", "lanes", "pe_per_line", "pes", "multipliers", "wb_depth", "bb_depth",
-                                       "port_words", "frame_ms", "power_note")}
+        out.append({k: da.get(k) for k in ("label", "lanes", "pe_per_line", "pes", "multipliers", "wb_depth", "bb_depth",
+                                           "port_words", "channels", "yf_depth", "dse_answer", "frame_ms", "power_note")}
                    | {"components": comps, "total": {"area28_mm2": rng(ta, tb, "area28_mm2"),
                                                     "power28_mw": rng(ta, tb, "power28_mw")}})
     return out

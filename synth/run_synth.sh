@@ -19,7 +19,7 @@
 # The on-chip buffers are costed with CACTI 7 (BUILD_DIR/bin/cacti, SPECVLA_CACTI
 # overrides) at the access counts of BUILD_DIR/bin/specvla_buffer_access
 # (SYNTH_DRAM, default hbm2e, is its DRAM preset): BUILD_DIR/synth*/cacti_buffers.*; the
-# same for the design point SYNTH_DSE_ARGS (default "--lanes 16 --pe-per-line 192"):
+# same for the design point SYNTH_DSE_ARGS (default "--dse": the RTL-timed sweep's answer):
 # cacti_buffers_dse.*; then the energy per frame at the operating point and the gap to the paper
 # (synth/energy.py: BUILD_DIR/synth*/energy.txt and the 'energy' key of synth_report.json).
 # The simulated stream comes from BUILD_DIR/bin/specvla_icarus_vectors (make
@@ -76,8 +76,18 @@ elif [ ! -x "$tool" ]; then
 fi
 cacti_bin=${SPECVLA_CACTI:-$build/bin/cacti}
 access=$build/bin/specvla_buffer_access
-dse=${SYNTH_DSE_ARGS:---lanes 16 --pe-per-line 192}
-dse_lanes=$(sed -n 's/.*--lanes[ =]\([0-9]*\).*/\1/p' <<<"$dse")
+# The design point: by default the RTL-timed sweep's answer for the paper's sVLA call
+# (specvla_buffer_access --dse: perf::dse_smallest as specvla_workload --dse prints it; its array,
+# buffers and memory channels), or SYNTH_DSE_ARGS (its overrides, e.g. "--lanes 16 --pe-per-line 192").
+dse=${SYNTH_DSE_ARGS:---dse}
+dse_lanes=
+if [ -x "$access" ]; then
+  dse_json=$("$access" openvla7b $dse) || { echo "run_synth: $access openvla7b $dse failed" >&2; exit 2; }
+  dse_lanes=$($py -c "import json, sys; print(json.load(sys.stdin)['hw']['lanes'])" <<<"$dse_json")
+  echo "== design point ($dse): $($py -c "import json, sys; h = json.load(sys.stdin)['hw']
+print(f\"{h['lanes']} lanes x {h['pe_per_line']} PEs, {h['channels']} memory channels, PortWords {h['port_words']}\")" <<<"$dse_json")"
+fi
+[ -n "$dse_lanes" ] || dse_lanes=$(sed -n 's/.*--lanes[ =]\([0-9]*\).*/\1/p' <<<"$dse")
 dse_lanes=${dse_lanes:-$($py -c "import sys; sys.path.insert(0, '$root/synth'); import flow; print(flow.read_params_vh()['PE_LINES'])")}
 # Columns of the design point's cross-line reduction that are synthesized (then scaled by the
 # columns: each column is the same adder chain and register; docs/synth.md "Design points").
