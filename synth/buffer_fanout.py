@@ -10,7 +10,8 @@ cells (the liberty's smallest single-input identity cell, picked by function in
 synth/liberty.py, or --buffer; BUF_X1 in the shipped library): the loads are split into groups of at most max-fanout, each group is
 driven by its own buffer, and the buffers are grouped again until the original
 net drives at most max-fanout of them. The clock and reset nets are excluded
-(ideal clock and a false-path reset, as in a pre-layout Design Compiler run).
+(ideal clock and a false-path reset, as in a pre-layout Design Compiler run),
+and so are nets driven by the --tie-cells (constant: no timing).
 The logic function is unchanged (checked by the gate-level simulation tests).
 Prints the number of buffers added.
 """
@@ -43,9 +44,10 @@ def liberty_pins(summary, buffer_cell=None):
     return inputs, (name, bin_, bout)
 
 
-def buffer_netlist(text, inputs, buf, max_fanout, exclude):
+def buffer_netlist(text, inputs, buf, max_fanout, exclude, tie_cells=()):
     lines = text.split("\n")
     loads = {}  # net expression -> list of line indices (cell input connections)
+    tied = set()  # nets driven by a tie cell: constant, not buffered
     cell_type = None
     for i, ln in enumerate(lines):
         m = CELL_START.match(ln)
@@ -59,9 +61,11 @@ def buffer_netlist(text, inputs, buf, max_fanout, exclude):
                     net = c.group(3).strip()
                     if not re.match(r"^\d+'[bhd]", net):
                         loads.setdefault(net, []).append(i)
+                elif cell_type in tie_cells:
+                    tied.add(c.group(3).strip())
             elif ln.strip() == ");":
                 cell_type = None
-    excluded = set(exclude)
+    excluded = set(exclude) | tied
     new_wires, new_cells = [], []
     counter = [0]
     bname, bin_, bout = buf
@@ -113,6 +117,9 @@ def main(argv=None):
     ap.add_argument("--max-fanout", type=int, default=8)
     ap.add_argument("--exclude", nargs="*", default=["clk_i", "rst_ni"])
     ap.add_argument("--buffer", default=None, help="buffer cell (default: the smallest buffer of the liberty)")
+    ap.add_argument("--tie-cells", nargs="*", default=[],
+                    help="tie cells: the nets they drive are constant and not buffered (a buffer tree on a tie net "
+                         "only adds cells with a constant input, docs/synth.md \"Timing\")")
     args = ap.parse_args(argv)
     if args.max_fanout < 2:
         print("buffer_fanout: --max-fanout must be >= 2", file=sys.stderr)
@@ -126,7 +133,7 @@ def main(argv=None):
     if text.count("\nmodule ") + text.startswith("module ") > 1:
         print("buffer_fanout: the netlist must be flat (one module)", file=sys.stderr)
         return 2
-    out, n = buffer_netlist(text, inputs, buf, args.max_fanout, args.exclude)
+    out, n = buffer_netlist(text, inputs, buf, args.max_fanout, args.exclude, set(args.tie_cells))
     with open(args.output, "w") as f:
         f.write(out)
     print(f"buffers_added {n} cell {buf[0]}")

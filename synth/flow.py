@@ -477,7 +477,8 @@ def synth_unit(unit, args, libinfo, use_fa, steps):
                 res["cells_by_type"][typ] = res["cells_by_type"].get(typ, 0) + sign * n
         res["cells_by_type"] = {t: n for t, n in res["cells_by_type"].items() if n}
         run([sys.executable, os.path.join(SYNTH_DIR, "buffer_fanout.py"), prefix + ".simplified.v", prefix + ".v",
-             "--liberty", lib, "--max-fanout", str(args.max_fanout), "--buffer", picks["buffer"]],
+             "--liberty", lib, "--max-fanout", str(args.max_fanout), "--buffer", picks["buffer"],
+             "--tie-cells"] + sorted({c for c, _ in (libinfo["ties"] or {}).values()}),
             prefix + ".buffer.log", args.timeout, steps, "fanout buffers")
         with open(prefix + ".buffer.log") as f:
             words = f.read().split()
