@@ -185,7 +185,7 @@ if [ -x "$cacti_bin" ] && [ -x "$access" ]; then
   echo
   echo "== design point ($dse): buffers"
   $py "$root/synth/cacti.py" --cacti "$cacti_bin" --access "$access" --dram "${SYNTH_DRAM:-hbm2e}" \
-      --access-args "$dse" --out "$c" --json "$c/cacti_buffers_dse.json" --text "$c/cacti_buffers_dse.txt"
+      --access-args="$dse" --out "$c" --json "$c/cacti_buffers_dse.json" --text "$c/cacti_buffers_dse.txt"
   for i in "${!libs[@]}"; do
     cp "$c"/cacti_buffers.json "$c"/cacti_buffers.txt "$c"/cacti_buffers_dse.json "$c"/cacti_buffers_dse.txt \
        "$build/${names[$i]}/"

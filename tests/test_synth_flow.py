@@ -861,6 +861,16 @@ def t_cacti(work):
     check(binary is not None, "the CACTI binary exists")
     if binary is None:
         return
+    # The design point: specvla_buffer_access --dse counts at the RTL-timed sweep's answer.
+    acc = os.path.join(os.path.dirname(binary), "specvla_buffer_access")
+    p = run([acc, "openvla7b", "--dir", os.path.join(ROOT, "workloads"), "--dse"])
+    d = json.loads(p.stdout) if p.returncode == 0 else {}
+    a, hw = d.get("dse_answer", {}), d.get("hw", {})
+    check(a and a["lanes"] * a["pe_per_line"] * 32 == a["multipliers"] and a["rtl_ms"] <= a["target_ms"]
+          and a["bound_ms"] <= a["rtl_ms"] and all(hw[k] == a[k] for k in ("lanes", "pe_per_line", "channels")),
+          f"--dse: the sweep's smallest design meeting the paper's call, counted at its hardware ({a})")
+    p = run([acc, "openvla7b", "--dir", os.path.join(ROOT, "workloads"), "--dse", "--target-ms", "nan"])
+    check(p.returncode == 2 and "--target-ms" in p.stderr, f"--dse --target-ms nan exits 2: {p.stderr.strip()}")
     # 1. The sample cache.cfg (90 nm, 128 KB 2-way cache), run as CACTI expects (tech_params/ in the
     # working directory). Golden: `cd W && ln -s third_party/cacti/tech_params && cp
     # third_party/cacti/cache.cfg . && cacti -infile cache.cfg > synth/tests/cacti_cache_cfg.golden`
