@@ -267,6 +267,8 @@ void print_rtl_point(const perf::DsePoint& p) {
     fmt::print(" skipped: {}\n", p.skip);
     return;
   }
+  fmt::print(" {:>5} {:>3} {:>5}", fmt::format("{}x{}", p.hw.top.port_words, p.hw.top.channels),
+             fmt::format("{}K", perf::read_bus_bits(p.hw.top) / 1024), p.hw.top.yf_depth);
   fmt::print(" {:>9.2f} {:>9.2f} {:>6.2f} | {:>7.2f} {:>8.2f} {:>8.2f} {:>8.2f} {:>6.2f} | {:>7.2f} {:>7.2f} {:>6.2f} | {:>6} {}\n",
              p.seconds * 1e3, p.bound_s * 1e3, p.ratio(), p.pre_s * 1e3, p.wload_s * 1e3, p.comp_s * 1e3, p.compute_s * 1e3,
              p.comp_s / p.compute_s, p.dram_bytes / 1e9, p.once_bytes / 1e9, p.dram_bytes / p.once_bytes, p.max_k_parts,
@@ -274,12 +276,31 @@ void print_rtl_point(const perf::DsePoint& p) {
 }
 
 std::string rtl_answer_text(const perf::DsePoint& p, double target_ms) {
+  const top::TopConfig& c = p.hw.top;
   return fmt::format("{} multipliers ({} lanes x {} PEs, {:.1f}x the paper's 8192), {} tokens, {:.1f} % zero, {}-bit weights, {} "
-                     "({:.0f} GB/s; {} memory channels of {} B): RTL {:.2f} ms = {:.2f}x its {:.2f} ms bound ({:.2f}x the {:.2f} ms target); "
-                     "block buffer {:.0f} KB, weight buffer {:.0f} KiB",
+                     "({:.0f} GB/s; PortWords {} x {} memory channels = {}-bit read bus): RTL {:.2f} ms = {:.2f}x its {:.2f} ms bound "
+                     "({:.2f}x the {:.2f} ms target); block buffer {} bits ({:.0f} KB), weight buffer {} bits ({:.0f} KiB), "
+                     "Y_{{t-1}} FIFO {} words = {} bits ({} rows), ResDepth {}",
                      p.multipliers, p.lanes, p.pe_per_line, p.multipliers / 8192.0, p.tokens, 100 * p.zero, p.weight_bits,
-                     p.dram, p.dram_gbps, p.hw.top.channels, p.hw.port_width(), p.seconds * 1e3, p.ratio(), p.bound_s * 1e3,
-                     p.seconds * 1e3 / target_ms, target_ms, p.hw.top.bb_bytes() / 1e3, p.hw.top.wb_bytes() / 1024);
+                     p.dram, p.dram_gbps, c.port_words, c.channels, perf::read_bus_bits(c), p.seconds * 1e3, p.ratio(),
+                     p.bound_s * 1e3, p.seconds * 1e3 / target_ms, target_ms, std::llround(c.bb_bytes() * 8), c.bb_bytes() / 1e3,
+                     std::llround(c.wb_bytes() * 8), c.wb_bytes() / 1024, c.yf_depth, int64_t{c.yf_depth} * param::MEM_W,
+                     perf::dse_yf_rows(c), c.res_depth);
+}
+
+// Every read port the sweep timed for p (perf::dse_port_candidates), each
+// beside p's bound; the chosen one marked.
+void print_port_sweep(const perf::DsePoint& p) {
+  fmt::print("  read ports timed for {} x {} at {} (bound {:.2f} ms):\n", p.lanes, p.pe_per_line, p.dram, p.bound_s * 1e3);
+  for (const perf::DsePort& q : p.port_sweep) {
+    const bool chosen = q.port_words == p.hw.top.port_words && q.channels == p.hw.top.channels && q.yf_depth == p.hw.top.yf_depth;
+    fmt::print("  {} PortWords {:>2} x {} channels = {:>5}-bit read bus, Y_{{t-1}} FIFO {:>4} words ({:>6} bits): ", chosen ? "*" : " ",
+               q.port_words, q.channels, q.bus_bits, q.yf_depth, q.yf_bits);
+    if (!q.skip.empty()) fmt::print("skipped: {}\n", q.skip);
+    else
+      fmt::print("{:.2f} ms = {:.2f}x (PRE {:.2f}, WLOAD {:.2f}, COMP {:.2f} ms = {:.2f}x the compute bound)\n", q.seconds * 1e3,
+                 q.seconds / p.bound_s, q.pre_s * 1e3, q.wload_s * 1e3, q.comp_s * 1e3, q.comp_s / p.compute_s);
+  }
 }
 
 // The RTL-timed design space (perf::DseTiming::kRtl, docs/perf_model.md): the
@@ -294,26 +315,29 @@ void print_dse_rtl(const std::vector<perf::LayerShape>& layers, const wl::Worklo
   fmt::print("\nRTL-timed design space (perf::DseTiming::kRtl): every candidate timed by perf::layer_timing (the RTL's dataflow, "
              "host plan top::plan_layer) on the array its multipliers map to (perf::dse_array: lanes from 8 doubled until PEs "
              "per line <= 255), buffers at {} entries per lane / {} per PE (block / weight buffer), ResDepth {} and YfDepth {} "
-             "at {} PEs per line, both scaled with the PEs per line above that, the DRAM on enough {}-byte "
-             "ports not to clip it (one request stream); each figure beside its bound and the ratio\n",
-             ax.top.bb_depth, ax.top.wb_depth, ax.top.res_depth, ax.top.yf_depth, ax.top.pe_per_line, 64 * ax.top.port_words);
+             "at {} PEs per line, ResDepth scaled with the PEs per line above that, the Y_{{t-1}} FIFO sized in rows; the read "
+             "port chosen by the same timing (perf::dse_port_candidates: PortWords {} .. lanes, each on the channels that carry "
+             "the DRAM, the FIFO at 1x and 2x its rows; 'port' = PortWords x channels, the read bus in Kbit, YfDepth words); "
+             "each figure beside its bound and the ratio\n",
+             ax.top.bb_depth, ax.top.wb_depth, ax.top.res_depth, ax.top.yf_depth, ax.top.pe_per_line, ax.top.port_words);
   perf::DseAxes here = ax;
   here.tokens = {w.tokens};
   here.zero = {ax.base.zero};
   here.weight_bits = {16};
   fmt::print("at this workload's operating point ({} tokens, {:.1f} % zero, 16-bit weights), target {:.2f} ms:\n", w.tokens,
              100 * ax.base.zero, target_ms);
-  fmt::print("{:>7} {:>9} {:<12} {:>9} {:>9} {:>6} | {:>7} {:>8} {:>8} {:>8} {:>6} | {:>7} {:>7} {:>6} | {:>6} {}\n", "mult", "array",
-             "DRAM", "RTL ms", "bound ms", "x", "PRE ms", "WLOAD ms", "COMP ms", "comp bd", "x", "DRAM GB", "once GB", "x",
+  fmt::print("{:>7} {:>9} {:<12} {:>5} {:>3} {:>5} {:>9} {:>9} {:>6} | {:>7} {:>8} {:>8} {:>8} {:>6} | {:>7} {:>7} {:>6} | {:>6} {}\n",
+             "mult", "array", "DRAM", "port", "bus", "yf", "RTL ms", "bound ms", "x", "PRE ms", "WLOAD ms", "COMP ms", "comp bd", "x", "DRAM GB", "once GB", "x",
              "passes", "meets");
   std::vector<int64_t> mults = ax.multipliers;
   std::sort(mults.begin(), mults.end());
   for (int64_t m : mults)
     for (const auto& d : ax.drams) print_rtl_point(perf::dse_point(layers, m, ax.base.zero, w.tokens, d, 16, target, here));
   const auto at = perf::dse_smallest(layers, target, here);
-  if (at)
+  if (at) {
     fmt::print("smallest design the RTL reaches {:.2f} ms at the operating point: {}\n", target_ms, rtl_answer_text(*at, target_ms));
-  else
+    print_port_sweep(*at);
+  } else
     fmt::print("no design of the axis reaches {:.2f} ms on the RTL at the operating point\n", target_ms);
   perf::DseAxes here_bound = here;
   here_bound.timing = perf::DseTiming::kBound;
@@ -322,7 +346,9 @@ void print_dse_rtl(const std::vector<perf::LayerShape>& layers, const wl::Worklo
     const perf::DsePoint r = perf::dse_point(layers, bound->multipliers, bound->zero, bound->tokens, bound->dram, 16, target, here);
     fmt::print("the bound mode's answer there: {} multipliers ({} x {}) at {}, bound {:.2f} ms; on the RTL {}\n",
                bound->multipliers, bound->lanes, bound->pe_per_line, bound->dram, bound->bound_s * 1e3,
-               r.skipped() ? "skipped: " + r.skip : fmt::format("{:.2f} ms = {:.2f}x it", r.seconds * 1e3, r.ratio()));
+               r.skipped() ? "skipped: " + r.skip : fmt::format("{:.2f} ms = {:.2f}x it: {}", r.seconds * 1e3, r.ratio(),
+                                                               rtl_answer_text(r, target_ms)));
+    if (!r.skipped()) print_port_sweep(r);
   }
   perf::DseLog log;
   const auto best = perf::dse_smallest(layers, target, ax, &log);

@@ -591,10 +591,36 @@ TEST(PerfModel, DesignSpaceArray) {
     const top::TopConfig base;
     const int64_t f = std::max<int64_t>(pes, base.pe_per_line);
     EXPECT_EQ(c.res_depth, (base.res_depth * f + base.pe_per_line - 1) / base.pe_per_line) << m;
-    EXPECT_EQ(c.yf_depth, (base.yf_depth * f + base.pe_per_line - 1) / base.pe_per_line) << m;
+    // the Y_{t-1} FIFO keeps the base's 16 rows: a row is ceil(WPT / Cw) entries of Cw = min(PortWords, WPT) words
+    const int wpt = (pes + 7) / 8, cw = std::min(c.port_words, wpt);
+    EXPECT_EQ(dse_yf_rows(base), 16);
+    EXPECT_EQ(c.yf_depth, pes > base.pe_per_line ? 16 * ((wpt + cw - 1) / cw) * cw : base.yf_depth) << m;
+    if (pes >= base.pe_per_line) {
+      EXPECT_EQ(dse_yf_rows(c), 16) << m;  // (8 x 1: 64 one-word rows)
+    }
   }
   EXPECT_EQ(dse_array(98304).res_depth, 48);
-  EXPECT_EQ(dse_array(98304).yf_depth, 384);
+  EXPECT_EQ(dse_array(98304).yf_depth, 384);  // 16 rows of 3 x 8 words
+  top::TopConfig w16;
+  w16.port_words = 16;
+  EXPECT_EQ(dse_array(196608, w16).yf_depth, 512);  // 16 rows of 2 x 16 words (24 used): 384 words held only 12
+  EXPECT_EQ(dse_yf_depth(dse_array(196608, w16), 32), 1024);
+  EXPECT_EQ(read_bus_bits(dse_array(196608, w16)), 16 * 512);
+  // The read ports the RTL-timed sweep tries: PortWords 8 .. lanes, each on
+  // the channels that carry hbm2e's 2709 B/cycle, the FIFO at 16 and 32 rows.
+  const DramConfig hbm = dram_preset("hbm2e");
+  const std::vector<top::TopConfig> pc = dse_port_candidates(hbm, 196608, top::TopConfig{});
+  ASSERT_EQ(pc.size(), 6u);
+  const std::vector<std::array<int, 3>> want_pc = {{8, 8, 384}, {8, 8, 768}, {16, 4, 512}, {16, 4, 1024}, {32, 2, 384}, {32, 2, 768}};
+  for (size_t i = 0; i < pc.size(); ++i) {
+    EXPECT_EQ(pc[i].port_words, want_pc[i][0]) << i;
+    EXPECT_EQ(pc[i].channels, want_pc[i][1]) << i;
+    EXPECT_EQ(pc[i].yf_depth, want_pc[i][2]) << i;
+    EXPECT_EQ(read_bus_bits(pc[i]), 32768) << i;
+    EXPECT_EQ(pc[i].lanes, 32);
+  }
+  EXPECT_EQ(dse_port_candidates(hbm, 196608, top::TopConfig{}, false).size(), 1u);
+  EXPECT_EQ(dse_port_candidates(dram_preset("ddr4-3200"), 8192, top::TopConfig{}).size(), 2u);  // 8 lanes: PortWords 8 only
   EXPECT_EQ(dse_array(8192).res_depth, top::TopConfig{}.res_depth);
   EXPECT_THROW(dse_array(0), std::invalid_argument);
   EXPECT_THROW(dse_array(100), std::invalid_argument);         // not whole PEs
@@ -606,11 +632,13 @@ TEST(PerfModel, DesignSpaceArray) {
 }
 
 // The RTL-timed design space: every timed point is at or above its bound and
-// is exactly the layer_timing sum on the configuration it reports. For the
-// paper's ~27 ms the bound answers 98304 multipliers at hbm2e, which the RTL
-// runs at 1.44x its bound on the 8 memory channels perf::dse_channels gives
-// it (33.5 ms; 70.35 ms = 3.0x on one port before issue 24 part 1), and the
-// smallest count the RTL reaches it with is 196608 (32 x 192, 24.8 ms).
+// is exactly the layer_timing sum on the configuration it reports, the
+// fastest of the read ports it tried. For the paper's ~27 ms the bound
+// answers 98304 multipliers at hbm2e, which the RTL runs at 1.34x its bound
+// with PortWords 16 on 4 memory channels (31.22 ms; PortWords 8 on 8
+// channels, the same 32-Kbit bus: 33.53 ms = 1.44x; 70.35 ms = 3.0x on one
+// port before issue 24 part 1), and the smallest count the RTL reaches it
+// with is 196608 (32 x 192, PortWords 32 on 2 channels, 20.61 ms).
 // Directed: at 300 ms the bound picks 8192 at lpddr5-6400 (279.7 ms bound;
 // the RTL runs it in 322.4 ms), the RTL 16384 at lpddr5-6400 (287.2 ms;
 // 160.8 ms at hbm2e, the faster DRAM loses the tie-break).
@@ -637,8 +665,27 @@ TEST(PerfModel, DesignSpaceRtlTimed) {
   for (size_t i = 0; i < 7; ++i) sum += 32 * layer_timing(layers[i], p.mix, p.hw).seconds;
   EXPECT_NEAR(p.seconds, sum, 1e-9);
   EXPECT_NEAR(p.seconds, p.pre_s + p.wload_s + p.comp_s, 1e-9);
-  EXPECT_EQ(p.hw.top.channels, 8);  // 2709 B/cycle over 512-byte channels: 6, rounded up to a power of two
-  EXPECT_NEAR(p.ratio(), 1.44, 0.02);  // 33.53 ms against 23.31 ms (docs/perf_model.md)
+  EXPECT_EQ(p.hw.top.port_words, 16);
+  EXPECT_EQ(p.hw.top.channels, 4);  // 2709 B/cycle over 1024-byte channels: 3, rounded up to a power of two
+  EXPECT_EQ(p.hw.top.yf_depth, 512);
+  EXPECT_NEAR(p.ratio(), 1.34, 0.01);  // 31.22 ms against 23.31 ms (docs/perf_model.md)
+  // Every candidate timed, none faster than the chosen, none below the bound.
+  ASSERT_EQ(p.port_sweep.size(), 4u);  // PortWords 8 and 16, FIFO 16 and 32 rows
+  for (const DsePort& q : p.port_sweep) {
+    EXPECT_TRUE(q.skip.empty()) << q.skip;
+    EXPECT_GE(q.seconds, p.seconds);
+    EXPECT_GE(q.seconds, p.bound_s);
+    EXPECT_EQ(q.bus_bits, 32768);
+    EXPECT_EQ(q.yf_bits, int64_t{q.yf_depth} * 512);
+  }
+  EXPECT_NEAR(p.port_sweep[0].seconds / p.bound_s, 1.44, 0.01);  // PortWords 8 x 8 channels: 33.53 ms
+  EXPECT_GT(p.port_sweep[0].pre_s, 1.9 * p.pre_s);               // PRE halves with 16-word requests
+  DseAxes fixed = ax;
+  fixed.sweep_port = false;
+  const DsePoint p8 = dse_point(layers, 98304, 0.358, 256, "hbm2e", 16, target, fixed);
+  EXPECT_EQ(p8.hw.top.port_words, 8);
+  EXPECT_EQ(p8.hw.top.channels, 8);
+  EXPECT_EQ(p8.seconds, p.port_sweep[0].seconds);
   EXPECT_GE(p.dram_bytes, p.once_bytes);
   EXPECT_EQ(p.hw.effective_dram().bytes_per_cycle, p.hw.dram.bytes_per_cycle);  // not clipped
   for (int64_t m : ax.multipliers)
@@ -647,15 +694,18 @@ TEST(PerfModel, DesignSpaceRtlTimed) {
       ASSERT_FALSE(q.skipped()) << m << " " << d << ": " << q.skip;
       EXPECT_GE(q.seconds, q.bound_s) << m << " " << d;
       EXPECT_GE(q.comp_s, q.compute_s * (1 - 1e-12)) << m << " " << d;
-      EXPECT_GT(q.seconds, 0.024) << m << " " << d;
+      EXPECT_GT(q.seconds, 0.020) << m << " " << d;  // the fastest: 196608 at hbm2e, 20.61 ms
       EXPECT_EQ(q.meets, q.seconds <= target) << m << " " << d;
-      EXPECT_EQ(q.meets, m == 196608 && std::string(d) == "hbm2e") << m << " " << d;
+      EXPECT_EQ(q.meets, m >= 196608 && std::string(d) == "hbm2e") << m << " " << d;  // 262144: 25.26 ms
     }
   DseLog log;
   const auto rtl = dse_smallest(layers, target, ax, &log);
   ASSERT_TRUE(rtl.has_value());
   EXPECT_EQ(rtl->multipliers, 196608);
   EXPECT_EQ(rtl->dram, "hbm2e");
+  EXPECT_EQ(rtl->hw.top.port_words, 32);
+  EXPECT_EQ(rtl->hw.top.channels, 2);
+  EXPECT_NEAR(rtl->ratio(), 1.65, 0.01);  // 20.61 ms against 12.48 ms
   EXPECT_EQ(log.timed, 3);  // the bound meets 27.3 ms only at hbm2e from 98304 up; 196608 is the third
   EXPECT_TRUE(log.skipped.empty());
   // Directed: the two modes pick different designs.

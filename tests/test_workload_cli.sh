@@ -60,12 +60,15 @@ expect_in() {  # expect_in "<regex>" "<what>": in the saved --dse output
 }
 expect_in "smallest configuration that reaches 27.33 ms" "bound mode"
 expect_in "the paper's configuration .* NOT reachable" "bound mode"
-# The bound's design on the RTL: 16 x 192 at hbm2e on 8 memory channels (perf::dse_channels), 33.53 ms =
-# 1.44x its 23.31 ms bound (deterministic model; 70.35 ms = 3.02x on one port, 155.28 ms = 6.66x with one-word
-# Y requests and the base FIFO depths, both before issue 24 part 1).
-expect_in "^  98304  16 x 192 hbm2e +33.53 +23.31 +1.44 \\|" "RTL-timed row"
-expect_in "the bound mode's answer there: 98304 multipliers \\(16 x 192\\) at hbm2e, bound 23.31 ms; on the RTL 33.53 ms = 1.44x" "bound answer on the RTL"
-expect_in "smallest design the RTL reaches 27.33 ms at the operating point: 196608 multipliers \\(32 lanes x 192 PEs" "RTL-timed answer"
+# The bound's design on the RTL: 16 x 192 at hbm2e with the read port the sweep times fastest
+# (perf::dse_port_candidates): PortWords 16 on 4 memory channels (32-Kbit read bus), 31.22 ms = 1.34x its
+# 23.31 ms bound; PortWords 8 on 8 channels, the same bus, 33.53 ms = 1.44x (deterministic model; 70.35 ms =
+# 3.02x on one port before issue 24 part 1).
+expect_in "^  98304  16 x 192 hbm2e +16x4 32K +512 +31.22 +23.31 +1.34 \\|" "RTL-timed row"
+expect_in "the bound mode's answer there: 98304 multipliers \\(16 x 192\\) at hbm2e, bound 23.31 ms; on the RTL 31.22 ms = 1.34x" "bound answer on the RTL"
+expect_in "^  \\* PortWords 16 x 4 channels = 32768-bit read bus, Y_\\{t-1\\} FIFO  512 words \\(262144 bits\\): 31.22 ms = 1.34x" "chosen port"
+expect_in "^    PortWords  8 x 8 channels = 32768-bit read bus, Y_\\{t-1\\} FIFO  384 words \\(196608 bits\\): 33.53 ms = 1.44x" "port candidate"
+expect_in "smallest design the RTL reaches 27.33 ms at the operating point: 196608 multipliers \\(32 lanes x 192 PEs.*PortWords 32 x 2 memory channels = 32768-bit read bus\\): RTL 20.61 ms = 1.65x its 12.48 ms bound" "RTL-timed answer"
 expect_in "skipped: [0-9]+ x 'the RTL's weights are W_W = 16 bits" "8-bit points skipped with the reason"
 expect_fail "--target-ms nan must be a positive number" openvla7b --dse --target-ms nan
 expect_fail "--target-ms: Value 0 not in range" openvla7b --dse --target-ms 0

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -76,16 +77,39 @@ top::TopConfig dse_array(int64_t multipliers, const top::TopConfig& base) {
   // cycles after its last beat; the PE result FIFOs hold ResDepth rows) and a
   // row has more Y words to prefetch (WPT = P / 8): both FIFOs grow with the
   // PEs per line from the base array's, never shrink (docs/perf_model.md,
-  // "RTL-timed mode").
+  // "RTL-timed mode"). The Y_{t-1} FIFO keeps the base's rows: a row takes
+  // y_chunks entries of y_chunk_words words (two 16-word entries for 24 words
+  // at PortWords 16), so it is sized in rows, not scaled in words.
   if (c.pe_per_line > base.pe_per_line) {
     const auto scale = [&](int v) {
       return static_cast<int>((int64_t{v} * c.pe_per_line + base.pe_per_line - 1) / base.pe_per_line);
     };
     c.res_depth = scale(base.res_depth);
-    c.yf_depth = scale(base.yf_depth);
+    c.yf_depth = std::max(base.yf_depth, dse_yf_depth(c, dse_yf_rows(base)));
   }
   c.check();
   return c;
+}
+
+int dse_yf_rows(const top::TopConfig& c) { return std::max(1, c.yf_entries() / c.y_chunks()); }
+int dse_yf_depth(const top::TopConfig& c, int rows) { return rows * c.y_chunks() * c.y_chunk_words(); }
+int64_t read_bus_bits(const top::TopConfig& c) { return int64_t{c.port_words} * param::MEM_W * c.channels; }
+
+std::vector<top::TopConfig> dse_port_candidates(const DramConfig& d, int64_t multipliers, const top::TopConfig& base,
+                                                bool sweep) {
+  std::vector<top::TopConfig> v;
+  top::TopConfig b = base;
+  for (b.port_words = base.port_words;; b.port_words *= 2) {
+    top::TopConfig c = dse_array(multipliers, b);
+    c.channels = dse_channels(d, c);
+    const int rows = dse_yf_rows(c);
+    v.push_back(c);
+    if (!sweep) break;
+    c.yf_depth = dse_yf_depth(c, 2 * rows);
+    v.push_back(c);
+    if (c.port_words >= c.lanes) break;
+  }
+  return v;
 }
 
 int dse_channels(const DramConfig& d, const top::TopConfig& c) {
@@ -148,20 +172,13 @@ DsePoint dse_bound_point(const std::vector<LayerShape>& layers, int64_t multipli
   return p;
 }
 
-// Times p (a bound point whose array maps) with layer_timing on p.hw: each
-// distinct (k, m) once, the phases and traffic summed over layers and steps.
-// What the RTL cannot run goes to p.skip.
-void dse_time_rtl(DsePoint& p, const std::vector<LayerShape>& layers, double target_s, const DseAxes& axes) {
-  p.timing = DseTiming::kRtl;
-  p.seconds = 0;
-  p.meets = false;
-  if (p.weight_bits != param::W_W) {
-    p.skip = fmt::format("the RTL's weights are W_W = {} bits (no {}-bit weight path)", param::W_W, p.weight_bits);
-    return;
-  }
+// Times p on p.hw with layer_timing: each distinct (k, m) once, the phases
+// and traffic summed over layers and steps. What the RTL cannot run goes to
+// p.skip.
+void dse_time_one(DsePoint& p, const std::vector<LayerShape>& layers, const DseAxes& axes) {
+  p.seconds = p.pre_s = p.wload_s = p.comp_s = p.dram_bytes = 0;
+  p.max_k_parts = 0;
   try {
-    p.hw.top = dse_array(p.multipliers, axes.top);
-    p.hw.top.channels = dse_channels(p.hw.dram, p.hw.top);
     p.hw.check();
     std::map<std::pair<int64_t, int64_t>, LayerTiming> seen;
     for (const LayerShape& l : layers) {
@@ -179,8 +196,51 @@ void dse_time_rtl(DsePoint& p, const std::vector<LayerShape>& layers, double tar
   } catch (const std::invalid_argument& e) {
     p.skip = e.what();
     p.seconds = p.pre_s = p.wload_s = p.comp_s = p.dram_bytes = 0;
+  }
+}
+
+// Times p (a bound point) on every read port of dse_port_candidates and
+// keeps the fastest; p.port_sweep lists them all.
+void dse_time_rtl(DsePoint& p, const std::vector<LayerShape>& layers, double target_s, const DseAxes& axes) {
+  p.timing = DseTiming::kRtl;
+  p.seconds = 0;
+  p.meets = false;
+  if (p.weight_bits != param::W_W) {
+    p.skip = fmt::format("the RTL's weights are W_W = {} bits (no {}-bit weight path)", param::W_W, p.weight_bits);
     return;
   }
+  std::vector<top::TopConfig> cands;
+  try {
+    cands = dse_port_candidates(p.hw.dram, p.multipliers, axes.top, axes.sweep_port);
+  } catch (const std::invalid_argument& e) {
+    p.skip = e.what();
+    return;
+  }
+  // Each candidate timed; the fastest kept (ties: the narrower bus, fewer
+  // channels, the smaller FIFO). A point is skipped only if none runs.
+  std::optional<DsePoint> best;
+  for (const top::TopConfig& c : cands) {
+    DsePoint q = p;
+    q.port_sweep.clear();
+    q.hw.top = c;
+    q.hw.port.count = q.hw.ports_needed();
+    dse_time_one(q, layers, axes);
+    DsePort r{c.port_words, c.channels, c.yf_depth, read_bus_bits(c), int64_t{c.yf_depth} * param::MEM_W,
+              q.seconds, q.pre_s, q.wload_s, q.comp_s, q.skip};
+    p.port_sweep.push_back(r);
+    if (q.skipped()) continue;
+    const auto key = [](const DsePoint& x) {
+      return std::make_tuple(x.seconds, read_bus_bits(x.hw.top), x.hw.top.channels, x.hw.top.yf_depth);
+    };
+    if (!best || key(q) < key(*best)) best = std::move(q);
+  }
+  if (!best) {
+    p.skip = p.port_sweep.front().skip;
+    return;
+  }
+  std::vector<DsePort> ports = std::move(p.port_sweep);
+  p = std::move(*best);
+  p.port_sweep = std::move(ports);
   p.meets = p.seconds <= target_s;
 }
 

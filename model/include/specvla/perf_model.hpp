@@ -269,6 +269,11 @@ struct DseAxes {
   // wb_bytes()); a layer whose K does not fit one pass runs in K passes (the
   // host plan); one that still cannot run makes the candidate skipped.
   top::TopConfig top;
+  // kRtl: also choose the read port by the RTL's timing (dse_port_candidates:
+  // PortWords from top.port_words up to the lanes, the channels that carry
+  // the DRAM at each, the Y_{t-1} FIFO at 1x and 2x its rows); false: the
+  // one candidate top.port_words (at most the lanes) on dse_channels.
+  bool sweep_port = true;
 };
 
 // The RTL array of `multipliers` 4-bit multipliers: PEs = multipliers / 32,
@@ -286,6 +291,29 @@ top::TopConfig dse_array(int64_t multipliers, const top::TopConfig& base = {});
 // x 512 bits).
 inline constexpr int DSE_MAX_CHANNELS = 8;
 int dse_channels(const DramConfig& d, const top::TopConfig& c);
+// Rows of Y_{t-1} the prefetch FIFO of c holds (yf_entries / y_chunks: a row
+// takes y_chunks entries of y_chunk_words words), and the depth in words
+// that holds `rows` rows (rows x y_chunks x y_chunk_words).
+int dse_yf_rows(const top::TopConfig& c);
+int dse_yf_depth(const top::TopConfig& c, int rows);
+// The read ports the RTL-timed sweep tries for `multipliers` on DRAM d
+// (docs/perf_model.md "Design space"): dse_array(multipliers, base) with
+// PortWords = base.port_words, 2x, ... up to the lanes, each on
+// dse_channels(d, .) channels and with the Y_{t-1} FIFO at dse_array's rows
+// and twice them. sweep = false: the first one only (the base's PortWords,
+// dse_array's FIFO). Throws as dse_array.
+std::vector<top::TopConfig> dse_port_candidates(const DramConfig& d, int64_t multipliers, const top::TopConfig& base,
+                                                bool sweep = true);
+// The read bus of c in bits: PortWords x MEM_W x Channels.
+int64_t read_bus_bits(const top::TopConfig& c);
+// One read-port candidate of an RTL-timed point, timed on the RTL.
+struct DsePort {
+  int port_words = 0, channels = 0, yf_depth = 0;
+  int64_t bus_bits = 0;  // read_bus_bits
+  int64_t yf_bits = 0;   // Y_{t-1} FIFO: yf_depth x MEM_W
+  double seconds = 0, pre_s = 0, wload_s = 0, comp_s = 0;
+  std::string skip;      // why the RTL cannot run it (empty if it can)
+};
 
 struct DsePoint {
   int64_t multipliers = 0;  // 4-bit multipliers; PEs = multipliers / 32
@@ -303,10 +331,11 @@ struct DsePoint {
   bool meets = false;       // seconds <= target (false if skipped)
   double ratio() const { return bound_s > 0 ? seconds / bound_s : 0; }  // seconds / bound_s (>= 1)
   // The array the multipliers map to (dse_array; 0 x 0 if they do not map)
-  // and the configuration kRtl times on: hw.top = dse_array(multipliers,
-  // axes.top), hw.dram = the preset, hw.port.count = ports of the RTL's
-  // PortWords x 64 bytes that carry the DRAM (so it is not clipped; the
-  // timing is that of the RTL's one request stream, as the host's).
+  // and the configuration kRtl times on: hw.top = the fastest of
+  // dse_port_candidates(multipliers, axes.top) (kBound: the first), hw.dram =
+  // the preset, hw.port.count = ports of the RTL's PortWords x 64 bytes that
+  // carry the DRAM (the model's port does not clip; the top's channels carry
+  // what they can, one request per cycle each).
   int lanes = 0, pe_per_line = 0;
   HwConfig hw;
   // kRtl, summed over layers and steps: the RTL's phases, its DRAM traffic
@@ -314,6 +343,9 @@ struct DsePoint {
   double pre_s = 0, wload_s = 0, comp_s = 0;
   double dram_bytes = 0, once_bytes = 0;
   int64_t max_k_parts = 0;  // most K passes of any layer
+  // kRtl: every read port tried (dse_port_candidates), timed; hw.top is the
+  // fastest (ties: the narrower read bus, fewer channels, the smaller FIFO).
+  std::vector<DsePort> port_sweep;
   // Why the RTL cannot run this point (layer_timing's or dse_array's
   // message, or 8-bit weights: the RTL's are W_W = 16 bits); empty if it
   // can. A point with a reason is skipped (meets = false), never timed.
