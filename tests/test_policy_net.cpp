@@ -2,7 +2,9 @@
 // falls, closed-loop success above a floor), the weights file round-trips and
 // rejects corruption with a message naming the file and the regeneration
 // command, and the differential quantized path tracks the float pass.
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -178,6 +180,29 @@ TEST(PolicyNet, BadInputs) {
   EXPECT_THROW(policy_chunk(*w, env->features(), std::vector<double>(3, 0.0), 1), std::invalid_argument);
   EXPECT_THROW(policy_chunk(*w, env->features(), env->policy_state(env->observe()), w->shape.L + 1),
                std::invalid_argument);
+}
+
+// The DAgger schedule and first-action weight options: out-of-range values are refused
+// before any training (specvla_train turns this into exit 2), the edge values accepted.
+TEST(PolicyNet, TrainConfigRefusesBadReplanAndWeight) {
+  TrainConfig c = tiny_config(1);
+  c.validate();
+  for (int r : {0, -1}) {
+    TrainConfig b = c;
+    b.dagger_replan = r;
+    EXPECT_THROW(b.validate(), std::invalid_argument) << "dagger_replan " << r;
+  }
+  for (double fw : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    TrainConfig b = c;
+    b.first_weight = fw;
+    EXPECT_THROW(b.validate(), std::invalid_argument) << "first_weight " << fw;
+  }
+  c.dagger_replan = 1, c.first_weight = 1e-3;
+  EXPECT_NO_THROW(c.validate());
+  // The defaults are what the earlier shipped suites were trained with (their commands must regenerate them).
+  const TrainConfig d = train_defaults("libero_spatial");
+  EXPECT_EQ(d.dagger_replan, 8);
+  EXPECT_EQ(d.first_weight, 1.0);
 }
 
 // One process trains the tiny model once (ctest runs every TEST in its own process).

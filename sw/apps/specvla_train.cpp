@@ -42,6 +42,11 @@ int main(int argc, char** argv) {
   app.add_option("--chunk-targets", chunk_targets,
                  "later chunk entries against the expert's 'plan' or the states the rollout 'visited'")
       ->check(CLI::IsMember({"plan", "visited"}));
+  app.add_option("--dagger-replan", cfg.dagger_replan,
+                 "open-loop chunk length of every second DAgger episode (the others re-plan every step; 1 = all)");
+  app.add_option("--first-weight", cfg.first_weight, "loss weight of the head's first action (x its schedule weight)");
+  app.add_option("--quant-noise", cfg.quant_noise,
+                 "half-width of uniform noise on the layer inputs during training (feature units; 0 = none)");
   app.add_flag("--defaults", show_defaults, "print each suite's settings (after the options given) and exit");
   app.add_flag("-q,--quiet", quiet, "no per-epoch log");
   app.add_option("--merge", merge, "instead of training: combine these weights files (e.g. per-suite runs) into --out");
@@ -70,6 +75,9 @@ int main(int argc, char** argv) {
     if (given("--eval-episodes")) c.eval_episodes = cfg.eval_episodes;
     if (given("--eval-cap")) c.eval_cap = cfg.eval_cap;
     if (given("--chunk-targets")) c.visited_targets = chunk_targets == "visited";
+    if (given("--dagger-replan")) c.dagger_replan = cfg.dagger_replan;
+    if (given("--first-weight")) c.first_weight = cfg.first_weight;
+    if (given("--quant-noise")) c.quant_noise = cfg.quant_noise;
     c.validate();
     return c;
   };

@@ -22,10 +22,12 @@ namespace specvla::sw {
 void TrainConfig::validate() const {
   shape.validate();
   if (demo_episodes < 1 || dagger_rounds < 0 || dagger_episodes < 0 || epochs < 1 || batch < 1 || !(lr > 0) ||
-      !(lr_final > 0) || !(lr_final <= 1) || max_samples < batch || perturb < 0 || eval_episodes < 0 || eval_cap < 0)
+      !(lr_final > 0) || !(lr_final <= 1) || max_samples < batch || perturb < 0 || eval_episodes < 0 || eval_cap < 0 ||
+      dagger_replan < 1 || !(first_weight > 0) || !std::isfinite(first_weight) || !(quant_noise >= 0) ||
+      !std::isfinite(quant_noise))
     throw std::invalid_argument(
         "bad training configuration (counts must be positive, lr > 0, 0 < lr_final <= 1, max_samples >= batch, "
-        "eval_cap >= 0)");
+        "eval_cap >= 0, dagger_replan >= 1, first_weight > 0, quant_noise >= 0)");
 }
 
 namespace {
@@ -77,7 +79,9 @@ struct Net {
       }
   }
   // One minibatch: forward, loss, gradients into gw. Returns the loss.
-  double step(const std::vector<const Sample*>& batch, const RowF& dim_w) {
+  // noise > 0: uniform noise of that half-width on the inputs of layers 1-4 (TrainConfig::quant_noise),
+  // drawn from `nr` (a stream of its own, so noise 0 leaves every other draw unchanged).
+  double step(const std::vector<const Sample*>& batch, const RowF& dim_w, double noise, Rng& nr) {
     const int Bn = static_cast<int>(batch.size()), R = sh.rows;
     MatF X(Bn * R, sh.cols), S(Bn, sh.state), T(Bn, ACTION_DIMS * sh.L);
     for (int b = 0; b < Bn; ++b) {
@@ -86,14 +90,24 @@ struct Net {
       T.row(b) = Eigen::Map<const RowF>(batch[b]->target.data(), ACTION_DIMS * sh.L);
     }
     auto lin = [&](const MatF& x, int l) { return MatF((x * W[l].w).rowwise() + B[l].w.row(0)); };
-    const MatF A1 = lin(X, 0).cwiseMax(0.0f);
+    auto noisy = [&](MatF m) {
+      if (noise > 0)
+        for (int i = 0; i < m.size(); ++i) m.data()[i] += static_cast<float>(nr.uniform(-noise, noise));
+      return m;
+    };
+    // R*: the ReLU outputs (their masks gate the gradients); A1, Z0-Z2: what the next layer sees.
+    const MatF R1 = lin(X, 0).cwiseMax(0.0f);
+    const MatF A1 = noisy(R1);
     const MatF A2 = lin(A1, 1).cwiseMax(0.0f);
     MatF P(Bn, sh.tok);
     for (int b = 0; b < Bn; ++b) P.row(b) = A2.middleRows(b * R, R).colwise().mean();
     MatF Z0(Bn, sh.head_in());
     Z0 << P, S;
-    const MatF Z1 = lin(Z0, 2).cwiseMax(0.0f);
-    const MatF Z2 = lin(Z1, 3).cwiseMax(0.0f);
+    Z0 = noisy(Z0);
+    const MatF R3 = lin(Z0, 2).cwiseMax(0.0f);
+    const MatF Z1 = noisy(R3);
+    const MatF R4 = lin(Z1, 3).cwiseMax(0.0f);
+    const MatF Z2 = noisy(R4);
     const MatF Y = lin(Z2, 4);
     const MatF E = Y - T;
     const MatF dY = ((E.array().rowwise() * dim_w.array()) * (2.0f / static_cast<float>(Bn))).matrix();
@@ -103,9 +117,9 @@ struct Net {
       B[l].gw = dy.colwise().sum();
     };
     back(4, Z2, dY);
-    MatF dZ2 = (dY * W[4].w.transpose()).cwiseProduct((Z2.array() > 0).cast<float>().matrix());
+    MatF dZ2 = (dY * W[4].w.transpose()).cwiseProduct((R4.array() > 0).cast<float>().matrix());
     back(3, Z1, dZ2);
-    MatF dZ1 = (dZ2 * W[3].w.transpose()).cwiseProduct((Z1.array() > 0).cast<float>().matrix());
+    MatF dZ1 = (dZ2 * W[3].w.transpose()).cwiseProduct((R3.array() > 0).cast<float>().matrix());
     back(2, Z0, dZ1);
     const MatF dZ0 = dZ1 * W[2].w.transpose();
     MatF dA2(Bn * R, sh.tok);
@@ -113,7 +127,7 @@ struct Net {
       dA2.middleRows(b * R, R) = (dZ0.row(b).leftCols(sh.tok) / static_cast<float>(R)).replicate(R, 1);
     dA2 = dA2.cwiseProduct((A2.array() > 0).cast<float>().matrix());
     back(1, A1, dA2);
-    const MatF dA1 = (dA2 * W[1].w.transpose()).cwiseProduct((A1.array() > 0).cast<float>().matrix());
+    const MatF dA1 = (dA2 * W[1].w.transpose()).cwiseProduct((R1.array() > 0).cast<float>().matrix());
     back(0, X, dA1);
     return loss;
   }
@@ -213,7 +227,8 @@ std::shared_ptr<PolicyWeights> train_policy(const std::string& suite, const Trai
   // drive the closed loop and the verification.
   for (int k = 0; k < cfg.shape.L; ++k)
     for (int d = 0; d < ACTION_DIMS; ++d)
-      dim_w(k * ACTION_DIMS + d) = (d == 6 ? 0.25f : 1.0f) / (1.0f + 0.5f * static_cast<float>(k));
+      dim_w(k * ACTION_DIMS + d) = (d == 6 ? 0.25f : 1.0f) / (1.0f + 0.5f * static_cast<float>(k)) *
+                                   (k == 0 ? static_cast<float>(cfg.first_weight) : 1.0f);
 
   std::vector<Sample> data;
   uint64_t ep_seed = cfg.seed * 1000003ULL + 11;  // training seeds: far from the evaluation's (1, 2, ...)
@@ -224,8 +239,8 @@ std::shared_ptr<PolicyWeights> train_policy(const std::string& suite, const Trai
       env->reset(ep_seed++);
       const size_t first = data.size();
       // Half the policy episodes re-predict every step, half execute open-loop
-      // chunks of 8 (the states a chunked VLA visits).
-      const int replan = (e % 2 == 0) ? 1 : 8;
+      // chunks of dagger_replan (8: the states a chunked VLA visits).
+      const int replan = (e % 2 == 0) ? 1 : cfg.dagger_replan;
       std::vector<Action> chunk;
       size_t idx = 0;
       while (!env->done()) {
@@ -260,6 +275,7 @@ std::shared_ptr<PolicyWeights> train_policy(const std::string& suite, const Trai
       data = std::move(kept);
     }
   };
+  Rng noise_rng(hash_seed(cfg.seed, 0x9015E));
   auto train_epochs = [&](int round) {
     std::vector<size_t> order(data.size());
     std::iota(order.begin(), order.end(), 0);
@@ -273,7 +289,7 @@ std::shared_ptr<PolicyWeights> train_policy(const std::string& suite, const Trai
       for (size_t i = 0; i + static_cast<size_t>(cfg.batch) <= order.size(); i += static_cast<size_t>(cfg.batch)) {
         batch.clear();
         for (int j = 0; j < cfg.batch; ++j) batch.push_back(&data[order[i + static_cast<size_t>(j)]]);
-        sum += net.step(batch, dim_w);
+        sum += net.step(batch, dim_w, cfg.quant_noise, noise_rng);
         net.adam(lr);
         ++nb;
       }
@@ -311,6 +327,9 @@ std::shared_ptr<PolicyWeights> train_policy(const std::string& suite, const Trai
              {"eval_seed", eval_seed},
              {"perturb", cfg.perturb},
              {"chunk_targets", cfg.visited_targets ? "visited" : "plan"},
+             {"dagger_replan", cfg.dagger_replan},
+             {"first_weight", cfg.first_weight},
+             {"quant_noise", cfg.quant_noise},
              {"train_seconds", secs}};
   if (rep) {
     rep->samples = static_cast<int>(data.size());

@@ -154,6 +154,18 @@ struct TrainConfig {
   // to output there, so what a fresh prediction at that step gives: the chunk agrees with the
   // policy's own later actions); the plan where the episode ended before.
   bool visited_targets = false;
+  // Open-loop chunk length of the odd DAgger episodes (the even ones re-plan every step). 8: half the
+  // policy states are a chunked VLA's; 1: every policy episode visits one-action-per-inference (v1's)
+  // states, where that schedule's own drift is what the expert has to correct.
+  int dagger_replan = 8;
+  // Loss weight of the head's first action, x its 1 / (1 + k / 2) schedule weight (1 at k = 0): the
+  // entry a one-action-per-inference policy executes every step.
+  double first_weight = 1.0;
+  // Half-width of uniform noise added to the head's and trunk's layer inputs (ReLU(t1), the head input,
+  // ReLU(h1), ReLU(h2)) during training, feature units; 0 = none. The sVLA's differential path drops
+  // residuals below T_z (0.2), so each of its layer inputs can stand up to T_z off the float pass's:
+  // training under such errors keeps the quantized path's actions close to the float ones.
+  double quant_noise = 0.0;
   void validate() const;
 };
 struct TrainReport {
