@@ -197,12 +197,53 @@ TEST(PolicyNet, TrainConfigRefusesBadReplanAndWeight) {
     b.first_weight = fw;
     EXPECT_THROW(b.validate(), std::invalid_argument) << "first_weight " << fw;
   }
-  c.dagger_replan = 1, c.first_weight = 1e-3;
+  for (double qn : {-0.01, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    TrainConfig b = c;
+    b.quant_noise = qn;
+    EXPECT_THROW(b.validate(), std::invalid_argument) << "quant_noise " << qn;
+  }
+  c.dagger_replan = 1, c.first_weight = 1e-3, c.quant_noise = 0.0;
   EXPECT_NO_THROW(c.validate());
   // The defaults are what the earlier shipped suites were trained with (their commands must regenerate them).
   const TrainConfig d = train_defaults("libero_spatial");
   EXPECT_EQ(d.dagger_replan, 8);
   EXPECT_EQ(d.first_weight, 1.0);
+  EXPECT_EQ(d.quant_noise, 0.0);
+}
+
+namespace {
+// Every layer's s16 weights, fraction and bias equal.
+bool same_weights(const PolicyWeights& a, const PolicyWeights& b) {
+  for (int l = 0; l < POLICY_LAYERS; ++l)
+    if (a.layers[l].frac != b.layers[l].frac || a.layers[l].w != b.layers[l].w || a.layers[l].b != b.layers[l].b)
+      return false;
+  return true;
+}
+}  // namespace
+
+// --dagger-replan 1 --first-weight 4 --quant-noise 0.05 (the libero_object / libero_goal recipe) is
+// deterministic for a seed, and each option changes the weights (an option that is ignored fails here);
+// the defaults' values given explicitly give the default run's weights (the older suites' commands).
+TEST(PolicyNet, RecipeOptionsDeterministicAndEffective) {
+  TrainConfig c = tiny_config(specvla::tb::seeds(7, 1).front());
+  c.epochs = 2, c.demo_episodes = 2, c.dagger_rounds = 1, c.dagger_episodes = 2, c.eval_episodes = 0;
+  c.max_samples = 400, c.batch = 32;
+  const auto base = train_policy("maniskill_pickcube", c);
+  TrainConfig explicit_defaults = c;
+  explicit_defaults.dagger_replan = 8, explicit_defaults.first_weight = 1.0, explicit_defaults.quant_noise = 0.0;
+  EXPECT_TRUE(same_weights(*base, *train_policy("maniskill_pickcube", explicit_defaults)));
+  TrainConfig r = c;
+  r.dagger_replan = 1, r.first_weight = 4, r.quant_noise = 0.05;
+  const auto a = train_policy("maniskill_pickcube", r), b = train_policy("maniskill_pickcube", r);
+  EXPECT_TRUE(same_weights(*a, *b)) << "seed " << c.seed;
+  EXPECT_FALSE(same_weights(*a, *base));
+  for (int which = 0; which < 3; ++which) {  // each option alone moves the weights
+    TrainConfig o = c;
+    if (which == 0) o.dagger_replan = 1;
+    if (which == 1) o.first_weight = 4;
+    if (which == 2) o.quant_noise = 0.05;
+    EXPECT_FALSE(same_weights(*train_policy("maniskill_pickcube", o), *base)) << "option " << which;
+  }
 }
 
 // One process trains the tiny model once (ctest runs every TEST in its own process).
