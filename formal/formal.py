@@ -156,8 +156,8 @@ PROOFS = {
         {"Lanes": 2, "Depth": 3, "Block": 2, "LpW": 2, "LabelW": 2, "BidxW": 2},
         12,
         {
-            "write_when_full": M("top_block_buffer.v", "wire           we   = wr_valid_i[l] & ~full & ~clear_i;",
-                                 "wire           we   = wr_valid_i[l] & ~clear_i;",
+            "write_when_full": M("top_block_buffer.v", "wire           we     = wr_valid_i[l] & ~ride & ~full & ~clear_i;",
+                                 "wire           we     = wr_valid_i[l] & ~ride & ~clear_i;",
                                  "a write to a full lane goes past the store"),
             "replay_past_end": M("top_block_buffer.v", "assign rd_valid_o[l]                    = (rd_q < wr_q)",
                                  "assign rd_valid_o[l]                    = (rd_q <= wr_q)",
@@ -168,6 +168,12 @@ PROOFS = {
                                     "advances the replay while the PE array stalls it"),
             "write_wrong_entry": M("top_block_buffer.v", "if (we) mem[wr_q[AW-1:0]] <=", "if (we) mem[rd_q[AW-1:0]] <=",
                                    "a beat is stored at the replay position instead of the write position"),
+            "ride_wrong_entry": M("top_block_buffer.v", "else if (ride) last_q[wr_prev] <= 1'b1;",
+                                  "else if (ride) last_q[rd_q[AW-1:0]] <= 1'b1;",
+                                  "a ridden marker closes the row at the replay position, not on the lane's last entry"),
+            "ride_stores_marker": M("top_block_buffer.v", "wire           we     = wr_valid_i[l] & ~ride & ~full & ~clear_i;",
+                                    "wire           we     = wr_valid_i[l] & ~full & ~clear_i;",
+                                    "a ridden marker is also stored as an entry"),
         }),
     "top_regfile": P(
         "top_regfile", ["top_regfile.v"],

@@ -70,7 +70,7 @@
 `define SPECVLA_YF_DEPTH       64    // Y_{t-1} prefetch FIFO words (4 KB; 8 is latency bound at hbm2e / lpddr5)
 `define SPECVLA_TOP_CHANNELS   1     // memory read channels of the top, each PortWords wide with its own MaxOut
 `define SPECVLA_TOP_MAX_OUT    64    // outstanding read requests of the top (>= latency x rate)
-`define SPECVLA_TOP_RES_DEPTH  8     // PE line result FIFO rows in the top
+`define SPECVLA_TOP_RES_DEPTH  16    // PE line result FIFO rows in the top
 `define SPECVLA_PE_RES_DEPTH   16    // PE line result FIFO rows of a stand-alone PE array
 `define SPECVLA_TILE_W         12    // tile index width: up to 4096 tiles of output columns (TILES register)
 // Register word addresses (rtl/top_regfile.v; an array: its first register) and fields.

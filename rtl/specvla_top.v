@@ -274,7 +274,7 @@ module specvla_top #(
     .out_label_o(pp_out_label), .out_bidx_o(pp_out_bidx), .out_row_last_o(pp_out_row_last));
 
   // ---- Block buffer -----------------------------------------------------------------
-  wire [Lanes-1:0]        bb_valid, bb_ready, bb_row_last;
+  wire [Lanes-1:0]        bb_valid, bb_ready, bb_row_last, bb_ride;
   wire [Lanes*DataW-1:0]  bb_data;
   wire [Lanes*LabelW-1:0] bb_label;
   wire [Lanes*BidxW-1:0]  bb_bidx;
@@ -282,7 +282,7 @@ module specvla_top #(
   top_block_buffer #(.Lanes(Lanes), .Depth(BbDepth)) u_bb (
     .clk_i(clk_i), .rst_ni(rst_ni), .clear_i(in_pre & enter_q), .rewind_i(in_comp & enter_q),
     .wr_valid_i(pp_out_valid), .wr_data_i(pp_out_data), .wr_label_i(pp_out_label),
-    .wr_bidx_i(pp_out_bidx), .wr_row_last_i(pp_out_row_last),
+    .wr_bidx_i(pp_out_bidx), .wr_row_last_i(pp_out_row_last), .ride_o(bb_ride),
     .rd_valid_o(bb_valid), .rd_ready_i(bb_ready), .rd_data_o(bb_data), .rd_label_o(bb_label),
     .rd_bidx_o(bb_bidx), .rd_row_last_o(bb_row_last), .ovf_o(bb_ovf));
 
@@ -369,7 +369,7 @@ module specvla_top #(
   // ---- Phase completion ------------------------------------------------------------
   top_row_admit #(.Lanes(Lanes), .Depth(BbDepth), .BidxW(BidxW)) u_adm (
     .clk_i(clk_i), .rst_ni(rst_ni), .clear_i(in_pre & enter_q), .wr_valid_i(pp_out_valid),
-    .wr_row_last_i(pp_out_row_last), .line_en_i(line_en), .rows_i(feat_row), .gn_i(gn_q),
+    .wr_row_last_i(pp_out_row_last), .wr_ride_i(bb_ride), .line_en_i(line_en), .rows_i(feat_row), .gn_i(gn_q),
     .row_beats_i(row_beats), .fit_o(adm_fit), .closed_o(adm_closed), .done_o(lanes_closed));
   // the group ends before row feat_row: it does not fit although every requested row has closed
   assign pre_cut = in_pre && condensed && !enter_q && !idone && row_start && !adm_fit && adm_closed;

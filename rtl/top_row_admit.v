@@ -2,8 +2,9 @@
 // "Condensed row groups").
 //
 // Per lane it counts the rows the preprocessing has closed (a beat with
-// row_last written into the block buffer) and the block-buffer entries those
-// closed rows occupy. With CTRL.CONDENSED the top starts a row's feature
+// row_last written into the block buffer, or a marker the buffer folded into
+// the row's last entry, wr_ride_i) and the block-buffer entries those closed
+// rows occupy. With CTRL.CONDENSED the top starts a row's feature
 // requests only while every enabled lane can hold its closed rows, the rows
 // already requested but not closed (at their worst case of row_beats_i
 // entries) and one more row at its worst case (fit_o); when a row does not
@@ -23,6 +24,7 @@ module top_row_admit #(
   input  wire             clear_i,        // first cycle of a group's PRE: counters to 0
   input  wire [Lanes-1:0] wr_valid_i,     // a beat enters lane l's block buffer
   input  wire [Lanes-1:0] wr_row_last_i,  //   and it closes a row
+  input  wire [Lanes-1:0] wr_ride_i,      //   a marker folded into the last entry: no entry of its own
   input  wire [Lanes-1:0] line_en_i,      // lanes that receive blocks
   input  wire [BidxW-1:0] rows_i,         // rows of the group requested so far
   input  wire [BidxW-1:0] gn_i,           // rows of the group
@@ -51,10 +53,10 @@ module top_row_admit #(
           wn_q   <= 32'd0;
           cb_q   <= 32'd0;
         end else if (wr_valid_i[l]) begin
-          wn_q <= wn_q + 32'd1;
+          if (!wr_ride_i[l]) wn_q <= wn_q + 32'd1;
           if (wr_row_last_i[l]) begin
             rows_q <= rows_q + 1'b1;
-            cb_q   <= wn_q + 32'd1;
+            cb_q   <= wr_ride_i[l] ? wn_q : wn_q + 32'd1;
           end
         end
       end

@@ -599,7 +599,7 @@ TEST(PerfModel, DesignSpaceArray) {
       EXPECT_EQ(dse_yf_rows(c), 16) << m;  // (8 x 1: 64 one-word rows)
     }
   }
-  EXPECT_EQ(dse_array(98304).res_depth, 48);
+  EXPECT_EQ(dse_array(98304).res_depth, 96);
   EXPECT_EQ(dse_array(98304).yf_depth, 384);  // 16 rows of 3 x 8 words
   top::TopConfig w16;
   w16.port_words = 16;

@@ -430,14 +430,16 @@ TYPED_TEST(Top, SaturatedAccumulation) {
 
 // A long write stall: wr_ready low for the first 4000 cycles (the layer takes
 // far fewer), so finished rows pile up: one in top_out_acc, one in the PE
-// array's reduction register, then ResDepth = 8 in every PE's result FIFO,
-// and the line refuses the next row end (admission stall). 14 rows in one
-// condensed group (every block low: one beat per row and lane; 13 + 2 <= 16
-// entries), two tiles, random data: Y_t bit-exact and the counters.
+// array's reduction register, then ResDepth = 2 in every PE's result FIFO,
+// and the line refuses the next row end (admission stall). 10 rows in one
+// condensed group of the l2p10 top (every block low: one beat per row and
+// lane; 9 + 2 <= 12 entries), two tiles, random data: Y_t bit-exact and the
+// counters. (On the l2p4 top until its ResDepth went from 8 to 16, which its
+// 16-entry lanes could no longer fill: 19 rows would be needed.)
 TEST(TopDirected, LongWriteStall) {
-  const TopConfig c = Cfg<Vtop_l2p4>::get();
-  ASSERT_EQ(c.res_depth, 8);
-  const int rows = 14, kb = 2, cols = 8;
+  const TopConfig c = Cfg<Vtop_l2p10>::get();
+  ASSERT_EQ(c.res_depth, 2);
+  const int rows = 10, kb = 2, cols = 20;
   std::mt19937_64 rng(stb::seeds(6000, 1).front());
   std::uniform_int_distribution<int> xd(-8000, 8000), dd(1, 3), wd(-32768, 32767);
   FeatMat cur(rows, kb * param::BLOCK), prev(rows, kb * param::BLOCK);
@@ -460,7 +462,7 @@ TEST(TopDirected, LongWriteStall) {
   const auto wp = pad_weights(w, kb, r.tiles, c);
   const auto ref = layer_step(cur, prev, wp, yp, r, c);
   ASSERT_EQ(perf::row_groups(r, c, perf::beat_counts(ref.streams, ref.qr, c.lanes)).size(), 1u);
-  TopHarness<Vtop_l2p4> h("top_directed_write_stall", c);
+  TopHarness<Vtop_l2p10> h("top_directed_write_stall", c);
   MemTiming mt;
   mt.wr_hold = 4000;
   Memory mem(mt);

@@ -324,14 +324,15 @@ PhaseIo pre_exact(const uint8_t* cls, int64_t rows, int kb, const top::TopConfig
     if (last) L.close = L.last_beat;
     return x;
   };
-  // beats of row n in lane l (payload beats, + the marker of a zero last block)
+  // block-buffer entries of row n in lane l: payload beats, or one marker when
+  // the lane has no payload in the row (row ends ride on payload otherwise)
   auto row_beats = [&](int64_t n, int l) {
     int64_t v = 0;
     for (int b = l; b < kb; b += lanes) {
       const auto bc = static_cast<BlockClass>(cls[n * kb + b]);
-      v += bc == BlockClass::High ? 2 : bc == BlockClass::Low ? 1 : (b + lanes >= kb ? 1 : 0);
+      v += bc == BlockClass::High ? 2 : bc == BlockClass::Low ? 1 : 0;
     }
-    return v;
+    return l < kb ? std::max<int64_t>(v, 1) : v;
   };
   // The response that completes a run's pairs (its X_{t-1} words; every
   // response in a refresh frame) fills the pair register the next cycle; each
@@ -651,7 +652,9 @@ LayerTiming layer_timing_one(const LayerShape& s, const BlockMix& mix, const HwC
   std::vector<double> lane_beats(c.lanes, 0.0);
   for (int l = 0; l < c.lanes; ++l) {
     const int nb = kb / c.lanes + (l < kb % c.lanes ? 1 : 0);
-    lane_beats[l] = nb > 0 ? nb * per_block + mix.zero : 0;  // + marker when the last block is zero
+    // + a marker when the lane's blocks of the row are all zero (row ends ride
+    // on payload otherwise, rtl/top_block_buffer.v)
+    lane_beats[l] = nb > 0 ? nb * per_block + std::pow(mix.zero, nb) : 0;
   }
   const Plan p = plan_of(r, r.condensed ? condensed_groups(s.rows, r.grp_rows, kb, c,
                                                            [&](int64_t, int l) { return lane_beats[l]; })
@@ -750,10 +753,13 @@ BeatCounts beat_counts(const pe::Streams& streams, const QuantizedResidual& qr, 
   bc.last_high.assign(static_cast<size_t>(qr.rows), 0);
   for (int l = 0; l < lanes && l < static_cast<int>(streams.size()); ++l) {
     int row = 0;
+    bool open = false;  // the lane's row has an entry (a marker then rides on it)
     for (const Beat& b : streams[l]) {
       if (row >= qr.rows) throw std::invalid_argument("beat_counts: beats after the last row");
-      ++bc.beats[static_cast<size_t>(row) * lanes + l];
-      if (b.label != LABEL_MARKER) ++bc.payload;
+      const bool marker = b.label == LABEL_MARKER;
+      if (!(marker && open)) ++bc.beats[static_cast<size_t>(row) * lanes + l];
+      if (!marker) ++bc.payload;
+      open = !b.row_last;
       if (b.row_last) ++row;
     }
   }

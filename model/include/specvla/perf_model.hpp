@@ -203,7 +203,11 @@ struct Bounds {
 Bounds layer_bounds(const LayerShape& s, const BlockMix& mix, const HwConfig& hw, bool refresh = false,
                     int weight_bits = 16);
 
-// Exact beat counts of one frame: beats(n, l) = beats lane l sends for row n.
+// Exact beat counts of one frame: beats(n, l) = block-buffer entries (= beats
+// into the PE array per tile) of lane l for row n. The streams are the
+// preprocessing's (numerics §6, with row markers); the top's block buffer lets
+// row ends ride on payload (rtl/top_block_buffer.v, pe::ride_row_ends), so a
+// marker counts only in a lane row without payload.
 struct BeatCounts {
   int rows = 0, lanes = 0;
   std::vector<int64_t> beats;     // rows x lanes
