@@ -668,7 +668,7 @@ TEST(PerfModel, DesignSpaceRtlTimed) {
   EXPECT_EQ(p.hw.top.port_words, 16);
   EXPECT_EQ(p.hw.top.channels, 4);  // 2709 B/cycle over 1024-byte channels: 3, rounded up to a power of two
   EXPECT_EQ(p.hw.top.yf_depth, 512);
-  EXPECT_NEAR(p.ratio(), 1.34, 0.01);  // 31.22 ms against 23.31 ms (docs/perf_model.md)
+  EXPECT_NEAR(p.ratio(), 1.28, 0.01);  // 29.78 ms against 23.31 ms (31.22 ms before issue 24 part 3's ridden row ends, ResDepth 16)
   // Every candidate timed, none faster than the chosen, none below the bound.
   ASSERT_EQ(p.port_sweep.size(), 4u);  // PortWords 8 and 16, FIFO 16 and 32 rows
   for (const DsePort& q : p.port_sweep) {
@@ -678,7 +678,7 @@ TEST(PerfModel, DesignSpaceRtlTimed) {
     EXPECT_EQ(q.bus_bits, 32768);
     EXPECT_EQ(q.yf_bits, int64_t{q.yf_depth} * 512);
   }
-  EXPECT_NEAR(p.port_sweep[0].seconds / p.bound_s, 1.44, 0.01);  // PortWords 8 x 8 channels: 33.53 ms
+  EXPECT_NEAR(p.port_sweep[0].seconds / p.bound_s, 1.38, 0.01);  // PortWords 8 x 8 channels: 32.09 ms (33.53 before part 3)
   EXPECT_GT(p.port_sweep[0].pre_s, 1.9 * p.pre_s);               // PRE halves with 16-word requests
   DseAxes fixed = ax;
   fixed.sweep_port = false;
@@ -694,19 +694,19 @@ TEST(PerfModel, DesignSpaceRtlTimed) {
       ASSERT_FALSE(q.skipped()) << m << " " << d << ": " << q.skip;
       EXPECT_GE(q.seconds, q.bound_s) << m << " " << d;
       EXPECT_GE(q.comp_s, q.compute_s * (1 - 1e-12)) << m << " " << d;
-      EXPECT_GT(q.seconds, 0.020) << m << " " << d;  // the fastest: 196608 at hbm2e, 20.61 ms
+      EXPECT_GT(q.seconds, 0.016) << m << " " << d;  // the fastest: 196608 at hbm2e, 16.40 ms
       EXPECT_EQ(q.meets, q.seconds <= target) << m << " " << d;
-      EXPECT_EQ(q.meets, m >= 196608 && std::string(d) == "hbm2e") << m << " " << d;  // 262144: 25.26 ms
+      EXPECT_EQ(q.meets, m >= 131072 && std::string(d) == "hbm2e") << m << " " << d;  // 131072: 21.88 ms
     }
   DseLog log;
   const auto rtl = dse_smallest(layers, target, ax, &log);
   ASSERT_TRUE(rtl.has_value());
-  EXPECT_EQ(rtl->multipliers, 196608);
+  EXPECT_EQ(rtl->multipliers, 131072);
   EXPECT_EQ(rtl->dram, "hbm2e");
   EXPECT_EQ(rtl->hw.top.port_words, 32);
   EXPECT_EQ(rtl->hw.top.channels, 2);
-  EXPECT_NEAR(rtl->ratio(), 1.65, 0.01);  // 20.61 ms against 12.48 ms
-  EXPECT_EQ(log.timed, 3);  // the bound meets 27.3 ms only at hbm2e from 98304 up; 196608 is the third
+  EXPECT_NEAR(rtl->ratio(), 1.25, 0.01);  // 32 x 128: 21.88 ms against 17.48 ms (before issue 24 part 3: 196608, 20.61 ms)
+  EXPECT_EQ(log.timed, 2);  // the bound meets 27.3 ms only at hbm2e from 98304 up; 131072 is the second
   EXPECT_TRUE(log.skipped.empty());
   // Directed: the two modes pick different designs.
   ax.timing = DseTiming::kBound;
@@ -717,8 +717,8 @@ TEST(PerfModel, DesignSpaceRtlTimed) {
   ASSERT_TRUE(r300.has_value());
   EXPECT_EQ(b300->multipliers, 8192);
   EXPECT_EQ(b300->dram, "lpddr5-6400");
-  EXPECT_EQ(r300->multipliers, 16384);
-  EXPECT_EQ(r300->dram, "lpddr5-6400");
+  EXPECT_EQ(r300->multipliers, 8192);  // the paper's array at hbm2e, 292.75 ms (16384 at lpddr5-6400 before issue 24 part 3)
+  EXPECT_EQ(r300->dram, "hbm2e");
   EXPECT_TRUE(r300->meets);
   EXPECT_LE(r300->seconds, 0.300);
   EXPECT_GE(r300->seconds, r300->bound_s);

@@ -43,7 +43,7 @@ expect_fail "unknown DRAM preset 'ddr9'" openvla7b --dram ddr9
 expect_out "CLIPPED to the port's 256.0 GB/s" openvla7b --dram hbm2e
 # The headline (issue 12): the paper-mix prefill at hbm2e within 1.15x the compute bound, the bounds on the
 # same line; the analytic model is deterministic, so the figure is exact (docs/perf_model.md).
-expect_out "time at 500 MHz: 310.6 ms per frame; compute bound 279.7 ms, DRAM bound 66.03 ms \\(hbm2e CLIPPED to the 256.0 GB/s port\\), time / max\\(bounds\\) = 1.11" openvla7b --dram hbm2e
+expect_out "time at 500 MHz: 293 ms per frame; compute bound 279.7 ms, DRAM bound 66.03 ms \\(hbm2e CLIPPED to the 256.0 GB/s port\\), time / max\\(bounds\\) = 1.05" openvla7b --dram hbm2e
 expect_out "DRAM bound .* \\(hbm2e CLIPPED to the 256.0 GB/s port\\)" openvla7b --dram hbm2e --clip
 expect_fail "excludes" openvla7b --dram hbm2e --clip --no-clip
 expect_out "CLIPPED to the port's 32.0 GB/s" openvla7b --dram lpddr5-6400 --clip --port-words 1
@@ -61,18 +61,20 @@ expect_in() {  # expect_in "<regex>" "<what>": in the saved --dse output
 expect_in "smallest configuration that reaches 27.33 ms" "bound mode"
 expect_in "the paper's configuration .* NOT reachable" "bound mode"
 # The bound's design on the RTL: 16 x 192 at hbm2e with the read port the sweep times fastest
-# (perf::dse_port_candidates): PortWords 16 on 4 memory channels (32-Kbit read bus), 31.22 ms = 1.34x its
-# 23.31 ms bound; PortWords 8 on 8 channels, the same bus, 33.53 ms = 1.44x (deterministic model; 70.35 ms =
-# 3.02x on one port before issue 24 part 1).
-expect_in "^  98304  16 x 192 hbm2e +16x4 32K +512 +31.22 +23.31 +1.34 \\|" "RTL-timed row"
-expect_in "the bound mode's answer there: 98304 multipliers \\(16 x 192\\) at hbm2e, bound 23.31 ms; on the RTL 31.22 ms = 1.34x" "bound answer on the RTL"
-expect_in "^  \\* PortWords 16 x 4 channels = 32768-bit read bus, Y_\\{t-1\\} FIFO  512 words \\(262144 bits\\): 31.22 ms = 1.34x" "chosen port"
-expect_in "^    PortWords  8 x 8 channels = 32768-bit read bus, Y_\\{t-1\\} FIFO  384 words \\(196608 bits\\): 33.53 ms = 1.44x" "port candidate"
-expect_in "smallest design the RTL reaches 27.33 ms at the operating point: 196608 multipliers \\(32 lanes x 192 PEs.*PortWords 32 x 2 memory channels = 32768-bit read bus\\): RTL 20.61 ms = 1.65x its 12.48 ms bound" "RTL-timed answer"
+# (perf::dse_port_candidates): PortWords 16 on 4 memory channels (32-Kbit read bus), 29.78 ms = 1.28x its
+# 23.31 ms bound; PortWords 8 on 8 channels, the same bus, 32.09 ms = 1.38x (deterministic model; 31.22 and
+# 33.53 ms before issue 24 part 3's ridden row ends and ResDepth 16; 70.35 ms = 3.02x on one port before
+# issue 24 part 1).
+expect_in "^  98304  16 x 192 hbm2e +16x4 32K +512 +29.78 +23.31 +1.28 \\|" "RTL-timed row"
+expect_in "the bound mode's answer there: 98304 multipliers \\(16 x 192\\) at hbm2e, bound 23.31 ms; on the RTL 29.78 ms = 1.28x" "bound answer on the RTL"
+expect_in "^  \\* PortWords 16 x 4 channels = 32768-bit read bus, Y_\\{t-1\\} FIFO  512 words \\(262144 bits\\): 29.78 ms = 1.28x" "chosen port"
+expect_in "^    PortWords  8 x 8 channels = 32768-bit read bus, Y_\\{t-1\\} FIFO  384 words \\(196608 bits\\): 32.09 ms = 1.38x" "port candidate"
+expect_in "smallest design the RTL reaches 27.33 ms at the operating point: 131072 multipliers \\(32 lanes x 128 PEs.*PortWords 32 x 2 memory channels = 32768-bit read bus\\): RTL 21.88 ms = 1.25x its 17.48 ms bound" "RTL-timed answer"
 expect_in "skipped: [0-9]+ x 'the RTL's weights are W_W = 16 bits" "8-bit points skipped with the reason"
 expect_fail "--target-ms nan must be a positive number" openvla7b --dse --target-ms nan
 expect_fail "--target-ms: Value 0 not in range" openvla7b --dse --target-ms 0
-expect_out "smallest design the RTL reaches 300.00 ms at the operating point: 16384 multipliers \\(8 lanes x 64 PEs.*lpddr5-6400.*RTL 287.23 ms = 1.22x its 235.81 ms bound" \
+# 300 ms: the paper's array at hbm2e since issue 24 part 3 (16384 at lpddr5-6400, 287.23 ms, before)
+expect_out "smallest design the RTL reaches 300.00 ms at the operating point: 8192 multipliers \\(8 lanes x 32 PEs.*hbm2e.*RTL 292.75 ms = 1.05x its 279.68 ms bound" \
   openvla7b --dse --target-ms 300
 
 echo "$((n - fails)) of $n checks passed"
