@@ -114,6 +114,17 @@ def chg(a, b):
     return 100.0 * (b["per_action_ms"] - a["per_action_ms"]) / a["per_action_ms"]
 
 
+def overlap(a, b):
+    """Whether the two success intervals (95 % Wilson) overlap: latencies are compared only then."""
+    (alo, ahi), (blo, bhi) = a["success_ci95_pct"], b["success_ci95_pct"]
+    return alo <= bhi and blo <= ahi
+
+
+def cmpd(a, b, text):
+    """text, or 'disjoint' when a's and b's success intervals do not overlap (latency not comparable)."""
+    return text if overlap(a, b) else "disjoint"
+
+
 class Tables:
     def __init__(self, runs):
         self.runs = runs
@@ -168,9 +179,13 @@ class Tables:
         keys = self.scenario_keys(self.suite[self.complete[0]])
         head = ["suite", "v1", "v2", "v3", "v4"] + ["v5 " + self.scenario_name(self.suite[self.complete[0]][k])
                                                    for k in keys] + ["corki"]
-        rows = [[s] + ["%.1f" % self.suite[s][m]["per_action_ms"] for m in ["v1", "v2", "v3", "v4"] + keys + ["corki"]]
-                for s in self.complete]
-        return table(head, rows)
+        rows = []
+        for s in self.complete:
+            r = self.suite[s]
+            ms = ["v1", "v2", "v3", "v4"] + keys + ["corki"]
+            off = [m for m in ["v1", "v3", "v4", "v5", "corki"] if not overlap(r[m], r["v2"])]
+            rows.append([s] + ["%.1f" % r[m]["per_action_ms"] for m in ms] + [", ".join(off) or "-"])
+        return table(head + ["not comparable: success interval disjoint from v2's"], rows)
 
     def speculation(self):
         P = self.paper["speculation_table"]
@@ -204,12 +219,13 @@ class Tables:
         rows = []
         for s in self.complete:
             r = self.suite[s]
-            row = [s, "%+.1f %%" % chg(r["v1"], r["v2"]),
+            row = [s, cmpd(r["v1"], r["v2"], "%+.1f %%" % chg(r["v1"], r["v2"])),
                    "%+.0f" % (r["v3"]["success_rate_pct"] - r["v2"]["success_rate_pct"]),
-                   "%+.1f %%" % chg(r["v3"], r["v4"])]
-            row += ["%+.0f %%" % chg(r["v4"], r[k]) for k in keys]
-            row.append(" / ".join("%.3fx" % (r["v1"]["per_action_ms"] / r[k]["per_action_ms"]) for k in keys))
-            row.append("%.3fx" % (r["corki"]["per_action_ms"] / r[keys[-1]]["per_action_ms"]))
+                   cmpd(r["v3"], r["v4"], "%+.1f %%" % chg(r["v3"], r["v4"]))]
+            row += [cmpd(r["v4"], r[k], "%+.0f %%" % chg(r["v4"], r[k])) for k in keys]
+            row.append(cmpd(r["v1"], r["v5"], " / ".join("%.3fx" % (r["v1"]["per_action_ms"] / r[k]["per_action_ms"])
+                                                           for k in keys)))
+            row.append(cmpd(r["corki"], r["v5"], "%.3fx" % (r["corki"]["per_action_ms"] / r[keys[-1]]["per_action_ms"])))
             rows.append(row)
         return table(head, rows)
 

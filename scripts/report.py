@@ -307,7 +307,8 @@ def section_what_it_takes(bres, bdir):
                 design = ("%s%d multipliers (%d lanes x %d PEs) + %s%s: bound %.1f ms, RTL-timed %.1f ms = %.2fx its "
                           "bound%s" % ("" if d.get("met") else "none meets it; the largest: ", d["multipliers"],
                                        d["lanes"], d["pe_per_line"], esc(d["dram"]),
-                                       ", %d memory channels" % d["channels"] if d.get("channels", 1) > 1 else "",
+                                       ", %d memory channels of %d words" % (d["channels"], d.get("port_words", 8))
+                                       if d.get("channels", 1) > 1 else "",
                                        d["bound_ms"], d["rtl_ms"],
                                        d["rtl_ms"] / d["bound_ms"] if d.get("bound_ms") else 0,
                                        "" if d.get("met") else " (misses the target)"))

@@ -154,11 +154,11 @@ void print_svla_sweep(std::ostream& os, const SvlaSweep& s, const std::vector<Br
     fmt::print(os, "sVLA <= {:.1f} ms ({})\n", x.svla_ms, x.how);
     if (!x.design) continue;
     const HwScenario& d = *x.design;
-    fmt::print(os, "    smallest design {}: {} multipliers ({} lanes x {} PEs) + {}, {} memory channel{}; bound {:.1f} ms "
+    fmt::print(os, "    smallest design {}: {} multipliers ({} lanes x {} PEs) + {}, {} memory channel{} of {} words; bound {:.1f} ms "
                    "({:.2f}x the target); RTL-timed call {:.1f} ms = {:.2f}x its bound, {:.2f}x the target{}; {}\n",
                d.met ? "" : "(none meets it; the largest)", d.multipliers, d.params.hw.top.lanes,
                d.params.hw.top.pe_per_line, d.params.dram, d.params.hw.top.channels,
-               d.params.hw.top.channels == 1 ? "" : "s", 1e3 * d.bound_s, d.bound_s / d.target_s,
+               d.params.hw.top.channels == 1 ? "" : "s", d.params.hw.top.port_words, 1e3 * d.bound_s, d.bound_s / d.target_s,
                1e3 * d.svla_call_s, d.bound_s > 0 ? d.svla_call_s / d.bound_s : 0.0, d.svla_call_s / d.target_s,
                d.svla_call_s <= d.target_s ? "" : " (the RTL's dataflow misses the target)",
                area_power(syn, d.params.hw.top.lanes, d.params.hw.top.pe_per_line));
@@ -183,6 +183,7 @@ nlohmann::json svla_sweep_json(const SvlaSweep& s, const std::vector<BreakEven>&
       const HwScenario& d = *x.design;
       e["design"] = {{"multipliers", d.multipliers}, {"lanes", d.params.hw.top.lanes},
                      {"pe_per_line", d.params.hw.top.pe_per_line}, {"channels", d.params.hw.top.channels},
+                     {"port_words", d.params.hw.top.port_words},
                      {"dram", d.params.dram}, {"met", d.met},
                      {"bound_ms", 1e3 * d.bound_s}, {"rtl_ms", 1e3 * d.svla_call_s}, {"search", "rtl"},
                      {"area_power", area_power(syn, d.params.hw.top.lanes, d.params.hw.top.pe_per_line)}};
