@@ -11,8 +11,12 @@ the filelist test - see the same text; ctest top_spec_sync runs --check):
   rtl/specvla_params.vh  the block between its BEGIN/END generated markers
   tb/top_regs.hpp        register names, fields and counters for the harness
   tb/top_configs.hpp     the TopConfig of each Verilated configuration
-  tb/top_configs.cmake   the specvla_verilate() call of each configuration
+  tb/top_configs.cmake   the specvla_verilate() call of each configuration and
+                         specvla_link_vtops(), which links a target with all of them
+  tb/top_vtops.hpp       each configuration as a C++ type (VTop<Vtop_name>) and the
+                         lists QuickTops / LongTops / AllTops the testbenches iterate
   docs/arch.md           the register-map and configuration tables (between markers)
+  docs/cosim.md          the co-simulation's --top table (between markers)
 Bad input (malformed TOML, a missing or unknown field, a duplicate name or offset, an
 unknown parameter, an RTL default that is not the spec's): a message and exit status 2.
 Python 3.11 standard library only (tomllib).
@@ -373,8 +377,8 @@ def configs_hpp(spec):
            "// tb/top_configs.cmake's builds); every testbench takes its configuration from here.",
            "// Parameters a configuration does not set keep TopConfig's defaults, which are the",
            "// spec's (the static_asserts below).",
-           "#pragma once", "", "#include \"specvla/params_gen.hpp\"", "#include \"specvla/top.hpp\"", "",
-           "namespace specvla::top::tb {", ""]
+           "#pragma once", "", "#include <array>", "", "#include \"specvla/params_gen.hpp\"",
+           "#include \"specvla/top.hpp\"", "", "namespace specvla::top::tb {", ""]
     field = {p["rtl"]: p["field"] for p in spec["parameters"]}
     for p in spec["parameters"]:
         out += _static_assert(f"TopConfig{{}}.{p['field']}", f"param::{p['default']}", f"TopConfig::{p['field']}")
@@ -386,6 +390,12 @@ def configs_hpp(spec):
             if mm.group(1) == "TopConfig":
                 continue  # checked above through [[parameter]]
             out += _static_assert(f"{mm.group(1)}{{}}.{mm.group(2)}", f"param::{name}", m)
+    names = [f'"{c["name"]}"' for c in spec["configs"]]
+    decl = f"inline constexpr std::array<const char*, {len(names)}> CONFIG_NAMES = {{"
+    out += ["", "// Every configuration's name in the spec's order (the long ones are built only with SPECVLA_LONG)."]
+    one = decl + ", ".join(names) + "};"
+    out += [one] if len(one) <= 120 else (["// clang-format off", decl] + [f"    {n}," for n in names] +
+                                           ["};", "// clang-format on"])
     out.append("")
     for c in spec["configs"]:
         out += _comment(f"Vtop_{c['name']}{' (SPECVLA_LONG builds only)' if c['long'] else ''}: {c['doc']}.")
@@ -419,7 +429,91 @@ def configs_cmake(spec):
             out += call
     if long_:
         out += ["if(SPECVLA_LONG)"] + long_ + ["endif()"]
+    quick = " ".join(f"specvla_vtop_{c['name']}" for c in spec["configs"] if not c["long"])
+    longs = " ".join(f"specvla_vtop_{c['name']}" for c in spec["configs"] if c["long"])
+    out += ["# specvla_link_vtops(<target> <PUBLIC|PRIVATE> [WITH_LONG | LONG_ONLY]): links every",
+            "# quick configuration (tb/top_vtops.hpp's QuickTops); WITH_LONG in a SPECVLA_LONG build",
+            "# also the long ones, with SPECVLA_LONG_TOPS=1 (LongTops, AllTops); LONG_ONLY the long",
+            "# ones alone (SPECVLA_LONG_TOPS_ONLY=1: QuickTops and AllTops absent; a long test",
+            "# builds no quick configuration).",
+            "function(specvla_link_vtops target scope)",
+            '  cmake_parse_arguments(A "WITH_LONG;LONG_ONLY" "" "" ${ARGN})',
+            "  if(NOT A_LONG_ONLY)",
+            f"    target_link_libraries(${{target}} ${{scope}}"] + textwrap.wrap(
+                quick, 96, initial_indent="      ", subsequent_indent="      ", break_on_hyphens=False)
+    out[-1] += ")"
+    out += ["  endif()"]
+    if longs:
+        out += ["  if((A_WITH_LONG OR A_LONG_ONLY) AND SPECVLA_LONG)",
+                f"    target_link_libraries(${{target}} ${{scope}}"] + textwrap.wrap(
+                    longs, 96, initial_indent="      ", subsequent_indent="      ", break_on_hyphens=False)
+        out[-1] += ")"
+        out += ["    target_compile_definitions(${target} ${scope} SPECVLA_LONG_TOPS=1)",
+                "    if(A_LONG_ONLY)",
+                "      target_compile_definitions(${target} ${scope} SPECVLA_LONG_TOPS_ONLY=1)",
+                "    endif()",
+                "  endif()"]
+    out += ["endfunction()"]
     return "\n".join(out) + "\n"
+
+
+def vtops_hpp(spec):
+    quick = [c for c in spec["configs"] if not c["long"]]
+    longs = [c for c in spec["configs"] if c["long"]]
+    out = [HDR,
+           "// Every Verilated specvla_top configuration as a C++ type: VTop<Vtop_<name>> gives its",
+           "// name and TopConfig (tb/top_configs.hpp); QuickTops<L> is L<the quick classes...>,",
+           "// LongTops<L> and AllTops<L> add the long ones in a target linked by",
+           "// specvla_link_vtops(... WITH_LONG) of a SPECVLA_LONG build (SPECVLA_LONG_TOPS=1;",
+           "// otherwise LongTops is empty and AllTops = QuickTops; with LONG_ONLY, SPECVLA_LONG_TOPS_ONLY=1,",
+           "// only LongTops). TopList<V...>::each(f) calls f(static_cast<V*>(nullptr)) for each class in order.",
+           "#pragma once", "", "#if !SPECVLA_LONG_TOPS_ONLY"]
+    out += sorted(f"#include \"Vtop_{c['name']}.h\"" for c in quick)  # clang-format's order
+    out += ["#endif"]
+    if longs:
+        out += ["#if SPECVLA_LONG_TOPS"] + sorted(f"#include \"Vtop_{c['name']}.h\"" for c in longs) + ["#endif"]
+    out += ["#include \"top_configs.hpp\""]
+    out += ["", "namespace specvla::top::tb {", "",
+            "template <class... V>", "struct TopList {",
+            "  static constexpr int size = sizeof...(V);",
+            "  template <class F>",
+            "  static void each(F&& f) {",
+            "    (f(static_cast<V*>(nullptr)), ...);",
+            "  }", "};", "",
+            "template <class V>", "struct VTop;"]
+
+    def vtop(c):
+        return ["template <>", f"struct VTop<Vtop_{c['name']}> {{",
+                f"  static constexpr const char* name = \"{c['name']}\";",
+                f"  static constexpr bool long_only = {'true' if c['long'] else 'false'};",
+                f"  static TopConfig config() {{ return {c['name']}_config(); }}", "};"]
+
+    out += ["#if !SPECVLA_LONG_TOPS_ONLY"]
+    for c in quick:
+        out += vtop(c)
+    out += ["#endif"]
+    if longs:
+        out += ["#if SPECVLA_LONG_TOPS"]
+        for c in longs:
+            out += vtop(c)
+        out += ["#endif"]
+    qnames = ", ".join(f"Vtop_{c['name']}" for c in quick)
+    lnames = ", ".join(f"Vtop_{c['name']}" for c in longs)
+    out += ["", "#if !SPECVLA_LONG_TOPS_ONLY", "template <template <class...> class L>", f"using QuickTops = L<{qnames}>;",
+            "#endif"]
+    if longs:
+        out += ["#if SPECVLA_LONG_TOPS",
+                "template <template <class...> class L>", f"using LongTops = L<{lnames}>;",
+                "#if !SPECVLA_LONG_TOPS_ONLY",
+                "template <template <class...> class L>", f"using AllTops = L<{qnames}, {lnames}>;",
+                "#endif",
+                "#else"]
+    out += ["template <template <class...> class L>", "using LongTops = L<>;",
+            "template <template <class...> class L>", "using AllTops = QuickTops<L>;"]
+    if longs:
+        out += ["#endif"]
+    out += ["", "}  // namespace specvla::top::tb", ""]
+    return "\n".join(out)
 
 
 def md_registers(spec):
@@ -459,6 +553,14 @@ def md_configs(spec):
     return "\n".join(rows)
 
 
+def md_cosim(spec):
+    rows = ["| `--top` | configuration | build |", "| --- | --- | --- |"]
+    for c in spec["configs"]:
+        build = "only with `-DSPECVLA_LONG=ON`" if c["long"] else "quick (the top's tests build it)"
+        rows.append(f"| `{c['name']}` | {c['doc']} (`Vtop_{c['name']}`) | {build} |")
+    return "\n".join(rows)
+
+
 def outputs(spec, root=ROOT):
     """{path relative to root: the generated text}."""
     vh = open(os.path.join(root, PARAMS_VH)).read()
@@ -467,14 +569,19 @@ def outputs(spec, root=ROOT):
     for what, body in (("registers", md_registers(spec)), ("configurations", md_configs(spec))):
         b, e = MD_BEGIN.format(what), MD_END.format(what)
         md = replace_between(md, b, e, f"{b}\n{body}\n{e}", "docs/arch.md")
+    cosim = open(os.path.join(root, "docs/cosim.md")).read()
+    b, e = MD_BEGIN.format("tops"), MD_END.format("tops")
+    cosim = replace_between(cosim, b, e, f"{b}\n{md_cosim(spec)}\n{e}", "docs/cosim.md")
     return {PARAMS_VH: vh, "tb/top_regs.hpp": regs_hpp(spec), "tb/top_configs.hpp": configs_hpp(spec),
-            "tb/top_configs.cmake": configs_cmake(spec), "docs/arch.md": md}
+            "tb/top_configs.cmake": configs_cmake(spec), "tb/top_vtops.hpp": vtops_hpp(spec), "docs/arch.md": md,
+            "docs/cosim.md": cosim}
 
 
-def quick_config_names(root=ROOT):
-    """The configurations every build has (for scripts/regress; a bad spec: message, exit 2)."""
+def config_names(long_only=False, root=ROOT):
+    """The quick configurations (every build has them), or with long_only the SPECVLA_LONG ones
+    (for scripts/regress; a bad spec: message, exit 2)."""
     try:
-        return [c["name"] for c in load(os.path.join(root, SPEC), root)["configs"] if not c["long"]]
+        return [c["name"] for c in load(os.path.join(root, SPEC), root)["configs"] if c["long"] == long_only]
     except SpecError as e:
         print(f"top_spec: {os.path.join(root, SPEC)}: {e}", file=sys.stderr)
         sys.exit(2)

@@ -1,21 +1,17 @@
 // The Verilated accelerator tops of the co-simulation (cosim_rtl.hpp).
 #include "cosim_rtl.hpp"
 
+#include <optional>
 #include <stdexcept>
 #include <tuple>
+#include <type_traits>
 
 #include <fmt/format.h>
 
-#include "Vtop_l2p10.h"
-#include "Vtop_l2p4.h"
-#include "Vtop_l2p4w2.h"
-#ifdef SPECVLA_COSIM_FULL
-#include "Vtop_full.h"
-#endif
 #include "specvla/perf_model.hpp"
 #include "tb_common.hpp"
-#include "top_configs.hpp"
 #include "top_harness.hpp"
+#include "top_vtops.hpp"
 
 namespace specvla::cosim {
 
@@ -41,28 +37,42 @@ std::string to_string(FaultKind k) {
   return "?";
 }
 
+// Every configuration of rtl/specvla_top_spec.toml this build links (tb/top_vtops.hpp:
+// the long ones only in a SPECVLA_LONG build).
+using Tops = ttb::AllTops<ttb::TopList>;
+
 std::vector<std::string> top_names() {
-  std::vector<std::string> n{"l2p4", "l2p4w2", "l2p10"};
-#ifdef SPECVLA_COSIM_FULL
-  n.push_back("full");
-#endif
+  std::vector<std::string> n;
+  Tops::each([&](auto* v) { n.emplace_back(ttb::VTop<std::remove_pointer_t<decltype(v)>>::name); });
   return n;
 }
 
+namespace {
+std::string top_label(const std::string& name, const top::TopConfig& c) {
+  std::string ch = c.channels > 1 ? fmt::format(" x {} channels", c.channels) : "";
+  return fmt::format("{} lanes x {} PEs, {}-word port{} (Vtop_{})", c.lanes, c.pe_per_line, c.port_words, ch, name);
+}
+
+// Whether `name` is a configuration of the spec (built here or not).
+bool in_spec(const std::string& name) {
+  for (const char* n : ttb::CONFIG_NAMES)
+    if (name == n) return true;
+  return false;
+}
+}  // namespace
+
 TopChoice top_choice(const std::string& name) {
-  if (name == "l2p4") return {name, "2 lanes x 4 PEs, one-word port (Vtop_l2p4)", ttb::l2p4_config()};
-  if (name == "l2p4w2") return {name, "2 lanes x 4 PEs, two-word port (Vtop_l2p4w2)", ttb::l2p4w2_config()};
-  if (name == "l2p10") return {name, "2 lanes x 10 PEs, tight buffers, one-word port (Vtop_l2p10)", ttb::l2p10_config()};
-#ifdef SPECVLA_COSIM_FULL
-  if (name == "full") {
-    const top::TopConfig c;  // defaults = rtl/specvla_params.vh (the paper's configuration)
-    return {name, fmt::format("paper size: {} lanes x {} PEs, {}-word port (Vtop_full)", c.lanes, c.pe_per_line, c.port_words), c};
-  }
-#endif
+  std::optional<TopChoice> hit;
+  Tops::each([&](auto* v) {
+    using V = ttb::VTop<std::remove_pointer_t<decltype(v)>>;
+    if (name == V::name) hit = TopChoice{name, top_label(name, V::config()), V::config()};
+  });
+  if (hit) return *hit;
   std::string known;
   for (const auto& n : top_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument(fmt::format("unknown top configuration '{}' (built here: {}{})", name, known,
-                                          name == "full" ? "; 'full' needs a -DSPECVLA_LONG=ON build" : ""));
+                                          in_spec(name) ? fmt::format("; '{}' needs a -DSPECVLA_LONG=ON build", name)
+                                                        : ""));
 }
 
 DramModel dram_model(const std::string& preset, const top::TopConfig& c) {
@@ -71,7 +81,7 @@ DramModel dram_model(const std::string& preset, const top::TopConfig& c) {
   m.preset = preset;
   m.preset_bytes_per_cycle = d.bytes_per_cycle;
   m.timing.latency = d.latency;
-  m.port_bytes_per_cycle = c.port_words * (p::MEM_W / 8.0);  // PortWords words per cycle
+  m.port_bytes_per_cycle = c.port_words * c.channels * (p::MEM_W / 8.0);  // PortWords words per cycle per channel
   m.clipped = d.bytes_per_cycle > m.port_bytes_per_cycle;
   m.timing.bytes_per_cycle = m.clipped ? m.port_bytes_per_cycle : d.bytes_per_cycle;
   return m;
@@ -122,13 +132,11 @@ struct TopUnit::ImplOf final : TopUnit::Impl {
 };
 
 TopUnit::TopUnit(const TopChoice& top, const std::string& name, bool trace, const DramModel& dram) {
-  if (top.name == "l2p4") impl_ = std::make_unique<ImplOf<Vtop_l2p4>>(name, top.config, trace, dram);
-  else if (top.name == "l2p4w2") impl_ = std::make_unique<ImplOf<Vtop_l2p4w2>>(name, top.config, trace, dram);
-  else if (top.name == "l2p10") impl_ = std::make_unique<ImplOf<Vtop_l2p10>>(name, top.config, trace, dram);
-#ifdef SPECVLA_COSIM_FULL
-  else if (top.name == "full") impl_ = std::make_unique<ImplOf<Vtop_full>>(name, top.config, trace, dram);
-#endif
-  else throw std::invalid_argument(fmt::format("co-simulation: no Verilated top '{}'", top.name));
+  Tops::each([&](auto* v) {
+    using V = std::remove_pointer_t<decltype(v)>;
+    if (top.name == ttb::VTop<V>::name) impl_ = std::make_unique<ImplOf<V>>(name, top.config, trace, dram);
+  });
+  if (!impl_) throw std::invalid_argument(fmt::format("co-simulation: no Verilated top '{}'", top.name));
 }
 TopUnit::~TopUnit() {
   safe_teardown();

@@ -39,7 +39,7 @@ std::string to_string(FaultKind k);
 // build). `label` describes it for the report.
 inline constexpr const char* DEFAULT_TOP = "l2p4";
 struct TopChoice {
-  std::string name;    // l2p4 | l2p4w2 | l2p10 | full
+  std::string name;    // a configuration of rtl/specvla_top_spec.toml (top_names())
   std::string label;   // "2 lanes x 4 PEs, one-word port (Vtop_l2p4)"
   top::TopConfig config;
 };
@@ -49,8 +49,8 @@ std::vector<std::string> top_names();  // the configurations built here
 TopChoice top_choice(const std::string& name);
 
 // The DRAM model behind the memory port: a perf::dram_preset's latency and
-// bandwidth, the bandwidth clipped to what the port carries (PortWords
-// 64-byte words per cycle; `clipped` says so).
+// bandwidth, the bandwidth clipped to what the ports carry (PortWords
+// 64-byte words per cycle on each of Channels; `clipped` says so).
 inline constexpr const char* DEFAULT_DRAM = "ddr4-3200";
 struct DramModel {
   std::string preset = DEFAULT_DRAM;

@@ -1,6 +1,9 @@
 # Accelerator top (rtl/specvla_top.v): Verilated configurations and the
 # specvla_workload command. Quick configurations are small (Verilator build
 # time on 2 cores); the paper's configuration exists only with SPECVLA_LONG.
+# Included by tb/CMakeLists.txt's glob and first by the fragments that use its
+# targets before the glob reaches it (cosim.cmake): the guard skips the rest.
+include_guard(GLOBAL)
 set(SPECVLA_TOP_RTL
   ${PROJECT_SOURCE_DIR}/rtl/specvla_top.v
   ${PROJECT_SOURCE_DIR}/rtl/top_regfile.v

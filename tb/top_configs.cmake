@@ -31,3 +31,24 @@ if(SPECVLA_LONG)
   specvla_verilate(specvla_vtop_full TOP specvla_top PREFIX Vtop_full SOURCES ${SPECVLA_TOP_RTL} PAPER_SIZE
     PARAMS +define+SPECVLA_ASSERT)
 endif()
+# specvla_link_vtops(<target> <PUBLIC|PRIVATE> [WITH_LONG | LONG_ONLY]): links every
+# quick configuration (tb/top_vtops.hpp's QuickTops); WITH_LONG in a SPECVLA_LONG build
+# also the long ones, with SPECVLA_LONG_TOPS=1 (LongTops, AllTops); LONG_ONLY the long
+# ones alone (SPECVLA_LONG_TOPS_ONLY=1: QuickTops and AllTops absent; a long test
+# builds no quick configuration).
+function(specvla_link_vtops target scope)
+  cmake_parse_arguments(A "WITH_LONG;LONG_ONLY" "" "" ${ARGN})
+  if(NOT A_LONG_ONLY)
+    target_link_libraries(${target} ${scope}
+      specvla_vtop_l2p4 specvla_vtop_l2p10 specvla_vtop_l2p4w2 specvla_vtop_l2p20w2
+      specvla_vtop_l2p10w2c3)
+  endif()
+  if((A_WITH_LONG OR A_LONG_ONLY) AND SPECVLA_LONG)
+    target_link_libraries(${target} ${scope}
+      specvla_vtop_full)
+    target_compile_definitions(${target} ${scope} SPECVLA_LONG_TOPS=1)
+    if(A_LONG_ONLY)
+      target_compile_definitions(${target} ${scope} SPECVLA_LONG_TOPS_ONLY=1)
+    endif()
+  endif()
+endfunction()

@@ -5,6 +5,8 @@
 // spec's (the static_asserts below).
 #pragma once
 
+#include <array>
+
 #include "specvla/params_gen.hpp"
 #include "specvla/top.hpp"
 
@@ -31,6 +33,9 @@ static_assert(pe::ArrayConfig{}.res_depth == param::PE_RES_DEPTH,
               "pe::ArrayConfig::res_depth: not the default of rtl/specvla_top_spec.toml");
 static_assert(pe::ArrayConfig{}.tile_w == param::TILE_W,
               "pe::ArrayConfig::tile_w: not the default of rtl/specvla_top_spec.toml");
+
+// Every configuration's name in the spec's order (the long ones are built only with SPECVLA_LONG).
+inline constexpr std::array<const char*, 6> CONFIG_NAMES = {"l2p4", "l2p10", "l2p4w2", "l2p20w2", "l2p10w2c3", "full"};
 
 // Vtop_l2p4: 2 lanes x 4 PEs, 16-entry block buffer lanes, 4-entry weight banks (K <= 256),
 // one-word port.

@@ -380,7 +380,9 @@ TEST(Cosim, HeaderHardwareTheReplayCannotHonourIsRefused) {
     return p.string();
   };
   expect_refused(rewrite({"ddr5-9999", DEFAULT_TOP}), ReplayOptions{}, {"cannot be co-simulated", "ddr5-9999"});
-  expect_refused(rewrite({DEFAULT_DRAM, "l8p64"}), ReplayOptions{}, {"cannot be co-simulated", "l8p64", "l2p4, l2p4w2, l2p10"});
+  std::string built;  // the configurations of rtl/specvla_top_spec.toml this build has, in its order
+  for (const auto& n : top_names()) built += (built.empty() ? "" : ", ") + n;
+  expect_refused(rewrite({DEFAULT_DRAM, "l8p64"}), ReplayOptions{}, {"cannot be co-simulated", "l8p64", "built here: " + built});
 }
 
 // Every Verilated top configuration of this build (the paper-size one only

@@ -24,12 +24,24 @@ expect_rc() {
   echo "ok: $* -> rc $rc"
 }
 
+# The top suite's valid configurations: the spec's quick ones, l2p4_sequence, the spec's long ones
+# (scripts/regress's order; read from rtl/specvla_top_spec.toml, so a new configuration needs no edit here).
+top_valid() {
+  local q l
+  q=$(python3 "$ROOT/scripts/top_spec.py" --list | awk '$2 == "quick" { printf "%s, ", $1 }')
+  l=$(python3 "$ROOT/scripts/top_spec.py" --list | awk '$2 == "long" { printf ", %s", $1 }')
+  [ -n "$q" ] || return 1
+  echo "${q}l2p4_sequence${l}"
+}
+
 bad_input() {
+  local tops
+  tops=$(top_valid) || { bad "scripts/top_spec.py --list failed"; return; }
   expect_rc 2 "unknown suite 'nosuch' \(valid: preproc, pe, state_predictor, top, cosim, long, collect, list\)" \
     "$R" nosuch
   expect_rc 2 "unknown configuration 'l9p9' of suite pe \(valid: l2p4, l3p8, l2p3a32, l3p8r4, l2p3r2, full\)" \
     "$R" pe --configs l9p9
-  expect_rc 2 "unknown configuration 'x' of suite top \(valid: l2p4, l2p10, l2p4w2, l2p20w2, l2p10w2c3, l2p4_sequence, full\)" \
+  expect_rc 2 "unknown configuration 'x' of suite top \(valid: $tops\)" \
     "$R" top --configs l2p4,x
   expect_rc 2 "bad seed range '7\.\.3': 7 > 3 \(valid: a count N >= 1 .* or a range A\.\.B" "$R" pe --seeds 7..3
   expect_rc 2 "bad seed range '0' \(valid: " "$R" state_predictor --seeds 0

@@ -1,5 +1,5 @@
 // Accelerator top (rtl/specvla_top.v) vs golden model (specvla::top): random
-// single layers on two small configurations with memory backpressure, reset
+// single layers on every quick configuration with memory backpressure, reset
 // in the middle of a layer, register checks, bad configurations; directed
 // layers for saturation, a long write stall and writes while busy; the state
 // predictor's registers through the top.
@@ -7,15 +7,11 @@
 
 #include <gtest/gtest.h>
 
-#include "Vtop_l2p10.h"
-#include "Vtop_l2p20w2.h"
-#include "Vtop_l2p10w2c3.h"
-#include "Vtop_l2p4.h"
-#include "Vtop_l2p4w2.h"
 #include "specvla/perf_model.hpp"
 #include "top_check.hpp"
 #include "top_configs.hpp"
 #include "top_sp_port.hpp"
+#include "top_vtops.hpp"
 
 using namespace specvla;
 using namespace specvla::top;
@@ -24,39 +20,18 @@ namespace stb = specvla::tb;
 
 namespace {
 
+// A configuration's TopConfig and the name its runs (and waveforms) carry; the
+// typed suites run every quick configuration of rtl/specvla_top_spec.toml
+// (tb/top_vtops.hpp, generated).
 template <class V>
-struct Cfg;
-template <>
-struct Cfg<Vtop_l2p4> {
-  static TopConfig get() { return top::tb::l2p4_config(); }
-  static constexpr const char* name = "top_l2p4";
-};
-template <>
-struct Cfg<Vtop_l2p4w2> {
-  static TopConfig get() { return top::tb::l2p4w2_config(); }
-  static constexpr const char* name = "top_l2p4w2";
-};
-template <>
-struct Cfg<Vtop_l2p10> {
-  static TopConfig get() { return top::tb::l2p10_config(); }
-  static constexpr const char* name = "top_l2p10";
-};
-
-template <>
-struct Cfg<Vtop_l2p20w2> {
-  static TopConfig get() { return top::tb::l2p20w2_config(); }
-  static constexpr const char* name = "top_l2p20w2";
-};
-
-template <>
-struct Cfg<Vtop_l2p10w2c3> {
-  static TopConfig get() { return top::tb::l2p10w2c3_config(); }
-  static constexpr const char* name = "top_l2p10w2c3";
+struct Cfg {
+  static TopConfig get() { return VTop<V>::config(); }
+  static std::string name() { return std::string("top_") + VTop<V>::name; }
 };
 
 template <class V>
 class Top : public ::testing::Test {};
-using Configs = ::testing::Types<Vtop_l2p4, Vtop_l2p10, Vtop_l2p4w2, Vtop_l2p20w2, Vtop_l2p10w2c3>;
+using Configs = QuickTops<::testing::Types>;
 TYPED_TEST_SUITE(Top, Configs);
 
 // Random layers under three memories: ideal (latency 1..12; 64 bytes per
@@ -91,7 +66,7 @@ void random_layers(uint64_t base, Mem kind) {
       mt.rsp_gap = 0.3;
       mt.wr_stall = 0.4;
     }
-    const std::string name = fmt::format("{}_{}_{}", Cfg<V>::name, kname, seed);
+    const std::string name = fmt::format("{}_{}_{}", Cfg<V>::name(), kname, seed);
     const auto ref = layer_step(lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, c);
     TopHarness<V> h(name, c);
     check_layer_case(h, lc, ref, c, mt, seed, name);
@@ -153,7 +128,7 @@ TYPED_TEST(Top, ResetMidLayer) {
     mt.req_stall = 0.2;
     mt.rsp_gap = 0.2;
     const auto ref = layer_step(lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, c);
-    const std::string name = fmt::format("{}_reset_{}", Cfg<V>::name, seed);
+    const std::string name = fmt::format("{}_reset_{}", Cfg<V>::name(), seed);
     TopHarness<V> h(name, c);
     Memory mem(mt);
     // First a full run to learn the length, then a run cut at a random point
@@ -193,7 +168,7 @@ TYPED_TEST(Top, ResetMidLayer) {
 TYPED_TEST(Top, RegistersAndBadConfig) {
   using V = TypeParam;
   const TopConfig c = Cfg<V>::get();
-  TopHarness<V> h(std::string(Cfg<V>::name) + "_regs", c);
+  TopHarness<V> h(Cfg<V>::name() + "_regs", c);
   const int rw[] = {reg::TZ, reg::TH, reg::QM, reg::QSH, reg::DY_SHIFT, reg::ROWS, reg::KBLK, reg::TILES,
                     reg::GRP_ROWS, reg::XCUR, reg::XPREV, reg::WBASE, reg::YPREV, reg::YOUT};
   const uint32_t mask[] = {0x3fffff, 0x3fffff, 0xffff, 0x1f, 0xf, 0xffff, 0xffff, 0xfff, 0xffff,
@@ -266,7 +241,7 @@ TYPED_TEST(Top, RegistersAndBadConfig) {
                                YMat::Zero(ok.rows, ok.tiles * c.pe_per_line), ok, c);
   EXPECT_EQ(first_mismatch(mem.read_y(Bases{}.y, ok.rows, ok.tiles, c), zref.y), "");
   check_counters(res, zref, ok, c, 0);
-  check_perf(res, zref, ok, c, MemTiming{}, 0, std::string(Cfg<V>::name) + "_after_bad");
+  check_perf(res, zref, ok, c, MemTiming{}, 0, Cfg<V>::name() + "_after_bad");
 }
 
 // The small layer of the cycle diagram in docs/arch.md: 2 rows x 2 blocks ->
@@ -414,7 +389,7 @@ TYPED_TEST(Top, SaturatedAccumulation) {
   }
   const auto wp = pad_weights(w, 2, 1, c);
   const auto ref = layer_step(cur, prev, wp, yp, r, c);
-  TopHarness<V> h(std::string(Cfg<V>::name) + "_saturation", c);
+  TopHarness<V> h(Cfg<V>::name() + "_saturation", c);
   Memory mem(MemTiming{});
   const RunResult res = h.run_layer(mem, cur, prev, wp, yp, r);
   EXPECT_EQ(first_mismatch(res.y, ref.y), "") << "FST " << h.dut().keep();
@@ -425,7 +400,7 @@ TYPED_TEST(Top, SaturatedAccumulation) {
     EXPECT_EQ(res.y(2, m), acc * (int64_t{1} << shift)) << "column " << m;
   }
   check_counters(res, ref, r, c, 0);
-  check_perf(res, ref, r, c, MemTiming{}, 0, std::string(Cfg<V>::name) + "_saturation");
+  check_perf(res, ref, r, c, MemTiming{}, 0, Cfg<V>::name() + "_saturation");
 }
 
 // A long write stall: wr_ready low for the first 4000 cycles (the layer takes

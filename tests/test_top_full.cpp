@@ -10,10 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include "Vtop_full.h"
 #include "specvla/workload.hpp"
 #include "top_check.hpp"
 #include "top_engine.hpp"
+#include "top_vtops.hpp"
 
 using namespace specvla;
 using namespace specvla::top;
@@ -24,8 +24,9 @@ namespace {
 
 enum class Mem { Latency, Ddr4, Noisy };
 
+template <class V>
 void random_layers(uint64_t base, int count, Mem kind) {
-  const TopConfig c;  // defaults = rtl/specvla_params.vh and specvla_top.v defaults
+  const TopConfig c = VTop<V>::config();
   const char* kname = kind == Mem::Latency ? "lat" : (kind == Mem::Ddr4 ? "ddr4" : "noisy");
   for (uint64_t seed : stb::seeds(base, count)) {
     std::mt19937_64 rng(seed);
@@ -40,8 +41,8 @@ void random_layers(uint64_t base, int count, Mem kind) {
       mt.wr_stall = 0.3;
     }
     const auto ref = layer_step(lc.cur, lc.prev, lc.wp, lc.yprev, lc.regs, c);
-    const std::string name = fmt::format("top_full_{}_{}", kname, seed);
-    TopHarness<Vtop_full> h(name, c, false);
+    const std::string name = fmt::format("top_{}_{}_{}", VTop<V>::name, kname, seed);
+    TopHarness<V> h(name, c, false);
     // Layers here are long: one run's spread is about 0.3 % of the mean, so 8
     // runs already give a standard error far below 1 %.
     check_layer_case(h, lc, ref, c, mt, seed, name, 8);
@@ -51,7 +52,8 @@ void random_layers(uint64_t base, int count, Mem kind) {
 
 // A one-layer workload (JSON) through the paper-size RTL, memory latency 30,
 // every frame bit-exact against the golden model (run_sequence; checked
-// here, with one step per frame); w gets the parsed workload.
+// here, with one step per frame); w gets the parsed workload. The directed
+// cases below are sized for the paper's configuration (Vtop_full).
 // max_k_parts: the host plan's limit on K passes (TopConfig::max_k_parts).
 wl::SequenceReport run_full(const char* json, const std::string& name, uint64_t net_seed, wl::Workload& w,
                             int max_k_parts = 8) {
@@ -72,9 +74,16 @@ wl::SequenceReport run_full(const char* json, const std::string& name, uint64_t 
 
 }  // namespace
 
-TEST(TopFull, RandomLayers) { random_layers(9000, 6, Mem::Latency); }
-TEST(TopFull, RandomLayersDdr4Bandwidth) { random_layers(9100, 4, Mem::Ddr4); }
-TEST(TopFull, RandomLayersNoisyMemory) { random_layers(9200, 3, Mem::Noisy); }
+// The random layers run on every long configuration of rtl/specvla_top_spec.toml
+// (tb/top_vtops.hpp: Vtop_full, the paper's, and any added there).
+template <class V>
+class TopFull : public ::testing::Test {};
+using LongConfigs = LongTops<::testing::Types>;
+TYPED_TEST_SUITE(TopFull, LongConfigs);
+
+TYPED_TEST(TopFull, RandomLayers) { random_layers<TypeParam>(9000, 6, Mem::Latency); }
+TYPED_TEST(TopFull, RandomLayersDdr4Bandwidth) { random_layers<TypeParam>(9100, 4, Mem::Ddr4); }
+TYPED_TEST(TopFull, RandomLayersNoisyMemory) { random_layers<TypeParam>(9200, 3, Mem::Noisy); }
 
 // OpenVLA's down_proj shape in K (11008 = 344 blocks) on 2 tokens -> 64
 // outputs: one row needs more than the weight banks hold (8 x 22 = 176

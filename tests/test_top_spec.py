@@ -11,8 +11,8 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SPEC = "rtl/specvla_top_spec.toml"
-COPY = [SPEC, "rtl/specvla_params.vh", "docs/arch.md", "tb/top_regs.hpp", "tb/top_configs.hpp",
-        "tb/top_configs.cmake", "rtl/specvla_top.v", "rtl/top_regfile.v", "rtl/pe_array.v", "rtl/pe_line.v",
+COPY = [SPEC, "rtl/specvla_params.vh", "docs/arch.md", "docs/cosim.md", "tb/top_regs.hpp", "tb/top_configs.hpp",
+        "tb/top_configs.cmake", "tb/top_vtops.hpp", "rtl/specvla_top.v", "rtl/top_regfile.v", "rtl/pe_array.v", "rtl/pe_line.v",
         "rtl/pe_unit.v"]
 
 
@@ -84,6 +84,31 @@ def make_tree(tmp):
     return tree
 
 
+# Where a configuration added to the spec must appear with no other edit: the C++ and CMake
+# lists every testbench and scripts/regress take (tb/top_vtops.hpp, tb/top_configs.*,
+# --list) and both documents' tables.
+ADDED_IN = {"tb/top_vtops.hpp": ['#include "Vtop_l2p6.h"', "struct VTop<Vtop_l2p6>", "Vtop_l2p10w2c3, Vtop_l2p6>"],
+            "tb/top_configs.hpp": ["inline TopConfig l2p6_config()", '"l2p6"'],
+            "tb/top_configs.cmake": ["specvla_verilate(specvla_vtop_l2p6 ", "specvla_vtop_l2p6)"],
+            "docs/arch.md": ["| `Vtop_l2p6` | quick |"], "docs/cosim.md": ["| `l2p6` | "]}
+
+
+def added_config(tree):
+    """0 if a configuration appended to the spec reaches every list (1 and a message if not)."""
+    with open(os.path.join(tree, SPEC), "a") as f:
+        f.write('\n[[config]]\nname = "l2p6"\ndoc = "test"\nbase = "l2p4"\nparams = { PePerLine = 6 }\n')
+    rc, out = run(tree)
+    rc2, listed = run(tree, "--list")
+    missing = [f"{rel}: {w!r}" for rel, ws in ADDED_IN.items() for w in ws if w not in open(os.path.join(tree, rel)).read()]
+    if rc2 == 0 and not re.search(r"^l2p6 quick .*-GPePerLine=6", listed, re.M):
+        missing.append("--list: l2p6")
+    if rc != 0 or rc2 != 0 or missing:
+        print(f"FAIL an added configuration: exit {rc}/{rc2}, missing {missing}\n{out}")
+        return 1
+    print("ok   an added configuration reaches " + ", ".join(ADDED_IN) + " and --list")
+    return 0
+
+
 def main():
     fails = 0
     with tempfile.TemporaryDirectory() as tmp:
@@ -99,6 +124,7 @@ def main():
         if rc != 1 or "stale" not in out or "tb/top_configs.hpp" not in out or "+// hand edit" not in out.replace("-// hand", "+// hand"):
             print(f"FAIL a stale output: --check exit {rc} (expected 1, the file named and diffed)\n{out}")
             fails += 1
+        fails += added_config(make_tree(tmp))
         for name, edit, want in CASES:
             tree = make_tree(tmp)
             rel, fn = edit if isinstance(edit, tuple) else (SPEC, edit)
@@ -113,7 +139,7 @@ def main():
                 fails += 1
             else:
                 print(f"ok   {name}: {out.strip().splitlines()[-1]}")
-    print(f"test_top_spec: {len(CASES) + 2 - fails} of {len(CASES) + 2} cases pass")
+    print(f"test_top_spec: {len(CASES) + 3 - fails} of {len(CASES) + 3} cases pass")
     return 1 if fails else 0
 
 

@@ -2,8 +2,8 @@
 # the performance model, multi-layer multi-frame sequences; the performance
 # model's own tests; the workload command's error handling.
 add_executable(test_top ${CMAKE_CURRENT_SOURCE_DIR}/test_top.cpp)
-target_link_libraries(test_top PRIVATE specvla_tb_top specvla_tb_state_predictor specvla_vtop_l2p4 specvla_vtop_l2p10
-  specvla_vtop_l2p4w2 specvla_vtop_l2p20w2 specvla_vtop_l2p10w2c3 GTest::gtest_main)
+target_link_libraries(test_top PRIVATE specvla_tb_top specvla_tb_state_predictor GTest::gtest_main)
+specvla_link_vtops(test_top PRIVATE)  # every quick configuration of rtl/specvla_top_spec.toml (tb/top_configs.cmake)
 specvla_gtest(test_top LABELS quick rtl top TIMEOUT 900 DISCOVERY_TIMEOUT 60)
 
 add_executable(test_top_sequence ${CMAKE_CURRENT_SOURCE_DIR}/test_top_sequence.cpp)
@@ -52,7 +52,8 @@ set_tests_properties(workload_openvla7b PROPERTIES LABELS "quick;top")
 
 if(SPECVLA_LONG)
   add_executable(test_top_full ${CMAKE_CURRENT_SOURCE_DIR}/test_top_full.cpp)
-  target_link_libraries(test_top_full PRIVATE specvla_tb_top specvla_vtop_full GTest::gtest_main)
+  target_link_libraries(test_top_full PRIVATE specvla_tb_top GTest::gtest_main)
+  specvla_link_vtops(test_top_full PRIVATE LONG_ONLY)  # its typed suite: the spec's long configurations
   specvla_gtest(test_top_full LABELS long rtl top TIMEOUT 7200 DISCOVERY_TIMEOUT 120)
 endif()
 
