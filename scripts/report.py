@@ -266,10 +266,9 @@ def section_sweeps(res, out_dir):
 
 
 def design_area_power(d):
-    """Area and power of a break-even design only from the synthesis report's design_points
-    (specvla_eval copies them); otherwise its own 'not synthesized: run make synth' text."""
-    if d.get("synthesized"):
-        return "%.2f mm² / %.0f mW at 28 nm (synthesized)" % (d["area28_mm2"], d["power28_mw"])
+    """Area and power of a break-even design only from the synthesis report's design_points:
+    specvla_eval's own line (figures or range, the libraries, a smoke-test label, or
+    'not synthesized: run make synth')."""
     return esc(d.get("area_power") or "not synthesized: run make synth")
 
 

@@ -109,21 +109,45 @@ TEST(BreakEven, AreaPowerOnlyFromTheSynthesisReport) {
   std::remove(path.c_str());
   const SynthDesigns none = read_synth_designs(path);
   EXPECT_FALSE(none.present);
-  EXPECT_NE(area_power(none, 16, 192).find("not synthesized: run make synth"), std::string::npos);
+  EXPECT_NE(area_power(none, 16, 192, 1).find("not synthesized: run make synth"), std::string::npos);
   {
     std::ofstream(path) << R"({"library": {"name": "sky130"}, "total": {"area28_mm2": 2.0, "power28_mw": 500},
       "design_points": [{"label": "design point", "lanes": 16, "pe_per_line": 192,
                          "total": {"area28_mm2": 120.5, "power28_mw": 5100, "incomplete": true}},
-                        {"label": "x", "lanes": 32, "pe_per_line": 128, "total": {"area28_mm2": null, "power28_mw": null}}]})";
+                        {"label": "dp", "lanes": 32, "pe_per_line": 128, "channels": 2,
+                         "total": {"area28_mm2": 80.25, "power28_mw": 4000}},
+                        {"label": "x", "lanes": 8, "pe_per_line": 64, "total": {"area28_mm2": null, "power28_mw": null}}]})";
   }
   const SynthDesigns syn = read_synth_designs(path);
   EXPECT_TRUE(syn.present);
-  ASSERT_EQ(syn.points.size(), 1u);
-  EXPECT_NE(area_power(syn, 16, 192).find("120.50 mm^2 / 5100 mW"), std::string::npos);
-  EXPECT_NE(area_power(syn, 16, 192).find("design point, INCOMPLETE"), std::string::npos);
-  EXPECT_NE(area_power(syn, 32, 128).find("not synthesized: run make synth"), std::string::npos);
-  EXPECT_NE(area_power(syn, 8, 32).find("not synthesized"), std::string::npos);  // the total is not a design point
+  EXPECT_FALSE(syn.range);
+  ASSERT_EQ(syn.points.size(), 3u);
+  // An incomplete total is listed, never printed as a cost.
+  EXPECT_NE(area_power(syn, 16, 192, 1).find("listed, not costed (synthesis flow's design point, INCOMPLETE"),
+            std::string::npos);
+  EXPECT_EQ(area_power(syn, 16, 192, 1).find("120.50"), std::string::npos);
+  EXPECT_NE(area_power(syn, 32, 128, 2).find("80.25 mm^2 / 4000 mW at 28 nm (synthesis flow's dp, sky130"),
+            std::string::npos);
+  // Keyed by channels too: the same array on one channel is another design.
+  EXPECT_NE(area_power(syn, 32, 128, 1).find("not synthesized: run make synth"), std::string::npos);
+  EXPECT_NE(area_power(syn, 8, 64, 1).find("listed, not costed"), std::string::npos);
+  EXPECT_NE(area_power(syn, 8, 32, 1).find("not synthesized"), std::string::npos);  // the total is not a design point
+  // The two-library range (synth_range.json) prints low .. high and both libraries.
+  std::ofstream(path) << R"({"range": true, "libraries": [{"name": "asap7"}, {"name": "sky130"}],
+      "design_points": [{"label": "design point", "lanes": 32, "pe_per_line": 128, "channels": 2,
+                         "total": {"area28_mm2": {"low": 10.5, "high": 11.25}, "power28_mw": {"low": 2384, "high": 9615}}}]})";
+  const SynthDesigns rng = read_synth_designs(path);
+  EXPECT_TRUE(rng.range);
+  EXPECT_NE(area_power(rng, 32, 128, 2).find("10.50 .. 11.25 mm^2 / 2384 .. 9615 mW at 28 nm"), std::string::npos);
+  EXPECT_NE(area_power(rng, 32, 128, 2).find("asap7 .. sky130, 28 nm range"), std::string::npos);
+  // The shipped generic library is labelled a smoke test.
+  std::ofstream(path) << R"({"liberty_is_default": true, "library": {"name": "generic45"},
+      "design_points": [{"lanes": 8, "pe_per_line": 32, "total": {"area28_mm2": 1.5, "power28_mw": 400}}]})";
+  EXPECT_NE(area_power(read_synth_designs(path), 8, 32, 1).find("SHIPPED GENERIC LIBRARY: a smoke test"),
+            std::string::npos);
   std::ofstream(path) << R"({"design_points": [{"lanes": 16, "pe_per_line": 192}]})";
+  EXPECT_THROW(read_synth_designs(path), std::runtime_error);
+  std::ofstream(path) << R"({"design_points": [{"lanes": 16, "pe_per_line": 192, "total": {"area28_mm2": "big", "power28_mw": 1}}]})";
   EXPECT_THROW(read_synth_designs(path), std::runtime_error);
   std::ofstream(path) << "{not json";
   EXPECT_THROW(read_synth_designs(path), std::runtime_error);

@@ -349,14 +349,17 @@ std::string whatif_tag(const EvalConfig& cfg) {
                      cfg.svla_ms, cfg.svla_ms);
 }
 
-// build/synth/synth_report.json beside this executable's build tree (make synth),
-// or $SPECVLA_SYNTH_REPORT.
+// The synthesis report beside this executable's build tree (docs/synth.md "Report
+// JSON"): BUILD/synth_range.json (two real libraries bracketing 28 nm) if a
+// two-library make synth wrote it, else BUILD/synth/synth_report.json (the shipped
+// library: a smoke test); or $SPECVLA_SYNTH_REPORT.
 std::string synth_report_path() {
   if (const char* p = std::getenv("SPECVLA_SYNTH_REPORT"); p && *p) return p;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return "build/synth/synth_report.json";
-  return (exe.parent_path().parent_path() / "synth" / "synth_report.json").string();
+  const fs::path build = ec ? fs::path("build") : exe.parent_path().parent_path();
+  if (fs::exists(build / "synth_range.json", ec)) return (build / "synth_range.json").string();
+  return (build / "synth" / "synth_report.json").string();
 }
 
 // Part 4 of issue 23 (docs/sw.md "GPU model"): what each GPU call is charged.

@@ -36,11 +36,53 @@ SvlaSweep sweep_svla(const std::string& suite, const std::string& regime, const 
   return out;
 }
 
-const SynthDesigns::Point* SynthDesigns::find(int lanes, int pe_per_line) const {
+const SynthDesigns::Point* SynthDesigns::find(int lanes, int pe_per_line, int channels) const {
   for (const auto& p : points)
-    if (p.lanes == lanes && p.pe_per_line == pe_per_line) return &p;
+    if (p.lanes == lanes && p.pe_per_line == pe_per_line && p.channels == channels) return &p;
   return nullptr;
 }
+
+namespace {
+
+// One total figure: a number (one library), {low, high} (the two-library range) or
+// null (not costed: returns false).
+bool read_figure(const nlohmann::json& v, double& lo, double& hi) {
+  if (v.is_null()) return false;
+  if (v.is_number()) {
+    lo = hi = v.get<double>();
+    return true;
+  }
+  lo = v.at("low").get<double>();
+  hi = v.at("high").get<double>();
+  return true;
+}
+
+std::string library_names(const nlohmann::json& j) {
+  if (j.contains("libraries") && j["libraries"].is_array()) {
+    std::string s;
+    for (const auto& l : j["libraries"]) s += (s.empty() ? "" : " .. ") + l.value("name", std::string("?"));
+    return s;
+  }
+  if (j.contains("library") && j["library"].is_object()) return j["library"].value("name", "");
+  if (j.contains("library") && j["library"].is_string()) return j["library"].get<std::string>();
+  return "";
+}
+
+SynthDesigns::Point read_point(const nlohmann::json& e) {
+  SynthDesigns::Point p;
+  p.lanes = e.at("lanes").get<int>();
+  p.pe_per_line = e.at("pe_per_line").get<int>();
+  if (e.contains("channels") && !e["channels"].is_null()) p.channels = e["channels"].get<int>();
+  const auto& tot = e.at("total");
+  const bool a = read_figure(tot.at("area28_mm2"), p.area_lo, p.area_hi);
+  const bool w = read_figure(tot.at("power28_mw"), p.power_lo, p.power_hi);
+  p.costed = a && w && !tot.value("incomplete", false);
+  p.note = e.value("label", std::string());
+  if (tot.value("incomplete", false)) p.note += std::string(p.note.empty() ? "" : ", ") + "INCOMPLETE: a part not costed";
+  return p;
+}
+
+}  // namespace
 
 SynthDesigns read_synth_designs(const std::string& path) {
   SynthDesigns t;
@@ -49,21 +91,11 @@ SynthDesigns read_synth_designs(const std::string& path) {
   if (!in) return t;
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
-    if (j.contains("library") && j["library"].is_object()) t.library = j["library"].value("name", "");
-    else if (j.contains("library") && j["library"].is_string()) t.library = j["library"].get<std::string>();
+    t.library = library_names(j);
+    t.range = j.value("range", false);
+    t.smoke_only = j.value("liberty_is_default", false);
     if (j.contains("design_points"))
-      for (const auto& e : j.at("design_points")) {
-        const auto& tot = e.at("total");
-        if (tot.at("area28_mm2").is_null() || tot.at("power28_mw").is_null()) continue;  // listed, not costed
-        SynthDesigns::Point p;
-        p.lanes = e.at("lanes").get<int>();
-        p.pe_per_line = e.at("pe_per_line").get<int>();
-        p.area28_mm2 = tot.at("area28_mm2").get<double>();
-        p.power28_mw = tot.at("power28_mw").get<double>();
-        p.note = e.value("label", std::string());
-        if (tot.value("incomplete", false)) p.note += std::string(p.note.empty() ? "" : ", ") + "INCOMPLETE: a part not costed";
-        t.points.push_back(p);
-      }
+      for (const auto& e : j.at("design_points")) t.points.push_back(read_point(e));
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(fmt::format("synthesis report '{}': malformed design_points (lanes, pe_per_line, "
                                          "total.area28_mm2, total.power28_mw): {}",
@@ -73,16 +105,24 @@ SynthDesigns read_synth_designs(const std::string& path) {
   return t;
 }
 
-std::string area_power(const SynthDesigns& syn, int lanes, int pe_per_line) {
+std::string area_power(const SynthDesigns& syn, int lanes, int pe_per_line, int channels) {
   if (!syn.present) return fmt::format("area / power: not synthesized: run make synth (no {})", syn.path);
-  const auto* p = syn.find(lanes, pe_per_line);
+  const auto* p = syn.find(lanes, pe_per_line, channels);
   if (!p)
     return fmt::format("area / power: not synthesized: run make synth SYNTH_DSE_ARGS='--lanes {} --pe-per-line {}' "
-                       "(no design_points entry for it in {})",
-                       lanes, pe_per_line, syn.path);
-  return fmt::format("area / power {:.2f} mm^2 / {:.0f} mW at 28 nm (synthesis flow's design point{}{}; {})", p->area28_mm2,
-                     p->power28_mw, syn.library.empty() ? "" : ", " + syn.library,
-                     p->note.empty() ? "" : ", " + p->note, syn.path);
+                       "(no design_points entry for {} x {} on {} channel{} in {})",
+                       lanes, pe_per_line, lanes, pe_per_line, channels, channels == 1 ? "" : "s", syn.path);
+  const std::string src = fmt::format("synthesis flow's {}{}{}{}; {}", p->note.empty() ? "design point" : p->note,
+                                      syn.library.empty() ? "" : ", " + syn.library,
+                                      syn.range ? ", 28 nm range between the two libraries" : "",
+                                      syn.smoke_only ? ", SHIPPED GENERIC LIBRARY: a smoke test, not a power claim" : "",
+                                      syn.path);
+  if (!p->costed) return fmt::format("area / power: listed, not costed ({})", src);
+  auto fig = [](double lo, double hi, const char* f) {
+    return lo == hi ? fmt::format(fmt::runtime(f), lo) : fmt::format(fmt::runtime(f), lo) + " .. " + fmt::format(fmt::runtime(f), hi);
+  };
+  return fmt::format("area / power {} mm^2 / {} mW at 28 nm ({})", fig(p->area_lo, p->area_hi, "{:.2f}"),
+                     fig(p->power_lo, p->power_hi, "{:.0f}"), src);
 }
 
 std::vector<BreakEven> break_evens(const SvlaSweep& s) {
@@ -161,7 +201,7 @@ void print_svla_sweep(std::ostream& os, const SvlaSweep& s, const std::vector<Br
                d.params.hw.top.channels == 1 ? "" : "s", d.params.hw.top.port_words, 1e3 * d.bound_s, d.bound_s / d.target_s,
                1e3 * d.svla_call_s, d.bound_s > 0 ? d.svla_call_s / d.bound_s : 0.0, d.svla_call_s / d.target_s,
                d.svla_call_s <= d.target_s ? "" : " (the RTL's dataflow misses the target)",
-               area_power(syn, d.params.hw.top.lanes, d.params.hw.top.pe_per_line));
+               area_power(syn, d.params.hw.top.lanes, d.params.hw.top.pe_per_line, d.params.hw.top.channels));
   }
   fmt::print(os, "  (designs: perf::dse_smallest, RTL-timed (DseTiming::kRtl), at 256 tokens, the paper's block mix, "
                  "16-bit weights, multipliers 8192 x 1..32, DRAM ddr4-3200 / lpddr5-6400 / hbm2e)\n");
@@ -186,12 +226,13 @@ nlohmann::json svla_sweep_json(const SvlaSweep& s, const std::vector<BreakEven>&
                      {"port_words", d.params.hw.top.port_words},
                      {"dram", d.params.dram}, {"met", d.met},
                      {"bound_ms", 1e3 * d.bound_s}, {"rtl_ms", 1e3 * d.svla_call_s}, {"search", "rtl"},
-                     {"area_power", area_power(syn, d.params.hw.top.lanes, d.params.hw.top.pe_per_line)}};
-      const auto* p = syn.find(d.params.hw.top.lanes, d.params.hw.top.pe_per_line);
-      e["design"]["synthesized"] = p != nullptr;
-      if (p) {
-        e["design"]["area28_mm2"] = p->area28_mm2;
-        e["design"]["power28_mw"] = p->power28_mw;
+                     {"area_power", area_power(syn, d.params.hw.top.lanes, d.params.hw.top.pe_per_line, d.params.hw.top.channels)}};
+      const auto* p = syn.find(d.params.hw.top.lanes, d.params.hw.top.pe_per_line, d.params.hw.top.channels);
+      e["design"]["synthesized"] = p != nullptr && p->costed;
+      if (p && p->costed) {
+        e["design"]["area28_mm2"] = {{"low", p->area_lo}, {"high", p->area_hi}};
+        e["design"]["power28_mw"] = {{"low", p->power_lo}, {"high", p->power_hi}};
+        e["design"]["synth_smoke_only"] = syn.smoke_only;
       }
     }
     j["break_even"].push_back(e);

@@ -34,28 +34,36 @@ struct SvlaSweep {
 SvlaSweep sweep_svla(const std::string& suite, const std::string& regime, const EvalSettings& base,
                      const std::vector<double>& svla_ms, const EnvFactory& envs, const PolicyFactory& policies);
 
-// Area / power of design points from the synthesis flow (BUILD/<lib>/synth_report.json,
-// docs/synth.md "Report JSON" / "Design points"): each `design_points[]` entry at
-// {lanes, pe_per_line} with its total.{area28_mm2, power28_mw} (28 nm), its label and
-// whether the total is incomplete. No scaling, no estimate: a design without an
-// entry is "not synthesized".
+// Area / power of design points from the synthesis flow (docs/synth.md "Report JSON"):
+// either BUILD/synth_range.json (the 28 nm range between two real libraries: each
+// total.{area28_mm2, power28_mw} is {low, high, ...}) or one library's
+// BUILD/<lib>/synth_report.json (plain numbers). Entries are keyed by {lanes,
+// pe_per_line, channels} (channels absent = 1). No scaling, no estimate: a design
+// without an entry is "not synthesized"; an entry whose total is null or incomplete
+// is "listed, not costed". A report of the shipped generic library is a smoke test:
+// its figures are labelled so and never read as a power claim.
 struct SynthDesigns {
   bool present = false;  // the file exists
+  bool range = false;    // synth_range.json: low .. high between two libraries
+  bool smoke_only = false;  // the shipped generic library (liberty_is_default)
   std::string path, library;
   struct Point {
-    int lanes = 0, pe_per_line = 0;
-    double area28_mm2 = 0, power28_mw = 0;
+    int lanes = 0, pe_per_line = 0, channels = 1;
+    bool costed = false;  // a complete total
+    double area_lo = 0, area_hi = 0, power_lo = 0, power_hi = 0;  // mm^2, mW at 28 nm (lo = hi: one library)
     std::string note;  // the entry's label, and "INCOMPLETE" when total.incomplete
   };
   std::vector<Point> points;
-  const Point* find(int lanes, int pe_per_line) const;
+  const Point* find(int lanes, int pe_per_line, int channels) const;
 };
 // Reads the report if the file exists (present = false otherwise). A file that is
-// not JSON, or a design_points entry without lanes / pe_per_line / total.area28_mm2 /
-// total.power28_mw, throws std::runtime_error naming the file (null totals: skipped).
+// not JSON, or a design_points entry without lanes / pe_per_line / total, or with a
+// total that is neither a number, a {low, high} range nor null, throws
+// std::runtime_error naming the file.
 SynthDesigns read_synth_designs(const std::string& path);
-// "area / power X mm^2 / Y mW at 28 nm (...)" from the report, else "not synthesized: run make synth (...)".
-std::string area_power(const SynthDesigns& syn, int lanes, int pe_per_line);
+// "area / power X mm^2 / Y mW at 28 nm (...)" (a range "X .. X'" from synth_range.json)
+// from the report, else "not synthesized: run make synth (...)".
+std::string area_power(const SynthDesigns& syn, int lanes, int pe_per_line, int channels);
 
 struct BreakEven {
   std::string name;           // "v5 = v4", "v5 = corki", "v5 = 1.9x corki"
